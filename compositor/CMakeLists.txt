@@ -1,0 +1,16 @@
+# inkwell::compositor — graph, nodes, evaluation, JSON; and the `inkwell` CLI.
+file(GLOB INKWELL_COMPOSITOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(inkwell_compositor ${INKWELL_COMPOSITOR_SOURCES})
+add_library(inkwell::compositor ALIAS inkwell_compositor)
+set_target_properties(inkwell_compositor PROPERTIES EXPORT_NAME compositor OUTPUT_NAME inkwell_compositor)
+target_include_directories(inkwell_compositor PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(inkwell_compositor PUBLIC inkwell_gbuffer inkwell_filters
+                      PRIVATE nlohmann_json::nlohmann_json TBB::tbb)
+inkwell_target_defaults(inkwell_compositor)
+
+file(GLOB INKWELL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(inkwell ${INKWELL_CLI_SOURCES})
+target_link_libraries(inkwell PRIVATE inkwell_compositor CLI11::CLI11 TBB::tbb Threads::Threads)
+inkwell_target_defaults(inkwell)

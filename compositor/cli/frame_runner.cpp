@@ -1,0 +1,80 @@
+#include "frame_runner.h"
+
+#include <inkwell/compositor/frames.h>
+
+#include <tbb/parallel_for_each.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <mutex>
+#include <unistd.h>
+
+namespace inkwell::cli {
+namespace {
+
+int severity(ErrorKind k) {
+  switch (k) {
+    case ErrorKind::None: return 0;
+    case ErrorKind::Usage: return 1;
+    case ErrorKind::Input: return 2;
+    case ErrorKind::Internal: return 3;
+  }
+  return 3;
+}
+
+void draw_progress(size_t done, size_t total) {
+  const int width = 30;
+  const int filled = static_cast<int>(width * done / std::max<size_t>(total, 1));
+  std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu", filled, "##############################", width - filled, "", done,
+               total);
+  if (done == total) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+Status run_frames(const compositor::CompositeRequest& pattern, const std::vector<int>& frames, bool trace) {
+  const bool progress = ::isatty(STDERR_FILENO) != 0;
+  std::mutex io;
+  std::atomic<size_t> done{0};
+  std::vector<Status> statuses(frames.size());
+  std::vector<size_t> index(frames.size());
+  for (size_t i = 0; i < index.size(); ++i) index[i] = i;
+
+  tbb::parallel_for_each(index.begin(), index.end(), [&](size_t i) {
+    compositor::CompositeRequest r = pattern;
+    r.input = compositor::expand_frame(pattern.input, frames[i]);
+    r.output = compositor::expand_frame(pattern.output, frames[i]);
+    compositor::Trace t;
+    statuses[i] = compositor::composite_file(r, trace ? &t : nullptr);
+    std::lock_guard<std::mutex> lock(io);
+    if (progress) std::fprintf(stderr, "\r\033[K");
+    if (!statuses[i].ok()) {
+      std::fprintf(stderr, "inkwell: frame %d: %s\n", frames[i], statuses[i].message().c_str());
+    } else if (trace) {
+      std::fprintf(stderr, "trace: frame %d -> %s\n%s", frames[i], r.output.c_str(), t.to_text().c_str());
+    }
+    if (progress) draw_progress(++done, frames.size());
+  });
+
+  Status worst;
+  std::vector<int> failed;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    if (statuses[i].ok()) continue;
+    failed.push_back(frames[i]);
+    if (severity(statuses[i].kind()) > severity(worst.kind())) worst = statuses[i];
+  }
+  if (failed.empty()) return {};
+  std::string list;
+  for (int f : failed) list += (list.empty() ? "" : ", ") + std::to_string(f);
+  const std::string msg = std::to_string(failed.size()) + " of " + std::to_string(frames.size()) +
+                          " frames failed: " + list;
+  switch (worst.kind()) {
+    case ErrorKind::Internal: return Status::internal_error(msg);
+    case ErrorKind::Usage: return Status::usage_error(msg);
+    default: return Status::input_error(msg);
+  }
+}
+
+}  // namespace inkwell::cli

@@ -1,0 +1,149 @@
+// inkwell: the command-line skin over the compositor library. Each verb is one
+// library call (composite_file, info_text, decode_all); this file only parses
+// flags, maps Status kinds to exit codes and prints one-line errors.
+#include "exit_codes.h"
+#include "frame_runner.h"
+
+#include <inkwell/compositor/composite.h>
+#include <inkwell/compositor/frames.h>
+#include <inkwell/compositor/node_type.h>
+#include <inkwell/gbuffer/exr_io.h>
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+namespace {
+
+using namespace inkwell;
+
+const char* kExamples = R"(Examples:
+  inkwell composite shot.exr -o inked.png
+  inkwell composite shot.exr --camera camera.json -o lines.png --output ink
+  inkwell composite shot.exr -o out.exr --set ink.crease_deg=45 --set ink.kernel=sobel5 --trace
+  inkwell composite shot.exr -o out.png --ch normal=ViewLayer.Normal --ch depth=ViewLayer.Depth.Z
+  inkwell composite shot.####.exr --frames 1-100 -o out.####.png
+  inkwell composite shot.exr -o out.png --graph my_graph.json
+  inkwell info shot.exr
+  inkwell nodes
+
+Exit codes: 0 ok, 2 usage, 3 bad input, 4 internal error.)";
+
+int fail(const Status& s) {
+  std::fprintf(stderr, "inkwell: %s\n", s.message().c_str());
+  return cli::exit_code(s);
+}
+
+int cmd_composite(const compositor::CompositeRequest& req, const std::string& frames, bool trace) {
+  if (!frames.empty() || compositor::has_frame_pattern(req.input)) {
+    if (frames.empty()) return fail(Status::usage_error(req.input + ": has a frame pattern; give --frames A-B"));
+    if (!compositor::has_frame_pattern(req.input) || !compositor::has_frame_pattern(req.output)) {
+      return fail(Status::usage_error("--frames needs a pattern (#### or %04d) in both IN and -o OUT"));
+    }
+    auto list = compositor::parse_frame_list(frames);
+    if (!list) return fail(list.status());
+    Status s = cli::run_frames(req, *list, trace);
+    if (!s.ok()) return fail(s);
+    std::printf("wrote %zu frames: %s\n", list->size(), req.output.c_str());
+    return cli::kExitOk;
+  }
+  compositor::Trace t;
+  Status s = compositor::composite_file(req, trace ? &t : nullptr);
+  if (trace) std::fputs(t.to_text().c_str(), stderr);
+  if (!s.ok()) return fail(s);
+  std::printf("wrote %s\n", req.output.c_str());
+  return cli::kExitOk;
+}
+
+int cmd_info(const std::string& path, const std::string& preset, const std::vector<std::string>& ch,
+             const std::string& camera, bool decode) {
+  auto text = compositor::info_text(path, preset, ch, camera);
+  if (!text) return fail(text.status());
+  std::fputs(text->c_str(), stdout);
+  if (decode) {
+    auto n = gbuffer::decode_all(path);
+    if (!n) return fail(n.status());
+    std::printf("decoded: %llu values\n", static_cast<unsigned long long>(*n));
+  }
+  return cli::kExitOk;
+}
+
+int cmd_nodes() {
+  for (const auto& name : compositor::node_type_names()) {
+    const auto* t = compositor::find_node_type(name);
+    std::printf("%s: %s\n", t->name.c_str(), t->doc.c_str());
+    for (const auto& p : t->inputs) std::printf("  in  %-12s %-8s %s\n", p.name.c_str(), to_string(p.type), p.doc.c_str());
+    for (const auto& p : t->outputs) std::printf("  out %-12s %-8s %s\n", p.name.c_str(), to_string(p.type), p.doc.c_str());
+    for (const auto& p : t->params) {
+      std::printf("  %-20s = %-10s %s\n", p.key.c_str(), compositor::format_param(p.default_value).c_str(),
+                  p.doc.c_str());
+    }
+  }
+  return cli::kExitOk;
+}
+
+int real_main(int argc, char** argv) {
+  CLI::App app{"inkwell: ink lines and NPR compositing on renderer G-buffers"};
+  app.footer(kExamples);
+  app.require_subcommand(1);
+
+  compositor::CompositeRequest req;
+  std::string frames;
+  bool trace = false;
+  auto* comp = app.add_subcommand("composite", "G-buffer EXR in, inked image out");
+  comp->add_option("input", req.input, "G-buffer EXR (a frame pattern like shot.####.exr with --frames)")->required();
+  comp->add_option("-o,--out", req.output, "output image: .png .tif .tiff .exr")->required();
+  comp->add_option("--graph", req.graph_file, "graph JSON (default: read -> ink -> over the beauty)");
+  comp->add_option("--output", req.output_name, "which graph output to write (default graph: image, ink, "
+                                                "silhouette, crease, beauty)");
+  comp->add_option("--preset", req.preset, "pass-name preset: blender, arnold, nuke, generic (default: auto)");
+  comp->add_option("--ch", req.channels, "channel override, oiiotool style: normal=Layer.N, depth=Z (repeatable)");
+  comp->add_option("--camera", req.camera, "camera.json: brings world-space normals into view space");
+  comp->add_option("--set", req.sets, "node.param=value (repeatable), e.g. ink.crease_deg=45");
+  comp->add_option("--frames", frames, "frame list for a pattern input: 1-100, 1,5,9-12");
+  comp->add_option("--bits", req.bit_depth, "8 or 16 (PNG/TIFF), 16 or 32 (EXR); default 8 / 16");
+  comp->add_flag("--trace", trace, "print each node that ran, its time and memory (stderr)");
+
+  std::string info_path, info_preset, info_camera;
+  std::vector<std::string> info_ch;
+  bool decode = false;
+  auto* info = app.add_subcommand("info", "channels, preset, mapping and what each node needs");
+  info->add_option("input", info_path, "EXR file")->required();
+  info->add_option("--preset", info_preset, "pass-name preset (default: auto)");
+  info->add_option("--ch", info_ch, "channel override (repeatable)");
+  info->add_option("--camera", info_camera, "camera.json to check");
+  info->add_flag("--decode", decode, "also decode every pixel of every channel (a full read check)");
+
+  auto* nodes = app.add_subcommand("nodes", "list node types, ports and parameters");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return cli::kExitUsage;
+  }
+  if (comp->parsed()) return cmd_composite(req, frames, trace);
+  if (info->parsed()) return cmd_info(info_path, info_preset, info_ch, info_camera, decode);
+  if (nodes->parsed()) return cmd_nodes();
+  return cli::kExitUsage;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return real_main(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "inkwell: out of memory\n");
+    return inkwell::cli::kExitInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "inkwell: internal error: %s\n", e.what());
+    return inkwell::cli::kExitInternal;
+  }
+}

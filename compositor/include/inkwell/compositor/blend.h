@@ -1,0 +1,27 @@
+// Blending of premultiplied RGBA planes in linear light.
+//
+// Inputs are 4-channel planes (RGBA, scene-linear, premultiplied alpha) of the
+// same size; the result takes their size. Porter-Duff `over` is exact on
+// premultiplied data; multiply and mix work on premultiplied values too, so a
+// transparent pixel stays transparent. Cost: one pass, O(pixels).
+#pragma once
+
+#include <inkwell/gbuffer/plane.h>
+#include <inkwell/gbuffer/status.h>
+
+namespace inkwell::compositor {
+
+/// out = fg + bg * (1 - fg.a)
+Status over(const PlaneF& fg, const PlaneF& bg, PlaneF& out);
+
+/// Multiply blend: out.rgb = a.rgb * b.rgb + a.rgb * (1 - b.a) + b.rgb * (1 - a.a);
+/// out.a = a.a + b.a - a.a * b.a (the W3C/PDF separable multiply on premultiplied data).
+Status multiply(const PlaneF& a, const PlaneF& b, PlaneF& out);
+
+/// Linear mix: out = a * (1 - factor) + b * factor, factor in [0, 1].
+Status mix(const PlaneF& a, const PlaneF& b, float factor, PlaneF& out);
+
+/// A premultiplied RGBA image of colour `rgb` (linear) with alpha = coverage (1 channel, [0,1]).
+Status colorize(const PlaneF& coverage, const float rgb[3], PlaneF& out);
+
+}  // namespace inkwell::compositor

@@ -1,0 +1,64 @@
+// Node types: what a node declares (typed ports, parameter specs, which G-buffer
+// planes it reads) and the one call it makes. A node wraps one op; the math
+// lives in the modules (filters::detect_ink, compositor::over, ...).
+//
+// Built-in types: read_exr, gbuffer_input, pass, ink_lines, over, multiply, mix.
+// A renderer can register its own with register_node_type().
+#pragma once
+
+#include <inkwell/compositor/params.h>
+#include <inkwell/compositor/value.h>
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace inkwell::compositor {
+
+struct RunInputs;
+
+struct PortSpec {
+  std::string name;
+  ValueType type = ValueType::Image;
+  std::string doc;
+};
+
+/// What a node's run function sees.
+struct NodeContext {
+  std::string node;                                          ///< node name
+  const ParamSet* params = nullptr;                          ///< resolved, checked
+  std::map<std::string, std::shared_ptr<const Value>> inputs;  ///< by input port
+  std::map<std::string, Value> outputs;                      ///< to fill, by output port
+  /// Producers of G-buffers: the semantic planes the remaining consumers read.
+  std::vector<std::string> semantics;
+  const RunInputs* run_inputs = nullptr;
+  std::vector<std::string> notes;  ///< facts for the trace (channels read, NaN counts, assumptions)
+};
+
+struct NodeType {
+  std::string name;
+  std::string doc;
+  std::vector<PortSpec> inputs;
+  std::vector<PortSpec> outputs;
+  std::vector<ParamSpec> params;
+  /// Checks across fields, after each field passed its own spec. May be empty.
+  std::function<Status(const ParamSet&)> validate;
+  /// The G-buffer semantics this node reads from its gbuffer input `port`. May be empty.
+  std::function<std::vector<std::string>(const ParamSet&, const std::string& port)> needs;
+  std::function<Status(NodeContext&)> run;
+
+  const PortSpec* input(const std::string& port) const;
+  const PortSpec* output(const std::string& port) const;
+  const ParamSpec* param(const std::string& key) const;
+};
+
+/// The type named `name`, or nullptr.
+const NodeType* find_node_type(const std::string& name);
+/// All registered type names, sorted.
+std::vector<std::string> node_type_names();
+/// Add (or replace) a node type. Not thread-safe against concurrent compile().
+void register_node_type(NodeType type);
+
+}  // namespace inkwell::compositor

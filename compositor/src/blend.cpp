@@ -1,0 +1,78 @@
+#include <inkwell/compositor/blend.h>
+
+#include <algorithm>
+#include <string>
+
+namespace inkwell::compositor {
+namespace {
+
+Status check_rgba_pair(const char* op, const PlaneF& a, const PlaneF& b) {
+  if (a.channels != 4 || b.channels != 4) {
+    return Status::internal_error(std::string(op) + ": expects RGBA planes, got " +
+                                  std::to_string(a.channels) + " and " + std::to_string(b.channels) +
+                                  " channels");
+  }
+  if (a.width != b.width || a.height != b.height) {
+    return Status::input_error(std::string(op) + ": image sizes differ (" + std::to_string(a.width) + "x" +
+                               std::to_string(a.height) + " vs " + std::to_string(b.width) + "x" +
+                               std::to_string(b.height) + ")");
+  }
+  return {};
+}
+
+}  // namespace
+
+Status over(const PlaneF& fg, const PlaneF& bg, PlaneF& out) {
+  INKWELL_TRY(check_rgba_pair("over", fg, bg));
+  out = PlaneF(fg.width, fg.height, 4);
+  const size_t n = fg.pixel_count();
+  for (size_t i = 0; i < n; ++i) {
+    const float* f = &fg.data[i * 4];
+    const float* b = &bg.data[i * 4];
+    float* o = &out.data[i * 4];
+    const float k = 1.0f - f[3];
+    for (int c = 0; c < 4; ++c) o[c] = f[c] + b[c] * k;
+  }
+  return {};
+}
+
+Status multiply(const PlaneF& a, const PlaneF& b, PlaneF& out) {
+  INKWELL_TRY(check_rgba_pair("multiply", a, b));
+  out = PlaneF(a.width, a.height, 4);
+  const size_t n = a.pixel_count();
+  for (size_t i = 0; i < n; ++i) {
+    const float* p = &a.data[i * 4];
+    const float* q = &b.data[i * 4];
+    float* o = &out.data[i * 4];
+    for (int c = 0; c < 3; ++c) o[c] = p[c] * q[c] + p[c] * (1.0f - q[3]) + q[c] * (1.0f - p[3]);
+    o[3] = p[3] + q[3] - p[3] * q[3];
+  }
+  return {};
+}
+
+Status mix(const PlaneF& a, const PlaneF& b, float factor, PlaneF& out) {
+  INKWELL_TRY(check_rgba_pair("mix", a, b));
+  if (!(factor >= 0.0f && factor <= 1.0f)) {
+    return Status::usage_error("mix: factor = " + std::to_string(factor) + " is outside [0, 1]");
+  }
+  out = PlaneF(a.width, a.height, 4);
+  for (size_t i = 0; i < a.data.size(); ++i) out.data[i] = a.data[i] * (1.0f - factor) + b.data[i] * factor;
+  return {};
+}
+
+Status colorize(const PlaneF& coverage, const float rgb[3], PlaneF& out) {
+  if (coverage.channels != 1) return Status::internal_error("colorize: coverage must have 1 channel");
+  out = PlaneF(coverage.width, coverage.height, 4);
+  const size_t n = coverage.pixel_count();
+  for (size_t i = 0; i < n; ++i) {
+    const float a = std::clamp(coverage.data[i], 0.0f, 1.0f);
+    float* o = &out.data[i * 4];
+    o[0] = rgb[0] * a;
+    o[1] = rgb[1] * a;
+    o[2] = rgb[2] * a;
+    o[3] = a;
+  }
+  return {};
+}
+
+}  // namespace inkwell::compositor

@@ -1,0 +1,95 @@
+#include <inkwell/compositor/composite.h>
+#include <inkwell/gbuffer/exr_io.h>
+
+#include <filesystem>
+#include <unistd.h>
+
+namespace inkwell::compositor {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string join(const std::vector<std::string>& items, const char* sep) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : sep) + s;
+  return out;
+}
+
+/// The output must be writable and must not be one of the inputs; checked before any pixel work.
+Status check_output_path(const std::string& output, const Graph& g) {
+  if (output.empty()) return Status::usage_error("no output file given (-o OUT.png|OUT.exr)");
+  const fs::path out(output);
+  const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return Status::input_error(output + ": folder " + dir.string() + " does not exist");
+  if (::access(dir.c_str(), W_OK) != 0) return Status::input_error(output + ": folder " + dir.string() + " is not writable");
+  if (fs::is_directory(out, ec)) return Status::input_error(output + ": is a folder");
+  for (const auto& n : g.nodes) {
+    if (n.type != "read_exr") continue;
+    auto it = n.params.find("file");
+    if (it == n.params.end() || !std::holds_alternative<std::string>(it->second)) continue;
+    const fs::path in(std::get<std::string>(it->second));
+    if (fs::exists(out, ec) && fs::exists(in, ec) && fs::equivalent(out, in, ec)) {
+      return Status::usage_error(output + ": is the input of node \"" + n.name + "\"; refusing to overwrite it");
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+Expected<Graph> request_graph(const CompositeRequest& r) {
+  Graph g;
+  if (r.graph_file.empty()) {
+    g = default_graph();
+  } else {
+    auto loaded = load_graph_file(r.graph_file);
+    if (!loaded) return loaded.status();
+    g = std::move(*loaded);
+  }
+  std::vector<NodeDecl*> readers;
+  for (auto& n : g.nodes)
+    if (n.type == "read_exr") readers.push_back(&n);
+  if (!r.input.empty()) {
+    if (readers.size() != 1) {
+      return Status::usage_error(g.source + ": has " + std::to_string(readers.size()) +
+                                 " read_exr nodes; the input file needs exactly one (set files with --set NODE.file=...)");
+    }
+    readers[0]->params["file"] = r.input;
+  }
+  for (NodeDecl* n : readers) {
+    if (!r.camera.empty()) n->params["camera"] = r.camera;
+    if (!r.preset.empty()) n->params["preset"] = r.preset;
+    if (!r.channels.empty()) n->params["channels"] = join(r.channels, ";");
+  }
+  for (const auto& s : r.sets) INKWELL_TRY(apply_set(g, s));
+  return g;
+}
+
+Status composite_file(const CompositeRequest& r, Trace* trace) {
+  auto g = request_graph(r);
+  if (!g) return g.status();
+  auto plan = compile(*g, {r.output_name});
+  if (!plan) return plan.status();
+  INKWELL_TRY(check_output_path(r.output, *g));
+  gbuffer::WriteParams wp;
+  const std::string ext = fs::path(r.output).extension().string();
+  const bool exr = ext == ".exr" || ext == ".EXR";
+  switch (r.bit_depth) {
+    case 0: break;
+    case 8: wp.type = gbuffer::SampleType::U8; break;
+    case 16: wp.type = exr ? gbuffer::SampleType::Half : gbuffer::SampleType::U16; break;
+    case 32: wp.type = gbuffer::SampleType::Float; break;
+    default: return Status::usage_error("--bits " + std::to_string(r.bit_depth) + ": expects 8, 16 or 32");
+  }
+  auto results = run(*plan, {}, trace);
+  if (!results) return results.status();
+  const Value& v = results->outputs.at(r.output_name);
+  if (!v.plane) {
+    return Status::usage_error(g->source + ": output \"" + r.output_name + "\" is a " + to_string(v.type) +
+                               ", which cannot be written as an image");
+  }
+  return gbuffer::write_image(r.output, *v.plane, wp);
+}
+
+}  // namespace inkwell::compositor

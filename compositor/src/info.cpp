@@ -1,0 +1,77 @@
+// info_text(): what a file holds and what the default graph can do with it.
+#include <inkwell/compositor/composite.h>
+#include <inkwell/gbuffer/camera.h>
+#include <inkwell/gbuffer/exr_io.h>
+
+#include <algorithm>
+#include <sstream>
+
+namespace inkwell::compositor {
+
+Expected<std::string> info_text(const std::string& path, const std::string& preset,
+                                const std::vector<std::string>& channels, const std::string& camera) {
+  auto info = gbuffer::probe_exr(path);
+  if (!info) return info.status();
+  auto overrides = gbuffer::parse_channel_overrides(channels);
+  if (!overrides) return overrides.status();
+  const std::vector<std::string> names = info->channel_names();
+  auto mapping = gbuffer::map_passes(names, preset, *overrides);
+  if (!mapping) return mapping.status().with_context(path);
+
+  std::ostringstream os;
+  os << path << ": " << info->width << "x" << info->height << " (display window origin " << info->display_x << ","
+     << info->display_y << "), " << info->parts << (info->parts == 1 ? " part" : " parts")
+     << (info->tiled ? ", tiled" : ", scanline") << "\n";
+  os << "channels (" << info->channels.size() << "):\n";
+  for (const auto& c : info->channels) {
+    os << "  " << c.name << "  " << c.type;
+    if (info->parts > 1) os << "  part " << c.part;
+    os << "\n";
+  }
+  os << "preset: " << mapping->preset << (preset.empty() ? " (auto-detected)" : "") << "\n";
+  os << "mapping:\n";
+  for (const auto& sem : gbuffer::semantic_names()) {
+    auto it = mapping->channels.find(sem);
+    os << "  " << sem << " <- ";
+    if (it == mapping->channels.end()) {
+      os << "(missing)\n";
+      continue;
+    }
+    for (size_t i = 0; i < it->second.size(); ++i) os << (i ? ", " : "") << it->second[i];
+    os << "\n";
+  }
+
+  // What the default graph's nodes read, and whether this file can feed them.
+  auto plan = compile([&] {
+    Graph g = default_graph();
+    g.find("read")->params["file"] = path;
+    return g;
+  }());
+  if (!plan) return plan.status();
+  os << "default graph needs:\n";
+  for (const auto& step : plan->steps) {
+    for (const auto& [port, src] : step.inputs) {
+      if (step.type->input(port)->type != ValueType::GBuffer || !step.type->needs) continue;
+      for (const auto& sem : step.type->needs(step.params, port)) {
+        const bool found = mapping->channels.count(sem) != 0;
+        os << "  " << step.node << " (" << step.type->name << ") needs " << sem << ": "
+           << (found ? "found" : "MISSING") << "\n";
+      }
+    }
+  }
+  if (camera.empty()) {
+    os << "camera: none given; normals are used in the file's space (Blender's Normal pass is world space). "
+          "Crease angles do not depend on it; pass --camera camera.json for view-space normals.\n";
+  } else {
+    auto cam = gbuffer::load_camera_json(camera);
+    if (!cam) return cam.status();
+    os << "camera: " << camera << " (normals rotated world -> view)";
+    if (cam->width && (cam->width != info->width || cam->height != info->height)) {
+      os << " WARNING: camera resolution " << cam->width << "x" << cam->height << " differs from the image";
+    }
+    os << "\n";
+  }
+  return os.str();
+}
+
+}  // namespace inkwell::compositor

@@ -1,0 +1,68 @@
+// Small helpers shared by the built-in node files (private).
+#pragma once
+
+#include <inkwell/compositor/node_type.h>
+
+#include <string>
+
+namespace inkwell::compositor::detail {
+
+inline ParamSpec number_param(std::string key, double def, double min, double max, std::string doc,
+                              bool min_exclusive = false, bool max_exclusive = false) {
+  ParamSpec s;
+  s.key = std::move(key);
+  s.type = ParamType::Number;
+  s.default_value = def;
+  s.min = min;
+  s.max = max;
+  s.min_exclusive = min_exclusive;
+  s.max_exclusive = max_exclusive;
+  s.doc = std::move(doc);
+  return s;
+}
+
+inline ParamSpec bool_param(std::string key, bool def, std::string doc) {
+  ParamSpec s;
+  s.key = std::move(key);
+  s.type = ParamType::Bool;
+  s.default_value = def;
+  s.doc = std::move(doc);
+  return s;
+}
+
+inline ParamSpec string_param(std::string key, std::string def, std::string doc,
+                              std::vector<std::string> choices = {}, bool required = false) {
+  ParamSpec s;
+  s.key = std::move(key);
+  s.type = ParamType::String;
+  s.default_value = std::move(def);
+  s.doc = std::move(doc);
+  s.choices = std::move(choices);
+  s.required = required;
+  return s;
+}
+
+inline ParamSpec color_param(std::string key, std::vector<double> def, std::string doc) {
+  ParamSpec s;
+  s.key = std::move(key);
+  s.type = ParamType::Color;
+  s.default_value = std::move(def);
+  s.min = 0;
+  s.doc = std::move(doc);
+  return s;
+}
+
+/// The plane of input `port` (Image or Mask); compile() guarantees presence and type.
+inline const PlaneF& input_plane(const NodeContext& ctx, const std::string& port) {
+  auto it = ctx.inputs.find(port);
+  INKWELL_CHECK(it != ctx.inputs.end() && it->second && it->second->plane, "input " + port + " missing");
+  return *it->second->plane;
+}
+
+inline const gbuffer::GBuffer& input_gbuffer(const NodeContext& ctx, const std::string& port) {
+  auto it = ctx.inputs.find(port);
+  INKWELL_CHECK(it != ctx.inputs.end() && it->second && it->second->gbuffer, "input " + port + " missing");
+  return *it->second->gbuffer;
+}
+
+}  // namespace inkwell::compositor::detail

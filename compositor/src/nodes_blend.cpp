@@ -1,0 +1,45 @@
+// over / multiply / mix: premultiplied RGBA in linear light (blend.h).
+#include "node_helpers.h"
+
+#include <inkwell/compositor/blend.h>
+
+namespace inkwell::compositor {
+namespace {
+
+using namespace detail;
+
+NodeType binary_node(std::string name, std::string doc, const char* a, const char* b,
+                     std::function<Status(const PlaneF&, const PlaneF&, const ParamSet&, PlaneF&)> op) {
+  NodeType t;
+  t.name = std::move(name);
+  t.doc = std::move(doc);
+  t.inputs = {{a, ValueType::Image, "RGBA premultiplied"}, {b, ValueType::Image, "RGBA premultiplied"}};
+  t.outputs = {{"image", ValueType::Image, "RGBA premultiplied"}};
+  const std::string pa = a, pb = b;
+  t.run = [pa, pb, op](NodeContext& ctx) {
+    PlaneF out;
+    INKWELL_TRY(op(input_plane(ctx, pa), input_plane(ctx, pb), *ctx.params, out));
+    ctx.outputs["image"] = Value::of_image(std::move(out));
+    return Status{};
+  };
+  return t;
+}
+
+}  // namespace
+
+void add_blend_nodes(std::map<std::string, NodeType>& types) {
+  types["over"] = binary_node("over", "fg over bg (Porter-Duff)", "fg", "bg",
+                              [](const PlaneF& f, const PlaneF& b, const ParamSet&, PlaneF& o) { return over(f, b, o); });
+  types["multiply"] = binary_node("multiply", "a multiplied with b", "a", "b",
+                                  [](const PlaneF& x, const PlaneF& y, const ParamSet&, PlaneF& o) {
+                                    return multiply(x, y, o);
+                                  });
+  NodeType m = binary_node("mix", "a*(1-factor) + b*factor", "a", "b",
+                           [](const PlaneF& x, const PlaneF& y, const ParamSet& p, PlaneF& o) {
+                             return mix(x, y, static_cast<float>(p.number("factor")), o);
+                           });
+  m.params = {number_param("factor", 0.5, 0, 1, "weight of b, [0, 1]")};
+  types["mix"] = m;
+}
+
+}  // namespace inkwell::compositor

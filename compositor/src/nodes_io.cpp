@@ -1,0 +1,126 @@
+// G-buffer sources: read_exr (a file), gbuffer_input (the caller's memory), and
+// pass (one semantic plane of a G-buffer as an image).
+#include "node_helpers.h"
+
+#include <inkwell/compositor/evaluate.h>
+#include <inkwell/gbuffer/camera.h>
+#include <inkwell/gbuffer/exr_io.h>
+
+#include <sstream>
+
+namespace inkwell::compositor {
+namespace {
+
+using namespace detail;
+
+std::string join(const std::vector<std::string>& items, const char* sep = ", ") {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : sep) + s;
+  return out;
+}
+
+Expected<std::map<std::string, std::string>> parse_channels_param(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ';'))
+    if (!item.empty()) items.push_back(item);
+  return gbuffer::parse_channel_overrides(items);
+}
+
+Status run_read_exr(NodeContext& ctx) {
+  const ParamSet& p = *ctx.params;
+  gbuffer::ReadParams rp;
+  rp.preset = p.text("preset");
+  auto overrides = parse_channels_param(p.text("channels"));
+  if (!overrides) return overrides.status();
+  rp.overrides = *overrides;
+  rp.semantics = ctx.semantics;
+  rp.background.depth_cutoff = p.number("background_depth");
+  rp.limits.max_pixels = static_cast<std::uint64_t>(p.number("max_pixels"));
+  auto gb = gbuffer::read_gbuffer(p.text("file"), rp);
+  if (!gb) return gb.status();
+  ctx.notes.push_back("read " + p.text("file") + " (" + std::to_string(gb->width) + "x" +
+                      std::to_string(gb->height) + "), planes: " + join(ctx.semantics));
+  for (const auto& n : gb->notes) ctx.notes.push_back(n);
+  const bool wants_normal = gb->has(gbuffer::kNormal);
+  if (!p.text("camera").empty()) {
+    auto cam = gbuffer::load_camera_json(p.text("camera"));
+    if (!cam) return cam.status();
+    if (wants_normal) {
+      INKWELL_TRY(gbuffer::normals_to_view(*gb, *cam));
+      ctx.notes.push_back("normals rotated to view space with " + p.text("camera"));
+    }
+  } else if (wants_normal) {
+    ctx.notes.push_back("no camera: normals kept in the file's space (Blender writes world space); "
+                        "crease angles do not depend on it, view-dependent nodes would");
+  }
+  ctx.outputs["gbuffer"] = Value::of_gbuffer(std::make_shared<gbuffer::GBuffer>(std::move(*gb)));
+  return {};
+}
+
+Status run_gbuffer_input(NodeContext& ctx) {
+  const std::string& name = ctx.params->text("name");
+  auto it = ctx.run_inputs->gbuffers.find(name);
+  if (it == ctx.run_inputs->gbuffers.end() || !it->second) {
+    return Status::usage_error("no G-buffer named \"" + name + "\" was handed to run()");
+  }
+  const gbuffer::GBuffer* gb = it->second;
+  for (const auto& s : ctx.semantics)
+    if (!gb->has(s)) return Status::input_error("the G-buffer \"" + name + "\" has no " + s + " plane");
+  // Borrowed: the caller owns the memory and outlives run().
+  Value v = Value::of_gbuffer(std::shared_ptr<const gbuffer::GBuffer>(gb, [](const gbuffer::GBuffer*) {}));
+  v.owned = false;
+  ctx.outputs["gbuffer"] = v;
+  ctx.notes.push_back("caller's G-buffer \"" + name + "\", planes used: " + join(ctx.semantics));
+  return {};
+}
+
+Status run_pass(NodeContext& ctx) {
+  const gbuffer::GBuffer& gb = input_gbuffer(ctx, "gbuffer");
+  const PlaneF* color = gb.find(gbuffer::kColor);
+  if (!color) return Status::input_error("the G-buffer has no color plane");
+  ctx.outputs["image"] = Value::of_image(*color);
+  return {};
+}
+
+}  // namespace
+
+void add_io_nodes(std::map<std::string, NodeType>& types) {
+  NodeType read;
+  read.name = "read_exr";
+  read.doc = "Reads a G-buffer from an EXR file; decodes only the planes its consumers need.";
+  read.outputs = {{"gbuffer", ValueType::GBuffer, "the G-buffer"}};
+  read.params = {
+      string_param("file", "", "EXR file to read (required)", {}, true),
+      string_param("camera", "", "camera.json sidecar; brings world-space normals into view space"),
+      string_param("preset", "", "pass-name preset; empty = auto-detect",
+                   {"", "blender", "arnold", "nuke", "generic"}),
+      string_param("channels", "", "overrides, oiiotool --ch style, ';'-separated: normal=Layer.N;depth=Z"),
+      number_param("background_depth", 1e9, 0, 1e38,
+                   "depth at or above this is background, scene units (Blender 1e10, Arnold 1e30)", true),
+      number_param("max_pixels", 268435456, 1, 1e15, "refuse files declaring more pixels than this"),
+  };
+  read.run = run_read_exr;
+  types[read.name] = read;
+
+  NodeType input;
+  input.name = "gbuffer_input";
+  input.doc = "A G-buffer handed over from the caller's memory (RunInputs::gbuffers[name]).";
+  input.outputs = {{"gbuffer", ValueType::GBuffer, "the caller's G-buffer"}};
+  input.params = {string_param("name", "gbuffer", "key in RunInputs::gbuffers")};
+  input.run = run_gbuffer_input;
+  types[input.name] = input;
+
+  NodeType pass;
+  pass.name = "pass";
+  pass.doc = "One plane of a G-buffer as an image (the beauty: color).";
+  pass.inputs = {{"gbuffer", ValueType::GBuffer, "source G-buffer"}};
+  pass.outputs = {{"image", ValueType::Image, "RGBA, linear, premultiplied"}};
+  pass.params = {string_param("name", "color", "which plane", {"color"})};
+  pass.needs = [](const ParamSet& p, const std::string&) { return std::vector<std::string>{p.text("name")}; };
+  pass.run = run_pass;
+  types[pass.name] = pass;
+}
+
+}  // namespace inkwell::compositor

@@ -1,0 +1,112 @@
+// run(): execute a plan in order, free each result after its last consumer.
+#include <inkwell/compositor/evaluate.h>
+
+#include <chrono>
+#include <cstdio>
+#include <new>
+
+namespace inkwell::compositor {
+
+Expected<Results> run(const Plan& plan, const RunInputs& inputs, Trace* trace) {
+  std::map<Source, std::shared_ptr<const Value>> alive;
+  std::map<Source, int> remaining = plan.consumers;
+  size_t alive_bytes = 0, peak = 0;
+  Results results;
+  if (trace) trace->culled = plan.culled;
+
+  auto release = [&](const Source& src) {
+    auto it = alive.find(src);
+    if (it == alive.end()) return;
+    alive_bytes -= it->second->bytes();
+    alive.erase(it);
+  };
+
+  for (const PlanStep& step : plan.steps) {
+    const std::string where = plan.source + ": node \"" + step.node + "\" (" + step.type->name + ")";
+    NodeContext ctx;
+    ctx.node = step.node;
+    ctx.params = &step.params;
+    ctx.semantics = step.semantics;
+    ctx.run_inputs = &inputs;
+    for (const auto& [port, src] : step.inputs) {
+      auto it = alive.find(src);
+      INKWELL_CHECK(it != alive.end(), "result " + src.str() + " freed before its consumer " + step.node);
+      ctx.inputs[port] = it->second;
+    }
+
+    const auto t0 = std::chrono::steady_clock::now();
+    Status status;
+    try {
+      status = step.type->run(ctx);
+    } catch (const std::bad_alloc&) {
+      status = Status::input_error("out of memory");
+    } catch (const std::exception& e) {
+      status = Status::internal_error(std::string("unexpected exception: ") + e.what());
+    }
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (!status.ok()) return status.with_context(where);
+
+    TraceEntry entry{step.node, step.type->name, ms, 0, std::move(ctx.notes)};
+    for (const auto& out : step.type->outputs) {
+      auto it = ctx.outputs.find(out.name);
+      if (it == ctx.outputs.end() || it->second.type != out.type) {
+        return Status::internal_error(where + ": did not produce output \"" + out.name + "\" as " +
+                                      to_string(out.type));
+      }
+      entry.bytes += it->second.bytes();
+      const Source src{step.node, out.name};
+      if (remaining[src] > 0) {  // an output nobody reads is dropped at once
+        alive_bytes += it->second.bytes();
+        alive[src] = std::make_shared<const Value>(std::move(it->second));
+      }
+    }
+    peak = std::max(peak, alive_bytes);
+    for (const auto& [port, src] : step.inputs) {
+      ctx.inputs.erase(port);
+      if (--remaining[src] == 0) release(src);
+    }
+    if (trace) trace->entries.push_back(std::move(entry));
+  }
+
+  for (const auto& [name, src] : plan.outputs) {
+    auto it = alive.find(src);
+    INKWELL_CHECK(it != alive.end(), "output " + name + " was not produced");
+    results.outputs[name] = *it->second;
+  }
+  if (trace) trace->peak_bytes = peak;
+  return results;
+}
+
+namespace {
+
+std::string human_bytes(size_t bytes) {
+  char buf[32];
+  if (bytes >= (1u << 20)) {
+    std::snprintf(buf, sizeof buf, "%.1f MiB", bytes / 1048576.0);
+  } else if (bytes >= 1024) {
+    std::snprintf(buf, sizeof buf, "%.1f KiB", bytes / 1024.0);
+  } else {
+    std::snprintf(buf, sizeof buf, "%zu B", bytes);
+  }
+  return buf;
+}
+
+}  // namespace
+
+std::string Trace::to_text() const {
+  std::string out;
+  char line[256];
+  for (const auto& e : entries) {
+    std::snprintf(line, sizeof line, "trace: %-12s %-14s %9.2f ms %12s\n", e.node.c_str(), e.type.c_str(),
+                  e.milliseconds, human_bytes(e.bytes).c_str());
+    out += line;
+    for (const auto& n : e.notes) out += "trace:   " + n + "\n";
+  }
+  std::string culled_list;
+  for (const auto& c : culled) culled_list += (culled_list.empty() ? "" : ", ") + c;
+  out += "trace: not run (no requested output needs them): " + (culled_list.empty() ? "none" : culled_list) + "\n";
+  out += "trace: peak memory of live results: " + human_bytes(peak_bytes) + "\n";
+  return out;
+}
+
+}  // namespace inkwell::compositor

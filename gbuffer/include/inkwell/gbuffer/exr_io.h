@@ -1,0 +1,81 @@
+// Reading G-buffers from EXR (through OpenImageIO / OpenEXR) and writing images.
+//
+// read: single- and multi-part, scanline and tiled, half/float/uint channels.
+// The output frame is the display window; pixels of a data window that lie
+// outside it are dropped, display pixels the data window does not cover are
+// background. Only the semantic planes asked for are decoded and converted.
+// Sizes are checked against ReadLimits before anything is allocated.
+// write: EXR (half or float), PNG/TIFF 8 or 16 bit sRGB-encoded once at the
+// end; always to a temporary file in the target folder, renamed on success, so
+// a failed run never leaves a partial file or replaces an input.
+#pragma once
+
+#include <inkwell/gbuffer/gbuffer.h>
+#include <inkwell/gbuffer/pass_presets.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace inkwell::gbuffer {
+
+struct ReadLimits {
+  /// Largest display or data window accepted, in pixels (width * height); guards absurd headers.
+  std::uint64_t max_pixels = 268'435'456;  // 16384 x 16384
+  /// Largest number of bytes one decode may allocate (all decoded channels as float).
+  std::uint64_t max_bytes = 8ull << 30;  // 8 GiB
+};
+
+struct ChannelInfo {
+  std::string name;
+  std::string type;  ///< "half", "float", "uint"
+  int part = 0;      ///< subimage (EXR part) index
+};
+
+struct ExrInfo {
+  std::string path;
+  int width = 0, height = 0;           ///< display window size
+  int display_x = 0, display_y = 0;    ///< display window origin
+  int parts = 1;
+  bool tiled = false;
+  std::vector<ChannelInfo> channels;   ///< all parts, in file order
+  std::vector<std::string> channel_names() const;
+};
+
+/// Read the header(s) only. Errors: missing file, not an EXR, damaged header, limits.
+Expected<ExrInfo> probe_exr(const std::string& path, const ReadLimits& limits = {});
+
+struct ReadParams {
+  std::string preset;                           ///< empty = auto-detect
+  std::map<std::string, std::string> overrides; ///< semantic -> channel spec (--ch)
+  std::vector<std::string> semantics;           ///< planes to decode; empty = every mapped one
+  BackgroundParams background;
+  ReadLimits limits;
+};
+
+/// Decode the requested semantic planes into a finalized GBuffer (see gbuffer.h).
+/// Errors name the file and the channel; a missing requested semantic is an error
+/// (require_semantics message).
+Expected<GBuffer> read_gbuffer(const std::string& path, const ReadParams& p = {});
+
+/// Decode every channel of every part (for `inkwell info --decode` and the corpus
+/// test): proves the pixel data is readable. Returns the number of values decoded.
+Expected<std::uint64_t> decode_all(const std::string& path, const ReadLimits& limits = {});
+
+enum class SampleType { Auto, U8, U16, Half, Float };
+
+struct WriteParams {
+  /// Auto: EXR -> half, PNG/TIFF -> 8 bit. EXR accepts Half/Float, PNG/TIFF U8/U16.
+  SampleType type = SampleType::Auto;
+};
+
+/// Write a 1-channel (grey) or 4-channel (RGBA, premultiplied, linear) image.
+/// PNG/TIFF: un-premultiplied, sRGB-encoded (alpha stays linear); EXR: linear as is.
+/// Format from the extension (.exr .png .tif .tiff). Writes PATH.tmp-XXXX then renames.
+Status write_image(const std::string& path, const PlaneF& image, const WriteParams& p = {});
+
+/// Write several named planes into one EXR (e.g. ink.silhouette, ink.crease), same rules.
+Status write_exr_layers(const std::string& path, const std::vector<std::pair<std::string, const PlaneF*>>& layers,
+                        const WriteParams& p = {});
+
+}  // namespace inkwell::gbuffer

@@ -1,0 +1,50 @@
+// Private helpers shared by the EXR reader, the probe and decode_all: the
+// process-wide OpenEXR limits, path checks, opening through OIIO's EXR plugin
+// only, and turning OIIO error strings / exceptions into one-line Statuses.
+#pragma once
+
+#include <inkwell/gbuffer/exr_io.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace inkwell::gbuffer::detail {
+
+/// Once per process: Imf::Header::setMaxImageSize / setMaxTileSize, so that
+/// absurd headers fail inside OpenEXR's open instead of allocating (OIIO 2.4
+/// ignores limits:imagesize_MB).
+void install_exr_limits();
+
+/// "no such file", "is a directory", "not an OpenEXR file" (magic number), before OIIO sees it.
+Status check_exr_path(const std::string& path);
+
+/// OIIO error text on one line (newlines -> "; "), "unknown error" if empty.
+std::string one_line(std::string message);
+
+/// One EXR part as OIIO describes it (subimage, miplevel 0).
+struct Part {
+  OIIO::ImageSpec spec;
+  std::string name;  ///< part name, or "part N" when the file has none
+};
+
+/// An open EXR file with the headers of all its parts.
+struct OpenExr {
+  std::unique_ptr<OIIO::ImageInput> input;
+  std::vector<Part> parts;
+};
+
+/// Open `path` with OIIO's openexr plugin (no other format), read every part's
+/// header and check windows against `limits`. Deep parts are refused.
+Expected<OpenExr> open_exr(const std::string& path, const ReadLimits& limits);
+
+/// Run `body`, turning any exception into an Input error "path: <what>".
+Status guard_exceptions(const std::string& path, const std::function<Status()>& body);
+
+/// "WxH" of a window, for messages.
+std::string window_text(int width, int height, int x, int y);
+
+}  // namespace inkwell::gbuffer::detail

@@ -1,0 +1,142 @@
+// GBuffer invariants: sizes, NaN/Inf replacement, the validity mask.
+#include <inkwell/gbuffer/gbuffer.h>
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+namespace inkwell::gbuffer {
+
+int semantic_channels(const std::string& semantic) {
+  if (semantic == kColor) return 4;
+  if (semantic == kNormal) return 3;
+  return 1;
+}
+
+const std::vector<std::string>& semantic_names() {
+  static const std::vector<std::string> names = {kColor, kNormal, kDepth, kObjectId, kMaterialId};
+  return names;
+}
+
+const char* to_string(NormalSpace space) {
+  switch (space) {
+    case NormalSpace::World: return "world";
+    case NormalSpace::View: return "view";
+    case NormalSpace::Unknown: break;
+  }
+  return "unknown";
+}
+
+size_t GBuffer::bytes() const {
+  size_t total = valid.bytes();
+  for (const auto& [name, plane] : planes) total += plane.bytes();
+  return total;
+}
+
+Status validate(const BackgroundParams& p) {
+  if (!(p.depth_cutoff > 0) || !std::isfinite(p.depth_cutoff)) {
+    return Status::usage_error("BackgroundParams.depth_cutoff = " + std::to_string(p.depth_cutoff) +
+                               " must be finite and > 0 (scene units)");
+  }
+  return {};
+}
+
+namespace {
+
+struct NonFinite {
+  std::uint64_t nan = 0, inf = 0;
+};
+
+std::string note_for(const std::string& name, const NonFinite& n, const char* how) {
+  return name + ": " + std::to_string(n.nan) + " NaN, " + std::to_string(n.inf) + " Inf replaced by 0" + how;
+}
+
+// Replaces NaN/Inf by 0. A normal with any bad component becomes the zero
+// vector: a half-valid direction would be worse than "no normal".
+NonFinite scrub(PlaneF& plane, bool whole_pixel) {
+  NonFinite n;
+  const size_t pixels = plane.pixel_count();
+  const int c = plane.channels;
+  for (size_t i = 0; i < pixels; ++i) {
+    float* px = plane.data.data() + i * c;
+    bool bad = false;
+    for (int k = 0; k < c; ++k) {
+      if (std::isnan(px[k])) {
+        ++n.nan;
+        bad = true;
+        px[k] = 0.0f;
+      } else if (std::isinf(px[k])) {
+        ++n.inf;
+        bad = true;
+        px[k] = 0.0f;
+      }
+    }
+    if (bad && whole_pixel) {
+      for (int k = 0; k < c; ++k) px[k] = 0.0f;
+    }
+  }
+  return n;
+}
+
+}  // namespace
+
+Status finalize_gbuffer(GBuffer& gb, const BackgroundParams& p) {
+  INKWELL_TRY(validate(p));
+  if ((gb.width == 0 || gb.height == 0) && !gb.planes.empty()) {
+    gb.width = gb.planes.begin()->second.width;
+    gb.height = gb.planes.begin()->second.height;
+  }
+  if (gb.width <= 0 || gb.height <= 0) {
+    return Status::usage_error("GBuffer: size " + std::to_string(gb.width) + "x" + std::to_string(gb.height) +
+                               " is empty; set width/height or add a plane");
+  }
+  for (const auto& [name, plane] : gb.planes) {
+    if (!plane.same_size(gb.width, gb.height)) {
+      return Status::usage_error("GBuffer: plane " + name + " is " + std::to_string(plane.width) + "x" +
+                                 std::to_string(plane.height) + ", the G-buffer is " + std::to_string(gb.width) +
+                                 "x" + std::to_string(gb.height));
+    }
+    if (plane.channels != semantic_channels(name)) {
+      return Status::usage_error("GBuffer: plane " + name + " has " + std::to_string(plane.channels) +
+                                 " channels, expected " + std::to_string(semantic_channels(name)));
+    }
+    if (plane.data.size() != plane.pixel_count() * static_cast<size_t>(plane.channels)) {
+      return Status::usage_error("GBuffer: plane " + name + " holds " + std::to_string(plane.data.size()) +
+                                 " values, expected width*height*channels");
+    }
+  }
+
+  const size_t pixels = static_cast<size_t>(gb.width) * gb.height;
+  gb.valid = Mask(gb.width, gb.height, 1, 1);
+
+  // Validity from depth is decided before NaN/Inf are replaced: a NaN depth
+  // is background, not a surface at distance 0. Finite background depths
+  // (Blender's 1e10) are left in the plane as the file had them, so consumers
+  // must use `valid`, never a depth threshold of their own.
+  if (PlaneF* depth = gb.planes.count(kDepth) ? &gb.planes[kDepth] : nullptr) {
+    const float cutoff = static_cast<float>(p.depth_cutoff);
+    for (size_t i = 0; i < pixels; ++i) {
+      const float d = depth->data[i];
+      gb.valid.data[i] = (std::isfinite(d) && d < cutoff) ? 1 : 0;
+    }
+  }
+
+  for (auto& [name, plane] : gb.planes) {
+    const bool is_normal = name == kNormal;
+    const NonFinite n = scrub(plane, is_normal);
+    if (n.nan + n.inf > 0) gb.notes.push_back(note_for(name, n, is_normal ? " (whole vector)" : ""));
+  }
+
+  if (gb.has(kDepth)) return {};
+  if (const PlaneF* normal = gb.find(kNormal)) {
+    for (size_t i = 0; i < pixels; ++i) {
+      const float* n = normal->data.data() + i * 3;
+      gb.valid.data[i] = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) > 0.0f ? 1 : 0;
+    }
+  } else if (const PlaneF* color = gb.find(kColor)) {
+    for (size_t i = 0; i < pixels; ++i) gb.valid.data[i] = color->data[i * 4 + 3] > 0.0f ? 1 : 0;
+  }
+  return {};
+}
+
+}  // namespace inkwell::gbuffer

@@ -1,0 +1,244 @@
+// write_image / write_exr_layers: encode, write to a temporary file in the
+// target folder, rename on success. A failure removes the temporary file and
+// leaves whatever was at the target untouched.
+#include <inkwell/gbuffer/exr_io.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <new>
+#include <set>
+
+namespace inkwell::gbuffer {
+
+namespace {
+
+enum class Format { Exr, Png, Tiff };
+
+struct Target {
+  Format format;
+  const char* oiio_name;  ///< OIIO plugin; passed explicitly because the temp name has no useful extension
+};
+
+Expected<Target> target_for(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".exr") return Target{Format::Exr, "openexr"};
+  if (ext == ".png") return Target{Format::Png, "png"};
+  if (ext == ".tif" || ext == ".tiff") return Target{Format::Tiff, "tiff"};
+  return Status::usage_error(path + ": unknown image extension \"" + ext + "\" (use .exr, .png, .tif or .tiff)");
+}
+
+Expected<SampleType> resolve_type(const std::string& path, Format f, SampleType t) {
+  const bool exr = f == Format::Exr;
+  if (t == SampleType::Auto) return exr ? SampleType::Half : SampleType::U8;
+  const bool float_type = t == SampleType::Half || t == SampleType::Float;
+  if (exr != float_type) {
+    return Status::usage_error(path + (exr ? ": EXR takes half or float samples, not 8/16-bit integers"
+                                           : ": PNG/TIFF take 8- or 16-bit samples, not half/float"));
+  }
+  return t;
+}
+
+Status check_folder(const std::string& path) {
+  namespace fs = std::filesystem;
+  fs::path folder = fs::path(path).parent_path();
+  if (folder.empty()) folder = ".";
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) {
+    return Status::input_error(path + ": output folder " + folder.string() + " does not exist");
+  }
+  if (::access(folder.c_str(), W_OK) != 0) {
+    return Status::input_error(path + ": output folder " + folder.string() + " is not writable");
+  }
+  if (fs::is_directory(path, ec)) return Status::input_error(path + ": is a directory");
+  return {};
+}
+
+std::string temp_path(const std::string& path) {
+  static std::atomic<unsigned> counter{0};
+  return path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+}
+
+std::string one_line(std::string s) {
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s.empty() ? "unknown error" : s;
+}
+
+Status write_file(const std::string& path, const Target& target, const OIIO::ImageSpec& spec, OIIO::TypeDesc type,
+                  const void* data) {
+  INKWELL_TRY(check_folder(path));
+  const std::string tmp = temp_path(path);
+  auto fail = [&](const std::string& what) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    return Status::input_error(path + ": " + what);
+  };
+  try {
+    std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(target.oiio_name);
+    if (!out) return Status::internal_error(path + ": OIIO has no " + target.oiio_name + " writer: " + one_line(OIIO::geterror()));
+    if (!out->open(tmp, spec)) return fail("cannot write: " + one_line(out->geterror()));
+    if (!out->write_image(type, data)) {
+      const std::string msg = one_line(out->geterror());
+      out->close();
+      return fail("write failed: " + msg);
+    }
+    if (!out->close()) return fail("write failed on close: " + one_line(out->geterror()));
+    out.reset();
+  } catch (const std::bad_alloc&) {
+    return fail("out of memory while writing");
+  } catch (const std::exception& e) {
+    return fail(std::string("write failed: ") + one_line(e.what()));
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    return fail(std::string("cannot rename the temporary file into place: ") + std::strerror(errno));
+  }
+  return {};
+}
+
+Status check_plane(const std::string& path, const std::string& what, const PlaneF& plane) {
+  if (plane.width <= 0 || plane.height <= 0) return Status::usage_error(path + ": " + what + " is empty");
+  if (plane.channels != 1 && plane.channels != 4) {
+    return Status::usage_error(path + ": " + what + " has " + std::to_string(plane.channels) +
+                               " channels; only 1 (grey) or 4 (RGBA) can be written");
+  }
+  if (plane.data.size() != plane.pixel_count() * plane.channels) {
+    return Status::usage_error(path + ": " + what + " holds the wrong number of values");
+  }
+  return {};
+}
+
+float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }  // NaN -> 0
+
+// Exact piecewise sRGB OETF (IEC 61966-2-1), on [0, 1].
+double srgb_encode(double v) { return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055; }
+
+// Integer samples for PNG/TIFF. RGBA: straight alpha, sRGB colour, linear alpha
+// (alpha 0 -> colour 0). Grey: a coverage/mask value, written linearly (1 -> max).
+template <class T>
+std::vector<T> encode_integer(const PlaneF& img) {
+  const double max = static_cast<double>(std::numeric_limits<T>::max());
+  auto q = [max](double v) { return static_cast<T>(std::lround(v * max)); };
+  std::vector<T> out(img.data.size());
+  const size_t pixels = img.pixel_count();
+  if (img.channels == 1) {
+    for (size_t i = 0; i < pixels; ++i) out[i] = q(clamp01(img.data[i]));
+    return out;
+  }
+  for (size_t i = 0; i < pixels; ++i) {
+    const float* px = &img.data[i * 4];
+    const float a = px[3];
+    for (int c = 0; c < 3; ++c) {
+      const float straight = (a > 0.0f && std::isfinite(a)) ? px[c] / a : 0.0f;
+      out[i * 4 + c] = q(srgb_encode(clamp01(straight)));
+    }
+    out[i * 4 + 3] = q(clamp01(a));
+  }
+  return out;
+}
+
+}  // namespace
+
+Status write_image(const std::string& path, const PlaneF& image, const WriteParams& p) {
+  Expected<Target> target = target_for(path);
+  if (!target) return target.status();
+  Expected<SampleType> type = resolve_type(path, target->format, p.type);
+  if (!type) return type.status();
+  INKWELL_TRY(check_plane(path, "image", image));
+
+  const int nch = image.channels;
+  if (target->format == Format::Exr) {
+    OIIO::ImageSpec spec(image.width, image.height, nch,
+                         *type == SampleType::Float ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF);
+    spec.channelnames = nch == 1 ? std::vector<std::string>{"Y"} : std::vector<std::string>{"R", "G", "B", "A"};
+    spec.alpha_channel = nch == 4 ? 3 : -1;
+    spec.attribute("compression", "zip");
+    return write_file(path, *target, spec, OIIO::TypeDesc::FLOAT, image.data.data());
+  }
+  const bool u16 = *type == SampleType::U16;
+  OIIO::ImageSpec spec(image.width, image.height, nch, u16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
+  if (nch == 4) {
+    spec.alpha_channel = 3;
+    spec.attribute("oiio:ColorSpace", "sRGB");
+    // Our samples are already straight; without this OIIO's PNG writer would
+    // un-premultiply a second time and TIFF would be tagged associated.
+    spec.attribute("oiio:UnassociatedAlpha", 1);
+  }
+  try {
+    if (u16) {
+      const std::vector<std::uint16_t> data = encode_integer<std::uint16_t>(image);
+      return write_file(path, *target, spec, OIIO::TypeDesc::UINT16, data.data());
+    }
+    const std::vector<std::uint8_t> data = encode_integer<std::uint8_t>(image);
+    return write_file(path, *target, spec, OIIO::TypeDesc::UINT8, data.data());
+  } catch (const std::bad_alloc&) {
+    return Status::input_error(path + ": out of memory while encoding");
+  }
+}
+
+Status write_exr_layers(const std::string& path, const std::vector<std::pair<std::string, const PlaneF*>>& layers,
+                        const WriteParams& p) {
+  Expected<Target> target = target_for(path);
+  if (!target) return target.status();
+  if (target->format != Format::Exr) return Status::usage_error(path + ": write_exr_layers writes EXR only (.exr)");
+  Expected<SampleType> type = resolve_type(path, target->format, p.type);
+  if (!type) return type.status();
+  if (layers.empty()) return Status::usage_error(path + ": no layers to write");
+
+  std::vector<std::string> names;
+  std::set<std::string> seen;
+  int width = 0, height = 0;
+  for (const auto& [name, plane] : layers) {
+    if (name.empty()) return Status::usage_error(path + ": a layer has an empty name");
+    if (!plane) return Status::usage_error(path + ": layer " + name + " has no plane");
+    INKWELL_TRY(check_plane(path, "layer " + name, *plane));
+    if (width == 0) {
+      width = plane->width;
+      height = plane->height;
+    } else if (!plane->same_size(width, height)) {
+      return Status::usage_error(path + ": layer " + name + " is " + std::to_string(plane->width) + "x" +
+                                 std::to_string(plane->height) + ", the first layer is " + std::to_string(width) +
+                                 "x" + std::to_string(height));
+    }
+    const std::vector<std::string> chans =
+        plane->channels == 1 ? std::vector<std::string>{name}
+                             : std::vector<std::string>{name + ".R", name + ".G", name + ".B", name + ".A"};
+    for (const std::string& c : chans) {
+      if (!seen.insert(c).second) return Status::usage_error(path + ": channel " + c + " would be written twice");
+      names.push_back(c);
+    }
+  }
+
+  const int total = static_cast<int>(names.size());
+  std::vector<float> data;
+  try {
+    data.resize(static_cast<size_t>(width) * height * total);
+  } catch (const std::bad_alloc&) {
+    return Status::input_error(path + ": out of memory while interleaving layers");
+  }
+  int offset = 0;
+  for (const auto& [name, plane] : layers) {
+    const int c = plane->channels;
+    for (size_t i = 0; i < plane->pixel_count(); ++i) {
+      for (int k = 0; k < c; ++k) data[i * total + offset + k] = plane->data[i * c + k];
+    }
+    offset += c;
+  }
+  OIIO::ImageSpec spec(width, height, total, *type == SampleType::Float ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF);
+  spec.channelnames = names;
+  spec.attribute("compression", "zip");
+  return write_file(path, *target, spec, OIIO::TypeDesc::FLOAT, data.data());
+}
+
+}  // namespace inkwell::gbuffer

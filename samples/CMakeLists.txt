@@ -1,0 +1,2 @@
+# Sample programs that use only inkwell's public headers.
+add_subdirectory(embed)

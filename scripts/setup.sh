@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Install inkwell's build and test dependencies from Debian 12's packages.
+# Safe to run any number of times: it installs only what is missing.
+set -euo pipefail
+
+PACKAGES=(
+  cmake g++ make pkg-config
+  libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev
+  libopencv-dev
+  libcli11-dev nlohmann-json3-dev libtbb-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  python3-opencv python3-numpy
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  SUDO=""
+  if [ "$(id -u)" != 0 ]; then SUDO="sudo"; fi
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+else
+  echo "setup: all dependencies present"
+fi

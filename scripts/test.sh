@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Install dependencies, build (Release; warnings are errors under CI) and run the
+# whole test suite. Tests that need ../shared skip without it, and fail under CI=true.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+bash scripts/setup.sh
+preset=release
+if [ "${CI:-}" = "true" ]; then preset=ci; fi
+cmake --preset "$preset" >/dev/null
+cmake --build --preset "$preset" -j"$(nproc)"
+ctest --preset "$preset" -j"$(nproc)"

@@ -1,0 +1,173 @@
+// The CLI end to end on the sample G-buffer shipped in samples/ (no ../shared needed):
+// exit codes, one-line errors, outputs, temp-file safety, frame sequences.
+#include "cli_run.h"
+#include "shared_data.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using inkwell::test::run_cli;
+
+namespace {
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    m_dir = fs::temp_directory_path() / ("inkwell_cli_" + std::to_string(::getpid()) + "_" +
+                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(m_dir);
+    fs::create_directories(m_dir);
+    m_sample = fs::path(inkwell::test::source_dir()) / "samples/gbuffers/suzanne_trio_480x270.exr";
+    m_camera = fs::path(inkwell::test::source_dir()) / "samples/gbuffers/suzanne_trio_480x270.camera.json";
+    ASSERT_TRUE(fs::exists(m_sample)) << m_sample;
+  }
+  void TearDown() override { fs::remove_all(m_dir); }
+  std::string sample() const { return "'" + m_sample.string() + "'"; }
+  /// Files in the temp dir other than the captured stdout/stderr.
+  std::vector<std::string> files() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(m_dir)) {
+      const std::string n = e.path().filename().string();
+      if (n != "cli.stdout" && n != "cli.stderr") names.push_back(n);
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+  fs::path m_dir, m_sample, m_camera;
+};
+
+}  // namespace
+
+TEST_F(Cli, CompositeWritesInkedPngAndSaysWhere) {
+  auto r = run_cli("composite " + sample() + " --camera '" + m_camera.string() + "' -o inked.png", m_dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("wrote inked.png"), std::string::npos);
+  EXPECT_EQ(files(), (std::vector<std::string>{"inked.png"}));
+}
+
+TEST_F(Cli, InkOutputIsAGreyCoverageImage) {
+  auto r = run_cli("composite " + sample() + " -o lines.png --output ink", m_dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto in = OIIO::ImageInput::open((m_dir / "lines.png").string());
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().nchannels, 1);
+  std::vector<unsigned char> px(in->spec().image_pixels());
+  ASSERT_TRUE(in->read_image(0, 0, 0, 1, OIIO::TypeDesc::UINT8, px.data()));
+  size_t ink = 0, other = 0;
+  for (unsigned char v : px) {
+    ink += v == 255;
+    other += v != 0 && v != 255;
+  }
+  EXPECT_GT(ink, 1000u);  // suzanne, torus, cube and the horizon all carry lines
+  EXPECT_LT(ink, px.size() / 4);
+  EXPECT_EQ(other, 0u);  // binary masks written linearly: 1 -> 255, never sRGB-encoded
+}
+
+TEST_F(Cli, TraceShowsOnlyWhatRanAndWhatWasRead) {
+  auto r = run_cli("composite " + sample() + " -o beauty.exr --output beauty --trace", m_dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("trace: read"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("planes: color"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("trace: ink "), std::string::npos) << r.err;  // ink node did not run
+  EXPECT_NE(r.err.find("not run (no requested output needs them): ink, comp"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, MissingInputIsExit3NamingTheFile) {
+  auto r = run_cli("composite nothere.exr -o out.png", m_dir);
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("nothere.exr"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+  EXPECT_TRUE(files().empty());
+}
+
+TEST_F(Cli, NotAnExrIsExit3) {
+  { std::ofstream(m_dir / "fake.exr") << "this is not an EXR file\n"; }
+  auto r = run_cli("composite fake.exr -o out.png", m_dir);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("fake.exr"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(m_dir / "out.png"));
+}
+
+TEST_F(Cli, BadFlagIsExit2) {
+  auto r = run_cli("composite " + sample() + " -o out.png --no-such-flag", m_dir);
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST_F(Cli, UnknownSetKeyIsExit2BeforeAnyWork) {
+  auto r = run_cli("composite " + sample() + " -o out.png --set ink.widht=2", m_dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("key \"widht\" is not a parameter of ink_lines"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(m_dir / "out.png"));
+}
+
+TEST_F(Cli, UnwritableOutputFolderIsExit3) {
+  auto r = run_cli("composite " + sample() + " -o no/such/dir/out.png", m_dir);
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("no/such/dir/out.png"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, RefusesToOverwriteItsInput) {
+  fs::copy_file(m_sample, m_dir / "in.exr");
+  const auto before = fs::file_size(m_dir / "in.exr");
+  auto r = run_cli("composite in.exr -o in.exr", m_dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("refusing to overwrite"), std::string::npos) << r.err;
+  EXPECT_EQ(fs::file_size(m_dir / "in.exr"), before);
+}
+
+TEST_F(Cli, FailedRunKeepsThePreviousOutput) {
+  { std::ofstream(m_dir / "out.png") << "previous"; }
+  { std::ofstream(m_dir / "broken.exr") << "garbage"; }
+  auto r = run_cli("composite broken.exr -o out.png", m_dir);
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_EQ(inkwell::test::slurp(m_dir / "out.png"), "previous");
+  EXPECT_EQ(files(), (std::vector<std::string>{"broken.exr", "out.png"}));  // no temp file left
+}
+
+TEST_F(Cli, FrameSequenceFinishesGoodFramesAndNamesBadOnes) {
+  fs::copy_file(m_sample, m_dir / "shot.0001.exr");
+  { std::ofstream(m_dir / "shot.0002.exr") << "damaged"; }
+  fs::copy_file(m_sample, m_dir / "shot.0003.exr");
+  auto r = run_cli("composite shot.####.exr --frames 1-3 -o out.####.png", m_dir);
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("frame 2: shot.0002.exr"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("1 of 3 frames failed: 2"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(m_dir / "out.0001.png"));
+  EXPECT_TRUE(fs::exists(m_dir / "out.0003.png"));
+  EXPECT_FALSE(fs::exists(m_dir / "out.0002.png"));
+}
+
+TEST_F(Cli, PrintfFramePatternWorks) {
+  fs::copy_file(m_sample, m_dir / "shot.0004.exr");
+  auto r = run_cli("composite shot.%04d.exr --frames 4 -o out.%04d.png --output ink", m_dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(m_dir / "out.0004.png"));
+}
+
+TEST_F(Cli, InfoPrintsChannelsPresetMappingAndNeeds) {
+  auto r = run_cli("info " + sample(), m_dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("ViewLayer.Normal.X"), std::string::npos);
+  EXPECT_NE(r.out.find("preset: blender (auto-detected)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("normal <- ViewLayer.Normal.X, ViewLayer.Normal.Y, ViewLayer.Normal.Z"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("ink (ink_lines) needs normal: found"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("camera: none given"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, ChannelOverrideThatMatchesNothingFailsWithTheName) {
+  auto r = run_cli("composite " + sample() + " -o out.png --ch normal=Nope.N", m_dir);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("Nope.N"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, HelpHasExamplesAndExitsZero) {
+  auto r = run_cli("--help", m_dir);
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("Examples:"), std::string::npos);
+  EXPECT_NE(r.out.find("Exit codes"), std::string::npos);
+}

@@ -1,0 +1,76 @@
+#include <inkwell/compositor/graph.h>
+#include <inkwell/compositor/params.h>
+
+#include <gtest/gtest.h>
+
+using namespace inkwell;
+using namespace inkwell::compositor;
+
+TEST(Params, TextParsesByDeclaredType) {
+  ParamSpec num;
+  num.key = "x";
+  EXPECT_EQ(std::get<double>(*parse_param_text(num, "0.25")), 0.25);
+  EXPECT_FALSE(parse_param_text(num, "0.25abc").ok());
+  ParamSpec flag;
+  flag.key = "on";
+  flag.type = ParamType::Bool;
+  EXPECT_EQ(std::get<bool>(*parse_param_text(flag, "false")), false);
+  EXPECT_FALSE(parse_param_text(flag, "maybe").ok());
+  ParamSpec col;
+  col.key = "c";
+  col.type = ParamType::Color;
+  EXPECT_EQ(std::get<std::vector<double>>(*parse_param_text(col, "1,0.5,0")), (std::vector<double>{1, 0.5, 0}));
+}
+
+TEST(Params, RangeIsCheckedWithOpenEnds) {
+  ParamSpec s;
+  s.key = "crease_deg";
+  s.min = 0;
+  s.max = 180;
+  s.min_exclusive = s.max_exclusive = true;
+  EXPECT_TRUE(check_param(s, 60.0).ok());
+  Status at_end = check_param(s, 180.0);
+  EXPECT_FALSE(at_end.ok());
+  EXPECT_NE(at_end.message().find("(0, 180)"), std::string::npos) << at_end.message();
+  EXPECT_FALSE(check_param(s, std::string("60")).ok());
+}
+
+TEST(Params, IntegerRejectsFractions) {
+  ParamSpec s;
+  s.key = "n";
+  s.type = ParamType::Integer;
+  EXPECT_TRUE(check_param(s, 3.0).ok());
+  EXPECT_FALSE(check_param(s, 3.5).ok());
+}
+
+TEST(GraphJson, RoundTripsThroughText) {
+  Graph g = default_graph();
+  g.find("ink")->params["crease_deg"] = 45.0;
+  auto back = parse_graph_json(graph_to_json(g), "roundtrip.json");
+  ASSERT_TRUE(back.ok()) << back.status().message();
+  ASSERT_EQ(back->nodes.size(), g.nodes.size());
+  EXPECT_EQ(std::get<double>(back->find("ink")->params.at("crease_deg")), 45.0);
+  EXPECT_EQ(back->outputs.at("ink").str(), "ink.coverage");
+}
+
+TEST(ApplySet, ParsesAsDeclaredType) {
+  Graph g = default_graph();
+  ASSERT_TRUE(apply_set(g, "ink.crease_deg=30").ok());
+  ASSERT_TRUE(apply_set(g, "ink.crease=false").ok());
+  ASSERT_TRUE(apply_set(g, "ink.color=1,0,0").ok());
+  EXPECT_EQ(std::get<double>(g.find("ink")->params.at("crease_deg")), 30.0);
+  EXPECT_EQ(std::get<bool>(g.find("ink")->params.at("crease")), false);
+}
+
+TEST(ApplySet, ErrorsNameNodeAndKey) {
+  Graph g = default_graph();
+  Status no_node = apply_set(g, "inc.crease_deg=30");
+  EXPECT_NE(no_node.message().find("no node \"inc\""), std::string::npos) << no_node.message();
+  Status no_key = apply_set(g, "ink.widht=3");
+  EXPECT_NE(no_key.message().find("key \"widht\" is not a parameter of ink_lines"), std::string::npos)
+      << no_key.message();
+  Status bad_value = apply_set(g, "ink.crease_deg=wide");
+  EXPECT_NE(bad_value.message().find("expects a number"), std::string::npos) << bad_value.message();
+  Status no_eq = apply_set(g, "ink.crease_deg");
+  EXPECT_EQ(no_eq.kind(), ErrorKind::Usage);
+}

@@ -1,0 +1,152 @@
+// On-demand evaluation: culling, plane selection, freeing, trace.
+#include "test_graphs.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+
+using namespace inkwell;
+using namespace inkwell::compositor;
+
+namespace {
+
+std::atomic<int> g_probe_runs{0};
+
+/// A node type that counts its runs: proof that a culled node never executes.
+void register_probe() {
+  if (find_node_type("test_probe")) return;
+  NodeType t;
+  t.name = "test_probe";
+  t.inputs = {{"image", ValueType::Image, ""}};
+  t.outputs = {{"image", ValueType::Image, ""}};
+  t.run = [](NodeContext& ctx) {
+    ++g_probe_runs;
+    ctx.outputs["image"] = Value::of_image(*ctx.inputs.at("image")->plane);
+    return Status{};
+  };
+  register_node_type(t);
+}
+
+std::vector<std::string> semantics_of(const Plan& plan, const std::string& node) {
+  for (const auto& s : plan.steps)
+    if (s.node == node) return s.semantics;
+  return {"<node culled>"};
+}
+
+}  // namespace
+
+TEST(Compile, BeautyOnlyCullsInkAndReadsOnlyColor) {
+  auto plan = compile(test::memory_graph(), {"beauty"});
+  ASSERT_TRUE(plan.ok()) << plan.status().message();
+  EXPECT_EQ(plan->steps.size(), 2u);
+  EXPECT_EQ(semantics_of(*plan, "in"), (std::vector<std::string>{"color"}));
+  EXPECT_EQ(plan->culled, (std::vector<std::string>{"ink", "comp"}));
+}
+
+TEST(Compile, InkOnlyReadsNormalAndDepth) {
+  auto plan = compile(test::memory_graph(), {"ink"});
+  ASSERT_TRUE(plan.ok());
+  EXPECT_EQ(semantics_of(*plan, "in"), (std::vector<std::string>{"normal", "depth"}));
+  EXPECT_EQ(semantics_of(*plan, "beauty"), (std::vector<std::string>{"<node culled>"}));
+}
+
+TEST(Compile, CreaseOffDropsTheNormalPlane) {
+  Graph g = test::memory_graph();
+  ASSERT_TRUE(apply_set(g, "ink.crease=false").ok());
+  auto plan = compile(g, {"ink"});
+  ASSERT_TRUE(plan.ok());
+  EXPECT_EQ(semantics_of(*plan, "in"), (std::vector<std::string>{"depth"}));
+}
+
+TEST(Compile, DefaultGraphFullImageReadsThreePlanes) {
+  Graph g = default_graph();
+  g.find("read")->params["file"] = std::string("x.exr");
+  auto plan = compile(g, {"image"});
+  ASSERT_TRUE(plan.ok());
+  EXPECT_EQ(semantics_of(*plan, "read"), (std::vector<std::string>{"color", "normal", "depth"}));
+  EXPECT_TRUE(plan->culled.empty());
+}
+
+TEST(Run, CulledNodeNeverRuns) {
+  register_probe();
+  Graph g = test::memory_graph();
+  g.nodes.push_back({"probe", "test_probe", {}, {{"image", {"beauty", "image"}}}});
+  g.outputs["probed"] = {"probe", "image"};
+  gbuffer::GBuffer gb = test::square_gbuffer();
+  RunInputs in;
+  in.gbuffers["frame"] = &gb;
+
+  g_probe_runs = 0;
+  auto plan = compile(g, {"ink"});
+  ASSERT_TRUE(plan.ok());
+  Trace trace;
+  ASSERT_TRUE(run(*plan, in, &trace).ok());
+  EXPECT_EQ(g_probe_runs.load(), 0);
+  ASSERT_EQ(trace.entries.size(), 2u);  // in, ink
+  EXPECT_EQ(trace.entries[1].node, "ink");
+
+  auto plan2 = compile(g, {"probed"});
+  ASSERT_TRUE(plan2.ok());
+  ASSERT_TRUE(run(*plan2, in).ok());
+  EXPECT_EQ(g_probe_runs.load(), 1);
+}
+
+TEST(Run, InMemoryGraphProducesInkOverBeauty) {
+  gbuffer::GBuffer gb = test::square_gbuffer();
+  RunInputs in;
+  in.gbuffers["frame"] = &gb;
+  auto plan = compile(test::memory_graph());
+  ASSERT_TRUE(plan.ok());
+  auto res = run(*plan, in);
+  ASSERT_TRUE(res.ok()) << res.status().message();
+  const PlaneF& ink = *res->outputs.at("ink").plane;
+  const PlaneF& img = *res->outputs.at("image").plane;
+  ASSERT_EQ(ink.width, 32);
+  // The square's left edge (x = 8) is a depth step 4 -> 2: ink. Far from any edge: none.
+  EXPECT_EQ(ink.at(8, 12), 1.0f);
+  EXPECT_EQ(ink.at(2, 2), 0.0f);
+  // Where ink is 1, the black ink hides the grey beauty; elsewhere the beauty shows.
+  EXPECT_FLOAT_EQ(img.at(8, 12, 0), 0.0f);
+  EXPECT_FLOAT_EQ(img.at(2, 2, 0), 0.5f);
+  EXPECT_FLOAT_EQ(img.at(2, 2, 3), 0.5f);
+}
+
+TEST(Run, ResultsAreFreedAfterLastConsumer) {
+  gbuffer::GBuffer gb = test::square_gbuffer(64, 64);
+  RunInputs in;
+  in.gbuffers["frame"] = &gb;
+  auto plan = compile(test::memory_graph(), {"image"});
+  ASSERT_TRUE(plan.ok());
+  Trace trace;
+  ASSERT_TRUE(run(*plan, in, &trace).ok());
+  // Sum of everything the nodes allocated vs what was alive at once: the ink node's
+  // masks that nobody consumes are dropped at once, so the peak stays below the sum.
+  size_t total = 0;
+  for (const auto& e : trace.entries) total += e.bytes;
+  const size_t rgba = 64 * 64 * 4 * sizeof(float);
+  EXPECT_GT(total, 3 * rgba);
+  EXPECT_LE(trace.peak_bytes, 3 * rgba);  // beauty + ink image + comp at the very most
+  EXPECT_NE(trace.to_text().find("trace: ink"), std::string::npos);
+}
+
+TEST(Run, MissingCallerGBufferIsAUsageError) {
+  auto plan = compile(test::memory_graph());
+  ASSERT_TRUE(plan.ok());
+  auto res = run(*plan, {});
+  ASSERT_FALSE(res.ok());
+  EXPECT_EQ(res.status().message(),
+            "test.json: node \"in\" (gbuffer_input): no G-buffer named \"frame\" was handed to run()");
+}
+
+TEST(Run, CallerGBufferWithoutNeededPlaneIsAnInputError) {
+  gbuffer::GBuffer gb = test::square_gbuffer();
+  gb.planes.erase(gbuffer::kNormal);
+  RunInputs in;
+  in.gbuffers["frame"] = &gb;
+  auto plan = compile(test::memory_graph(), {"ink"});
+  ASSERT_TRUE(plan.ok());
+  auto res = run(*plan, in);
+  ASSERT_FALSE(res.ok());
+  EXPECT_EQ(res.status().kind(), ErrorKind::Input);
+  EXPECT_NE(res.status().message().find("has no normal plane"), std::string::npos);
+}

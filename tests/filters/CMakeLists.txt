@@ -1,0 +1,19 @@
+# inkwell::filters tests, one executable per kind so that CTest labels slice them
+# (ctest -L filters, ctest -L golden ...). OpenImageIO reaches the golden and sweep
+# tests only: they read Blender's files directly, not through inkwell::gbuffer.
+inkwell_add_gtest(inkwell_filters_unit_tests LABELS filters unit
+  SOURCES kernels_test.cpp sobel_test.cpp ink_test.cpp
+  LIBS inkwell::filters)
+inkwell_add_gtest(inkwell_filters_error_tests LABELS filters error
+  SOURCES error_test.cpp
+  LIBS inkwell::filters)
+inkwell_add_gtest(inkwell_filters_golden_tests LABELS filters golden
+  SOURCES golden_sobel_test.cpp
+  LIBS inkwell::filters OpenImageIO::OpenImageIO)
+inkwell_add_gtest(inkwell_filters_sweep_tests LABELS filters sweep
+  SOURCES sweep_test.cpp
+  LIBS inkwell::filters OpenImageIO::OpenImageIO)
+# shared_data.h lives in tests/common (harmless if inkwell_add_gtest already adds it).
+foreach(target inkwell_filters_golden_tests inkwell_filters_sweep_tests)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../common)
+endforeach()

@@ -1,0 +1,103 @@
+// Test helpers: a scratch folder per test and a small EXR writer (through
+// OIIO directly) for synthetic files with chosen parts, windows and types.
+#pragma once
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace inkwell::test {
+
+/// A fresh empty folder under the system temp dir, removed at destruction.
+class ScratchDir {
+ public:
+  ScratchDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    m_path = std::filesystem::temp_directory_path() /
+             ("inkwell-" + std::string(info->test_suite_name()) + "-" + info->name() + "-" +
+              std::to_string(::getpid()));
+    std::filesystem::remove_all(m_path);
+    std::filesystem::create_directories(m_path);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(m_path, ec);
+  }
+  std::string file(const std::string& name) const { return (m_path / name).string(); }
+  const std::filesystem::path& path() const { return m_path; }
+
+ private:
+  std::filesystem::path m_path;
+};
+
+/// One part of a synthetic EXR. value(channel, x, y) gets absolute data-window coordinates.
+struct TestPart {
+  std::string name = "part";
+  int width = 4, height = 3;        ///< data window size
+  int x = 0, y = 0;                 ///< data window origin
+  int full_width = -1, full_height = -1, full_x = 0, full_y = 0;  ///< display window (-1 = data window)
+  std::vector<std::string> channels = {"R", "G", "B", "A"};
+  OIIO::TypeDesc type = OIIO::TypeDesc::FLOAT;  ///< HALF, FLOAT or UINT for all channels
+  int tile = 0;                                 ///< tile size, 0 = scanline
+  std::function<float(int c, int x, int y)> value = [](int c, int x, int y) {
+    return static_cast<float>(c + 10 * x + 100 * y);
+  };
+};
+
+/// Writes `parts` as one (multi-part if >1) EXR. Returns "" or the OIIO error.
+inline std::string write_exr(const std::string& path, const std::vector<TestPart>& parts) {
+  std::vector<OIIO::ImageSpec> specs;
+  for (const TestPart& p : parts) {
+    OIIO::ImageSpec s(p.width, p.height, static_cast<int>(p.channels.size()), p.type);
+    s.channelnames = p.channels;
+    s.alpha_channel = -1;
+    s.x = p.x;
+    s.y = p.y;
+    s.full_x = p.full_x;
+    s.full_y = p.full_y;
+    s.full_width = p.full_width < 0 ? p.width : p.full_width;
+    s.full_height = p.full_height < 0 ? p.height : p.full_height;
+    if (p.full_width < 0) {
+      s.full_x = p.x;
+      s.full_y = p.y;
+    }
+    if (p.tile) {
+      s.tile_width = s.tile_height = p.tile;
+    }
+    s.attribute("oiio:subimagename", p.name);
+    s.attribute("name", p.name);
+    s.attribute("compression", "zip");
+    specs.push_back(s);
+  }
+  auto out = OIIO::ImageOutput::create("openexr");
+  if (!out) return "no openexr writer";
+  if (!out->open(path, static_cast<int>(specs.size()), specs.data())) return out->geterror();
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const TestPart& p = parts[i];
+    if (i > 0 && !out->open(path, specs[i], OIIO::ImageOutput::AppendSubimage)) return out->geterror();
+    const int n = static_cast<int>(p.channels.size());
+    std::vector<float> f(static_cast<size_t>(p.width) * p.height * n);
+    std::vector<std::uint32_t> u(f.size());
+    for (int y = 0; y < p.height; ++y) {
+      for (int x = 0; x < p.width; ++x) {
+        for (int c = 0; c < n; ++c) {
+          const size_t i2 = (static_cast<size_t>(y) * p.width + x) * n + c;
+          f[i2] = p.value(c, p.x + x, p.y + y);
+          u[i2] = static_cast<std::uint32_t>(f[i2]);
+        }
+      }
+    }
+    const bool ok = p.type == OIIO::TypeDesc::UINT ? out->write_image(OIIO::TypeDesc::UINT, u.data())
+                                                    : out->write_image(OIIO::TypeDesc::FLOAT, f.data());
+    if (!ok) return out->geterror();
+  }
+  if (!out->close()) return out->geterror();
+  return "";
+}
+
+}  // namespace inkwell::test

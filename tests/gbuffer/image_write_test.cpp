@@ -1,0 +1,208 @@
+// write_image / write_exr_layers: round trips through OIIO with independently
+// derived values, the temp-file-then-rename contract, and error messages.
+#include <inkwell/gbuffer/exr_io.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "exr_fixture.h"
+
+using namespace inkwell;
+using namespace inkwell::gbuffer;
+using inkwell::test::ScratchDir;
+
+namespace {
+
+// sRGB OETF written out independently of the library (IEC 61966-2-1).
+double srgb(double v) { return v <= 0.0031308 ? v * 12.92 : 1.055 * std::pow(v, 1 / 2.4) - 0.055; }
+
+// Raw integer samples of a PNG/TIFF, alpha left straight.
+std::vector<unsigned> read_raw(const std::string& path, OIIO::TypeDesc type, int& channels) {
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto in = OIIO::ImageInput::open(path, &config);
+  EXPECT_TRUE(in) << OIIO::geterror();
+  if (!in) return {};
+  const OIIO::ImageSpec& s = in->spec();
+  channels = s.nchannels;
+  std::vector<unsigned> out(s.image_pixels() * s.nchannels);
+  if (type == OIIO::TypeDesc::UINT8) {
+    std::vector<unsigned char> v(out.size());
+    EXPECT_TRUE(in->read_image(0, 0, 0, s.nchannels, type, v.data()));
+    std::copy(v.begin(), v.end(), out.begin());
+  } else {
+    std::vector<unsigned short> v(out.size());
+    EXPECT_TRUE(in->read_image(0, 0, 0, s.nchannels, type, v.data()));
+    std::copy(v.begin(), v.end(), out.begin());
+  }
+  return out;
+}
+
+// Premultiplied RGBA: straight colour c, alpha a  ->  stored (c*a, a).
+PlaneF premultiplied_ramp() {
+  PlaneF img(4, 1, 4);
+  const float straight[4][4] = {{0.5f, 0.25f, 1.0f, 1.0f}, {0.2f, 0.8f, 0.001f, 0.5f}, {0.7f, 0.1f, 0.0f, 0.25f},
+                                {0.9f, 0.9f, 0.9f, 0.0f}};
+  for (int x = 0; x < 4; ++x) {
+    for (int c = 0; c < 3; ++c) img.at(x, 0, c) = straight[x][c] * straight[x][3];
+    img.at(x, 0, 3) = straight[x][3];
+  }
+  return img;
+}
+
+std::vector<std::string> folder_entries(const ScratchDir& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path())) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+}  // namespace
+
+TEST(ImageWrite, Png8UnpremultipliesAndEncodesSrgb) {
+  ScratchDir dir;
+  const std::string f = dir.file("out.png");
+  const PlaneF img = premultiplied_ramp();
+  ASSERT_TRUE(write_image(f, img).ok());
+  int nch = 0;
+  std::vector<unsigned> px = read_raw(f, OIIO::TypeDesc::UINT8, nch);
+  ASSERT_EQ(nch, 4);
+  for (int x = 0; x < 4; ++x) {
+    const double a = img.at(x, 0, 3);
+    for (int c = 0; c < 3; ++c) {
+      const double straight = a > 0 ? img.at(x, 0, c) / a : 0.0;
+      EXPECT_EQ(px[x * 4 + c], std::lround(srgb(std::min(1.0, straight)) * 255)) << x << "," << c;
+    }
+    EXPECT_EQ(px[x * 4 + 3], std::lround(a * 255));
+  }
+  EXPECT_EQ(px[3 * 4 + 0], 0u);  // alpha 0 -> colour 0
+}
+
+TEST(ImageWrite, Png16AndTiff16RoundTrip) {
+  ScratchDir dir;
+  const PlaneF img = premultiplied_ramp();
+  for (const char* name : {"out16.png", "out16.TIF"}) {
+    const std::string f = dir.file(name);
+    WriteParams p;
+    p.type = SampleType::U16;
+    ASSERT_TRUE(write_image(f, img, p).ok()) << name;
+    int nch = 0;
+    std::vector<unsigned> px = read_raw(f, OIIO::TypeDesc::UINT16, nch);
+    ASSERT_EQ(nch, 4);
+    const double a = img.at(1, 0, 3);
+    EXPECT_EQ(px[4 + 1], std::lround(srgb(img.at(1, 0, 1) / a) * 65535)) << name;
+    EXPECT_EQ(px[4 + 3], std::lround(a * 65535)) << name;
+  }
+}
+
+TEST(ImageWrite, GreyIsWrittenLinearly) {
+  ScratchDir dir;
+  const std::string f = dir.file("mask.png");
+  PlaneF mask(3, 1, 1);
+  mask.data = {1.0f, 0.5f, -2.0f};
+  ASSERT_TRUE(write_image(f, mask).ok());
+  int nch = 0;
+  std::vector<unsigned> px = read_raw(f, OIIO::TypeDesc::UINT8, nch);
+  ASSERT_EQ(nch, 1);
+  EXPECT_EQ(px, (std::vector<unsigned>{255, 128, 0}));
+}
+
+TEST(ImageWrite, ExrHalfAndFloatAreLinearAsIs) {
+  ScratchDir dir;
+  PlaneF img(2, 1, 4);
+  img.data = {1.0f / 3, 2.0f, 0.5f, 0.5f, 100.25f, 0.0f, 1e-3f, 1.0f};
+  for (SampleType t : {SampleType::Half, SampleType::Float}) {
+    const std::string f = dir.file(t == SampleType::Half ? "h.exr" : "f.exr");
+    WriteParams p;
+    p.type = t;
+    ASSERT_TRUE(write_image(f, img, p).ok());
+    auto in = OIIO::ImageInput::open(f);
+    ASSERT_TRUE(in);
+    EXPECT_EQ(in->spec().format, t == SampleType::Half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
+    EXPECT_EQ(in->spec().channelnames, (std::vector<std::string>{"R", "G", "B", "A"}));
+    std::vector<float> back(8);
+    ASSERT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, back.data()));
+    for (size_t i = 0; i < 8; ++i) {
+      const float expect = t == SampleType::Half ? static_cast<float>(half(img.data[i])) : img.data[i];
+      EXPECT_EQ(back[i], expect) << i;
+    }
+  }
+}
+
+TEST(ImageWrite, ExrLayersNameTheirChannels) {
+  ScratchDir dir;
+  const std::string f = dir.file("layers.exr");
+  PlaneF sil(2, 2, 1, 0.25f);
+  PlaneF ink(2, 2, 4, 0.5f);
+  ASSERT_TRUE(write_exr_layers(f, {{"ink.silhouette", &sil}, {"ink", &ink}}).ok());
+  auto in = OIIO::ImageInput::open(f);
+  ASSERT_TRUE(in);
+  std::vector<std::string> names = in->spec().channelnames;
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"ink.A", "ink.B", "ink.G", "ink.R", "ink.silhouette"}));
+  const int c = in->spec().channelindex("ink.silhouette");
+  std::vector<float> v(4);
+  ASSERT_TRUE(in->read_image(0, 0, c, c + 1, OIIO::TypeDesc::FLOAT, v.data()));
+  EXPECT_EQ(v, (std::vector<float>{0.25f, 0.25f, 0.25f, 0.25f}));
+}
+
+TEST(ImageWrite, TempFileIsRenamedAndNothingIsLeft) {
+  ScratchDir dir;
+  const std::string f = dir.file("a.png");
+  PlaneF img(2, 2, 1, 1.0f);
+  ASSERT_TRUE(write_image(f, img).ok());
+  ASSERT_TRUE(write_image(f, img).ok());  // replacing an existing output works too
+  EXPECT_EQ(folder_entries(dir), (std::vector<std::string>{"a.png"}));
+}
+
+TEST(ImageWriteError, MissingFolderLeavesNoFile) {
+  ScratchDir dir;
+  const std::string f = dir.file("missing/out.exr");
+  PlaneF img(2, 2, 1, 1.0f);
+  Status st = write_image(f, img);
+  ASSERT_FALSE(st.ok());
+  EXPECT_EQ(st.kind(), ErrorKind::Input);
+  EXPECT_EQ(st.message(), f + ": output folder " + dir.file("missing") + " does not exist");
+  EXPECT_TRUE(folder_entries(dir).empty());
+}
+
+TEST(ImageWriteError, UnknownExtensionAndBadPlanes) {
+  ScratchDir dir;
+  PlaneF img(2, 2, 1, 1.0f);
+  Status st = write_image(dir.file("out.jpg"), img);
+  ASSERT_FALSE(st.ok());
+  EXPECT_EQ(st.kind(), ErrorKind::Usage);
+  EXPECT_NE(st.message().find("out.jpg"), std::string::npos);
+  EXPECT_NE(st.message().find("\".jpg\""), std::string::npos);
+
+  PlaneF rgb(2, 2, 3, 1.0f);
+  st = write_image(dir.file("out.png"), rgb);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("3 channels"), std::string::npos);
+
+  WriteParams p;
+  p.type = SampleType::U8;
+  EXPECT_FALSE(write_image(dir.file("out.exr"), img, p).ok());
+  p.type = SampleType::Half;
+  EXPECT_FALSE(write_image(dir.file("out.png"), img, p).ok());
+  EXPECT_FALSE(write_exr_layers(dir.file("l.png"), {{"a", &img}}).ok());
+  PlaneF other(3, 3, 1);
+  EXPECT_FALSE(write_exr_layers(dir.file("l.exr"), {{"a", &img}, {"b", &other}}).ok());
+  EXPECT_FALSE(write_exr_layers(dir.file("l.exr"), {{"a", &img}, {"a", &img}}).ok());
+  EXPECT_TRUE(folder_entries(dir).empty());
+}
+
+TEST(ImageWriteError, FailedWriteLeavesTheTargetUntouched) {
+  ScratchDir dir;
+  const std::string f = dir.file("keep.png");
+  { std::ofstream(f) << "original"; }
+  PlaneF bad(2, 2, 2, 1.0f);
+  EXPECT_FALSE(write_image(f, bad).ok());
+  std::ifstream in(f);
+  std::string text;
+  in >> text;
+  EXPECT_EQ(text, "original");
+  EXPECT_EQ(folder_entries(dir), (std::vector<std::string>{"keep.png"}));
+}
