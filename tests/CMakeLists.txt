@@ -12,15 +12,28 @@ set(INKWELL_TEST_ENV "INKWELL_SHARED_DATA=${INKWELL_SHARED_DATA}"
                      "INKWELL_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
                      "INKWELL_CLI=$<TARGET_FILE:inkwell>")
 
+set(INKWELL_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
 # inkwell_add_gtest(<name> LABELS <module> <kind>... SOURCES <files>... LIBS <targets>...)
 function(inkwell_add_gtest name)
   cmake_parse_arguments(T "" "" "LABELS;SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+  target_include_directories(${name} PRIVATE ${INKWELL_TESTS_DIR}/common)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   inkwell_target_defaults(${name})
-  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "${INKWELL_TEST_ENV}"
-                       DISCOVERY_TIMEOUT 60)
+  # Paths are compiled in (an environment variable of the same name still wins):
+  # gtest_discover_tests does not carry list-valued ENVIRONMENT properties reliably.
+  target_compile_definitions(${name} PRIVATE
+    INKWELL_SHARED_DATA_DEFAULT="${INKWELL_SHARED_DATA}"
+    INKWELL_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}"
+    INKWELL_CLI_DEFAULT="$<TARGET_FILE:inkwell>")
+  # Lists (several labels) do not survive gtest_discover_tests' PROPERTIES; set them
+  # from a generated include that runs after discovery instead.
+  gtest_discover_tests(${name} TEST_LIST ${name}_TESTS DISCOVERY_TIMEOUT 60)
+  set(props ${CMAKE_CURRENT_BINARY_DIR}/${name}_properties.cmake)
+  file(GENERATE OUTPUT ${props} CONTENT
+    "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${T_LABELS}\")\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${props})
 endfunction()
 
 file(GLOB INKWELL_TEST_SUBDIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)

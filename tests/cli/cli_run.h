@@ -1,6 +1,8 @@
 // Running the inkwell executable from a test and capturing what it said.
 #pragma once
 
+#include "shared_data.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -25,9 +27,8 @@ inline std::string slurp(const std::filesystem::path& p) {
 
 /// Runs `$INKWELL_CLI args` through the shell, in `dir` (a temp folder).
 inline CliResult run_cli(const std::string& args, const std::filesystem::path& dir) {
-  const char* cli = std::getenv("INKWELL_CLI");
   const std::filesystem::path out = dir / "cli.stdout", err = dir / "cli.stderr";
-  const std::string cmd = "cd '" + dir.string() + "' && '" + std::string(cli ? cli : "inkwell") + "' " + args +
+  const std::string cmd = "cd '" + dir.string() + "' && '" + cli_path() + "' " + args +
                           " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
   const int status = std::system(cmd.c_str());
   CliResult r;

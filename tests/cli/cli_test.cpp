@@ -134,7 +134,8 @@ TEST_F(Cli, FrameSequenceFinishesGoodFramesAndNamesBadOnes) {
   fs::copy_file(m_sample, m_dir / "shot.0003.exr");
   auto r = run_cli("composite shot.####.exr --frames 1-3 -o out.####.png", m_dir);
   EXPECT_EQ(r.exit_code, 3);
-  EXPECT_NE(r.err.find("frame 2: shot.0002.exr"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("frame 2: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("shot.0002.exr: not an OpenEXR file"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("1 of 3 frames failed: 2"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::exists(m_dir / "out.0001.png"));
   EXPECT_TRUE(fs::exists(m_dir / "out.0003.png"));

@@ -10,10 +10,23 @@
 
 namespace inkwell::test {
 
-inline std::string shared_data_dir() {
-  const char* env = std::getenv("INKWELL_SHARED_DATA");
-  return env ? env : "";
+#ifndef INKWELL_SHARED_DATA_DEFAULT
+#define INKWELL_SHARED_DATA_DEFAULT ""
+#endif
+#ifndef INKWELL_SOURCE_DIR_DEFAULT
+#define INKWELL_SOURCE_DIR_DEFAULT "."
+#endif
+#ifndef INKWELL_CLI_DEFAULT
+#define INKWELL_CLI_DEFAULT "inkwell"
+#endif
+
+/// The environment variable wins over the path CMake compiled in.
+inline std::string env_or(const char* name, const char* fallback) {
+  const char* env = std::getenv(name);
+  return env && *env ? env : fallback;
 }
+
+inline std::string shared_data_dir() { return env_or("INKWELL_SHARED_DATA", INKWELL_SHARED_DATA_DEFAULT); }
 
 inline bool running_under_ci() {
   const char* ci = std::getenv("CI");
@@ -28,10 +41,10 @@ inline std::string shared_path(const std::string& relative) {
   return std::filesystem::exists(p) ? p.string() : "";
 }
 
-inline std::string source_dir() {
-  const char* env = std::getenv("INKWELL_SOURCE_DIR");
-  return env ? env : ".";
-}
+inline std::string source_dir() { return env_or("INKWELL_SOURCE_DIR", INKWELL_SOURCE_DIR_DEFAULT); }
+
+/// The inkwell executable under test.
+inline std::string cli_path() { return env_or("INKWELL_CLI", INKWELL_CLI_DEFAULT); }
 
 }  // namespace inkwell::test
 

@@ -13,7 +13,3 @@ inkwell_add_gtest(inkwell_filters_golden_tests LABELS filters golden
 inkwell_add_gtest(inkwell_filters_sweep_tests LABELS filters sweep
   SOURCES sweep_test.cpp
   LIBS inkwell::filters OpenImageIO::OpenImageIO)
-# shared_data.h lives in tests/common (harmless if inkwell_add_gtest already adds it).
-foreach(target inkwell_filters_golden_tests inkwell_filters_sweep_tests)
-  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../common)
-endforeach()

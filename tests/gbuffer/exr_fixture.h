@@ -5,7 +5,10 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <functional>
 #include <string>
 #include <unistd.h>
@@ -98,6 +101,26 @@ inline std::string write_exr(const std::string& path, const std::vector<TestPart
   }
   if (!out->close()) return out->geterror();
   return "";
+}
+
+/// Sets max.x / max.y of the second "displayWindow" box2i attribute in the file (little endian).
+inline bool patch_second_display_window(const std::string& path, int max_x, int max_y) {
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::string key("displayWindow\0box2i\0", 20);
+  size_t at = bytes.find(key);
+  if (at == std::string::npos) return false;
+  at = bytes.find(key, at + 1);
+  if (at == std::string::npos) return false;
+  const size_t box = at + key.size() + 4;  // skip the int32 size
+  if (box + 16 > bytes.size()) return false;
+  std::memcpy(&bytes[box + 8], &max_x, 4);
+  std::memcpy(&bytes[box + 12], &max_y, 4);
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  return true;
 }
 
 }  // namespace inkwell::test

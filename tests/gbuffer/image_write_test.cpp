@@ -2,6 +2,7 @@
 // derived values, the temp-file-then-rename contract, and error messages.
 #include <inkwell/gbuffer/exr_io.h>
 
+#include <Imath/half.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -125,7 +126,7 @@ TEST(ImageWrite, ExrHalfAndFloatAreLinearAsIs) {
     std::vector<float> back(8);
     ASSERT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, back.data()));
     for (size_t i = 0; i < 8; ++i) {
-      const float expect = t == SampleType::Half ? static_cast<float>(half(img.data[i])) : img.data[i];
+      const float expect = t == SampleType::Half ? static_cast<float>(Imath::half(img.data[i])) : img.data[i];
       EXPECT_EQ(back[i], expect) << i;
     }
   }

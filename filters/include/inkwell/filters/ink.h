@@ -17,7 +17,9 @@
 //   The image border is not background.
 // - Depth edges: step-normalised Sobel |grad d| divided by the centre depth, only
 //   where the (2r+1)^2 kernel footprint is valid. A surface pixel with depth <= 0
-//   has no relative scale and gets no depth edge.
+//   has no relative scale and gets no depth edge. Known limit of this first node:
+//   a plane seen at a grazing angle has a large |grad d| / d and inks as a false
+//   edge (suzanne_trio's ground at 0.05: ~19k silhouette pixels, mostly ground).
 // - Crease: |delta n| = sqrt(sum_c gx_c^2 + gy_c^2) of the step-normalised normal
 //   components vs the chord 2 sin(crease_deg / 2); footprint-valid pixels only.
 // - Only the planes of ink_semantics(p) are read; a missing one is an Input error

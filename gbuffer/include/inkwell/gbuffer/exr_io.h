@@ -5,6 +5,12 @@
 // outside it are dropped, display pixels the data window does not cover are
 // background. Only the semantic planes asked for are decoded and converted.
 // Sizes are checked against ReadLimits before anything is allocated.
+// uint channels (ids) are read as integers and converted to float exactly
+// (OIIO would otherwise normalise them to [0,1]). A multi-part file whose parts
+// disagree on the display window is an error naming the parts (OpenEXR 3.1
+// already refuses such files when opening them). OpenEXR's process-wide header
+// limits are set once (2^24 px per side, 4096 px tiles) so absurd headers fail
+// before anything is allocated; ReadLimits are checked on top.
 // write: EXR (half or float), PNG/TIFF 8 or 16 bit sRGB-encoded once at the
 // end; always to a temporary file in the target folder, renamed on success, so
 // a failed run never leaves a partial file or replaces an input.
@@ -42,7 +48,8 @@ struct ExrInfo {
   std::vector<std::string> channel_names() const;
 };
 
-/// Read the header(s) only. Errors: missing file, not an EXR, damaged header, limits.
+/// Read the header(s) only. Errors: missing file, not an EXR, damaged header, deep parts, limits.
+/// width/height/display_* describe part 0.
 Expected<ExrInfo> probe_exr(const std::string& path, const ReadLimits& limits = {});
 
 struct ReadParams {
@@ -70,11 +77,16 @@ struct WriteParams {
 };
 
 /// Write a 1-channel (grey) or 4-channel (RGBA, premultiplied, linear) image.
-/// PNG/TIFF: un-premultiplied, sRGB-encoded (alpha stays linear); EXR: linear as is.
-/// Format from the extension (.exr .png .tif .tiff). Writes PATH.tmp-XXXX then renames.
+/// PNG/TIFF RGBA: un-premultiplied (alpha 0 -> colour 0), clamped to [0,1], exact sRGB
+/// OETF, alpha linear. PNG/TIFF grey is a coverage/mask value: written linearly (1 -> 255
+/// or 65535), no sRGB. EXR: linear as is, channels R,G,B,A or Y.
+/// Format from the extension (.exr .png .tif .tiff, any case; else a Usage error).
+/// Writes PATH.tmp-<pid>-<n> (format passed to OIIO explicitly) then renames; on failure
+/// the temporary file is removed and PATH is untouched. Missing/unwritable folder: Input error.
 Status write_image(const std::string& path, const PlaneF& image, const WriteParams& p = {});
 
 /// Write several named planes into one EXR (e.g. ink.silhouette, ink.crease), same rules.
+/// A 1-channel layer N becomes channel `N`; a 4-channel one `N.R, N.G, N.B, N.A`. Same size required.
 Status write_exr_layers(const std::string& path, const std::vector<std::pair<std::string, const PlaneF*>>& layers,
                         const WriteParams& p = {});
 
