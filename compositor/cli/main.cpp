@@ -13,7 +13,12 @@
 
 #include <cstdio>
 #include <exception>
+#include <functional>
 #include <iostream>
+
+namespace inkwell::cli {
+std::function<int()> add_sweep_command(CLI::App& app, CLI::App*& sub);  // sweep_cmd.cpp
+}  // namespace inkwell::cli
 
 namespace {
 
@@ -26,6 +31,7 @@ const char* kExamples = R"(Examples:
   inkwell composite shot.exr -o out.png --ch normal=ViewLayer.Normal --ch depth=ViewLayer.Depth.Z
   inkwell composite shot.####.exr --frames 1-100 -o out.####.png
   inkwell composite shot.exr -o out.png --graph my_graph.json
+  inkwell sweep shot.exr --vary ink.crease_deg=30,45,60 -o sheet.png --ref freestyle.png --output ink
   inkwell info shot.exr
   inkwell nodes
 
@@ -118,6 +124,9 @@ int real_main(int argc, char** argv) {
 
   auto* nodes = app.add_subcommand("nodes", "list node types, ports and parameters");
 
+  CLI::App* sweep = nullptr;
+  const std::function<int()> run_sweep = cli::add_sweep_command(app, sweep);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -131,6 +140,7 @@ int real_main(int argc, char** argv) {
   if (comp->parsed()) return cmd_composite(req, frames, trace);
   if (info->parsed()) return cmd_info(info_path, info_preset, info_ch, info_camera, decode);
   if (nodes->parsed()) return cmd_nodes();
+  if (sweep->parsed()) return run_sweep();
   return cli::kExitUsage;
 }
 

@@ -179,19 +179,33 @@ Expected<Plan> compile(const Graph& g, const std::vector<std::string>& requested
     for (const auto& [port, src] : step.inputs) {
       plan.consumers[src] += 1;
       if (step.type->input(port)->type != ValueType::GBuffer || !step.type->needs) continue;
-      auto& sem = plan.steps[step_of[src.node]].semantics;
-      for (const auto& s : step.type->needs(step.params, port))
-        if (std::find(sem.begin(), sem.end(), s) == sem.end()) sem.push_back(s);
+      PlanStep& producer = plan.steps[step_of[src.node]];
+      for (const auto& s : step.type->needs(step.params, port)) {
+        const bool optional = !s.empty() && s[0] == '?';
+        auto& list = optional ? producer.optional_semantics : producer.semantics;
+        const std::string name = optional ? s.substr(1) : s;
+        if (std::find(list.begin(), list.end(), name) == list.end()) list.push_back(name);
+      }
     }
+  }
+  for (auto& step : plan.steps) {
+    // A plane one consumer requires and another only wants is required.
+    auto& opt = step.optional_semantics;
+    opt.erase(std::remove_if(opt.begin(), opt.end(),
+                             [&](const std::string& s) {
+                               return std::find(step.semantics.begin(), step.semantics.end(), s) !=
+                                      step.semantics.end();
+                             }),
+              opt.end());
   }
   for (auto& step : plan.steps) {
     // Fixed order (color, normal, depth, ...) so traces and reads are reproducible.
     const auto& order_ref = gbuffer::semantic_names();
-    std::stable_sort(step.semantics.begin(), step.semantics.end(), [&](const std::string& a, const std::string& b) {
-      auto ia = std::find(order_ref.begin(), order_ref.end(), a);
-      auto ib = std::find(order_ref.begin(), order_ref.end(), b);
-      return ia < ib;
-    });
+    auto by_order = [&](const std::string& a, const std::string& b) {
+      return std::find(order_ref.begin(), order_ref.end(), a) < std::find(order_ref.begin(), order_ref.end(), b);
+    };
+    std::stable_sort(step.semantics.begin(), step.semantics.end(), by_order);
+    std::stable_sort(step.optional_semantics.begin(), step.optional_semantics.end(), by_order);
   }
   return plan;
 }

@@ -66,15 +66,44 @@ Expected<Graph> request_graph(const CompositeRequest& r) {
   return g;
 }
 
+namespace {
+
+/// "all" = every graph output; "a,b,c" = those; else the one name.
+std::vector<std::string> requested_outputs(const CompositeRequest& r, const Graph& g) {
+  std::vector<std::string> names;
+  if (r.output_name == "all") {
+    for (const auto& [name, src] : g.outputs) names.push_back(name);
+    return names;
+  }
+  std::string item;
+  for (char c : r.output_name + ",") {
+    if (c != ',') {
+      item += c;
+    } else if (!item.empty()) {
+      names.push_back(item);
+      item.clear();
+    }
+  }
+  return names;
+}
+
+}  // namespace
+
 Status composite_file(const CompositeRequest& r, Trace* trace) {
   auto g = request_graph(r);
   if (!g) return g.status();
-  auto plan = compile(*g, {r.output_name});
+  const std::vector<std::string> outputs = requested_outputs(r, *g);
+  if (outputs.empty()) return Status::usage_error("--output: no output named");
+  auto plan = compile(*g, outputs);
   if (!plan) return plan.status();
   INKWELL_TRY(check_output_path(r.output, *g));
   gbuffer::WriteParams wp;
   const std::string ext = fs::path(r.output).extension().string();
   const bool exr = ext == ".exr" || ext == ".EXR";
+  if (outputs.size() > 1 && !exr) {
+    return Status::usage_error("--output " + r.output_name + ": several outputs need an .exr file (one layer each), not " +
+                               r.output);
+  }
   switch (r.bit_depth) {
     case 0: break;
     case 8: wp.type = gbuffer::SampleType::U8; break;
@@ -84,12 +113,17 @@ Status composite_file(const CompositeRequest& r, Trace* trace) {
   }
   auto results = run(*plan, {}, trace);
   if (!results) return results.status();
-  const Value& v = results->outputs.at(r.output_name);
-  if (!v.plane) {
-    return Status::usage_error(g->source + ": output \"" + r.output_name + "\" is a " + to_string(v.type) +
-                               ", which cannot be written as an image");
+  std::vector<std::pair<std::string, const PlaneF*>> layers;
+  for (const auto& name : outputs) {
+    const Value& v = results->outputs.at(name);
+    if (!v.plane) {
+      return Status::usage_error(g->source + ": output \"" + name + "\" is a " + to_string(v.type) +
+                                 ", which cannot be written as an image");
+    }
+    layers.emplace_back(name, v.plane.get());
   }
-  return gbuffer::write_image(r.output, *v.plane, wp);
+  if (outputs.size() == 1) return gbuffer::write_image(r.output, *layers[0].second, wp);
+  return gbuffer::write_exr_layers(r.output, layers, wp);
 }
 
 }  // namespace inkwell::compositor

@@ -12,8 +12,10 @@ Graph default_graph() {
   g.nodes.push_back({"comp", "over", {}, {{"fg", {"ink", "image"}}, {"bg", {"beauty", "image"}}}});
   g.outputs["image"] = {"comp", "image"};
   g.outputs["ink"] = {"ink", "coverage"};
-  g.outputs["silhouette"] = {"ink", "silhouette"};
-  g.outputs["crease"] = {"ink", "crease"};
+  // Named as the EXR layers they become with --output all (downstream compositing styles them apart).
+  for (const char* type : {"silhouette", "border", "crease", "material", "object"}) {
+    g.outputs[std::string("ink.") + type] = {"ink", type};
+  }
   g.outputs["beauty"] = {"beauty", "image"};
   return g;
 }

@@ -52,16 +52,18 @@ Expected<std::string> info_text(const std::string& path, const std::string& pres
   for (const auto& step : plan->steps) {
     for (const auto& [port, src] : step.inputs) {
       if (step.type->input(port)->type != ValueType::GBuffer || !step.type->needs) continue;
-      for (const auto& sem : step.type->needs(step.params, port)) {
+      for (const auto& need : step.type->needs(step.params, port)) {
+        const bool optional = !need.empty() && need[0] == '?';
+        const std::string sem = optional ? need.substr(1) : need;
         const bool found = mapping->channels.count(sem) != 0;
-        os << "  " << step.node << " (" << step.type->name << ") needs " << sem << ": "
-           << (found ? "found" : "MISSING") << "\n";
+        os << "  " << step.node << " (" << step.type->name << ") " << (optional ? "uses " : "needs ") << sem
+           << ": " << (found ? "found" : optional ? "absent (those lines are skipped)" : "MISSING") << "\n";
       }
     }
   }
   if (camera.empty()) {
     os << "camera: none given; normals are used in the file's space (Blender's Normal pass is world space). "
-          "Crease angles do not depend on it; pass --camera camera.json for view-space normals.\n";
+          "Crease angles do not depend on it; border lines need view-space normals: pass --camera camera.json.\n";
   } else {
     auto cam = gbuffer::load_camera_json(camera);
     if (!cam) return cam.status();

@@ -1,4 +1,4 @@
-// ink_lines: wraps filters::detect_ink and colours the coverage.
+// ink_lines: wraps filters::detect_ink, colours each edge type and stacks them.
 #include "node_helpers.h"
 
 #include <inkwell/compositor/blend.h>
@@ -8,30 +8,63 @@ namespace inkwell::compositor {
 namespace {
 
 using namespace detail;
+using filters::EdgeType;
+
+constexpr EdgeType kTypes[] = {EdgeType::Silhouette, EdgeType::Border, EdgeType::Crease, EdgeType::Material,
+                               EdgeType::Object};
+
+std::string color_key(EdgeType t) { return std::string(filters::to_string(t)) + "_color"; }
 
 filters::InkParams ink_params(const ParamSet& p) {
   filters::InkParams ip;
   filters::parse_kernel_kind(p.text("kernel"), ip.kernel);
+  filters::parse_gbuffer_format(p.text("format"), ip.format);
   ip.silhouette = p.flag("silhouette");
+  ip.border = p.flag("border");
   ip.crease = p.flag("crease");
-  ip.depth_threshold = static_cast<float>(p.number("depth_threshold"));
+  ip.material = p.flag("material") && p.flag("ids");
+  ip.object = p.flag("object") && p.flag("ids");
+  ip.depth_rel = static_cast<float>(p.number("depth_rel"));
   ip.crease_deg = static_cast<float>(p.number("crease_deg"));
+  ip.crease_span_px = static_cast<int>(p.number("crease_span_px"));
+  ip.border_facing = static_cast<float>(p.number("border_facing"));
+  ip.width_px = static_cast<float>(p.number("width_px"));
+  ip.width_ref_depth = static_cast<float>(p.number("width_ref_depth"));
   return ip;
+}
+
+/// The colour of edge type t: the preset's, or the <type>_color param for "custom".
+std::vector<double> type_color(const ParamSet& p, EdgeType t) {
+  const std::string& preset = p.text("preset");
+  if (preset == "toon") return {0, 0, 0};
+  if (preset == "gooch") return t == EdgeType::Crease ? std::vector<double>{1, 1, 1} : std::vector<double>{0, 0, 0};
+  return p.color(color_key(t));
 }
 
 Status run_ink(NodeContext& ctx) {
   const gbuffer::GBuffer& gb = input_gbuffer(ctx, "gbuffer");
   filters::InkMasks masks;
   INKWELL_TRY(filters::detect_ink(gb, masks, ink_params(*ctx.params)));
-  const auto& c = ctx.params->color("color");
-  const float rgb[3] = {static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])};
-  PlaneF image;
-  INKWELL_TRY(colorize(masks.coverage, rgb, image));
-  auto or_empty = [&](PlaneF& m) { return m.empty() ? PlaneF(gb.width, gb.height, 1, 0.0f) : std::move(m); };
+  for (const auto& n : masks.notes) ctx.notes.push_back(n);
+
+  // Stack the coloured types, lowest priority first, so a silhouette is drawn on top.
+  PlaneF image(gb.width, gb.height, 4, 0.0f);
+  for (int t = filters::kEdgeTypeCount - 1; t >= 0; --t) {
+    if (masks.styled[t].empty()) continue;
+    const auto c = type_color(*ctx.params, kTypes[t]);
+    const float rgb[3] = {static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])};
+    PlaneF layer, stacked;
+    INKWELL_TRY(colorize(masks.styled[t], rgb, layer));
+    INKWELL_TRY(over(layer, image, stacked));
+    image = std::move(stacked);
+  }
   ctx.outputs["image"] = Value::of_image(std::move(image));
   ctx.outputs["coverage"] = Value::of_mask(std::move(masks.coverage));
-  ctx.outputs["silhouette"] = Value::of_mask(or_empty(masks.silhouette));
-  ctx.outputs["crease"] = Value::of_mask(or_empty(masks.crease));
+  for (int t = 0; t < filters::kEdgeTypeCount; ++t) {
+    PlaneF& m = masks.styled[t];
+    ctx.outputs[filters::to_string(kTypes[t])] =
+        Value::of_mask(m.empty() ? PlaneF(gb.width, gb.height, 1, 0.0f) : std::move(m));
+  }
   return {};
 }
 
@@ -40,24 +73,50 @@ Status run_ink(NodeContext& ctx) {
 void add_ink_nodes(std::map<std::string, NodeType>& types) {
   NodeType ink;
   ink.name = "ink_lines";
-  ink.doc = "Ink lines from depth (silhouette) and normals (crease), composited-ready.";
-  ink.inputs = {{"gbuffer", ValueType::GBuffer, "normal, depth"}};
-  ink.outputs = {{"image", ValueType::Image, "ink colour, premultiplied by coverage"},
-                 {"coverage", ValueType::Mask, "all ink, 1 = ink"},
-                 {"silhouette", ValueType::Mask, "silhouette ink"},
-                 {"crease", ValueType::Mask, "crease ink"}};
+  ink.doc = "Ink lines per edge type (silhouette, border, crease, material, object), styled and coloured.";
+  ink.inputs = {{"gbuffer", ValueType::GBuffer, "depth, normal; ids when present"}};
+  ink.outputs = {{"image", ValueType::Image, "coloured ink, premultiplied by coverage"},
+                 {"coverage", ValueType::Mask, "all ink, 1 = ink"}};
+  for (EdgeType t : kTypes) {
+    ink.outputs.push_back({filters::to_string(t), ValueType::Mask, std::string(filters::to_string(t)) + " ink"});
+  }
   ink.params = {
       string_param("kernel", "sobel3", "edge kernel", {"sobel3", "sobel5", "scharr3", "prewitt3"}),
-      bool_param("silhouette", true, "draw depth and background edges (reads depth)"),
-      bool_param("crease", true, "draw normal edges (reads normal)"),
-      number_param("depth_threshold", 0.05, 0, 10,
-                   "relative depth jump that counts as a silhouette, |grad d|/d per pixel; (0, 10]", true),
-      number_param("crease_deg", 60, 0, 180, "angle between neighbouring normals that counts as a crease, degrees",
+      string_param("format", "float32", "G-buffer format the filter sees: float32, or the packed rgba16 / rgba8 "
+                                        "(normal in RGB, high depth bits in alpha)", {"float32", "rgba16", "rgba8"}),
+      string_param("preset", "custom", "colours: toon = all black; gooch = silhouettes black, creases white; "
+                                       "custom = the *_color params",
+                   {"custom", "toon", "gooch"}),
+      bool_param("silhouette", true, "depth jumps and surface/background edges (reads depth)"),
+      bool_param("border", true, "borders of open surfaces (needs a camera and object ids)"),
+      bool_param("crease", true, "normal edges (reads normal)"),
+      bool_param("material", true, "material id changes (reads material_id when present)"),
+      bool_param("object", true, "object id changes (reads object_id when present)"),
+      bool_param("ids", true, "use id passes at all (false = the lecture's normal + depth only)"),
+      number_param("depth_rel", 0.01, 0, 10, "relative 2nd difference of 1/z that is a depth jump; (0, 10]", true),
+      number_param("crease_deg", 60, 0, 180, "angle between the normals either side that is a crease, degrees",
                    true, true),
-      color_param("color", {0, 0, 0}, "ink colour, linear RGB >= 0"),
+      number_param("crease_span_px", 2, 1, 8, "pixels from the centre where each side's normal is sampled"),
+      number_param("border_facing", 0.5, 0, 1, "|N.V| at or above which a same-object jump is a border"),
+      number_param("width_px", 2, 0.5, 64, "line width in pixels (anti-aliased by coverage)"),
+      number_param("width_ref_depth", 0, 0, 1e30, "> 0: width scales by width_ref_depth / depth; 0 = constant"),
   };
+  for (auto& spec : ink.params)
+    if (spec.key == "crease_span_px") spec.type = ParamType::Integer;
+  for (EdgeType t : kTypes) ink.params.push_back(color_param(color_key(t), {0, 0, 0}, "linear RGB >= 0"));
   ink.validate = [](const ParamSet& p) { return filters::validate(ink_params(p)); };
-  ink.needs = [](const ParamSet& p, const std::string&) { return filters::ink_semantics(ink_params(p)); };
+  ink.needs = [](const ParamSet& p, const std::string&) {
+    const filters::InkParams ip = ink_params(p);
+    // Required planes are what detect_ink cannot do without; the rest ("?") are read when
+    // the source has them, so a G-buffer without ids still inks.
+    std::vector<std::string> needs;
+    if (ip.silhouette || ip.border) needs.push_back(gbuffer::kDepth);
+    if (ip.crease) needs.push_back(gbuffer::kNormal);
+    for (const auto& s : filters::ink_semantics(ip)) {
+      if (std::find(needs.begin(), needs.end(), s) == needs.end()) needs.push_back("?" + s);
+    }
+    return needs;
+  };
   ink.run = run_ink;
   types[ink.name] = ink;
 }

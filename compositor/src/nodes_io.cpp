@@ -36,12 +36,15 @@ Status run_read_exr(NodeContext& ctx) {
   if (!overrides) return overrides.status();
   rp.overrides = *overrides;
   rp.semantics = ctx.semantics;
+  rp.optional_semantics = ctx.optional_semantics;
   rp.background.depth_cutoff = p.number("background_depth");
   rp.limits.max_pixels = static_cast<std::uint64_t>(p.number("max_pixels"));
   auto gb = gbuffer::read_gbuffer(p.text("file"), rp);
   if (!gb) return gb.status();
+  std::vector<std::string> planes;
+  for (const auto& [name, plane] : gb->planes) planes.push_back(name);
   ctx.notes.push_back("read " + p.text("file") + " (" + std::to_string(gb->width) + "x" +
-                      std::to_string(gb->height) + "), planes: " + join(ctx.semantics));
+                      std::to_string(gb->height) + "), planes: " + join(planes));
   for (const auto& n : gb->notes) ctx.notes.push_back(n);
   const bool wants_normal = gb->has(gbuffer::kNormal);
   if (!p.text("camera").empty()) {
@@ -53,7 +56,7 @@ Status run_read_exr(NodeContext& ctx) {
     }
   } else if (wants_normal) {
     ctx.notes.push_back("no camera: normals kept in the file's space (Blender writes world space); "
-                        "crease angles do not depend on it, view-dependent nodes would");
+                        "crease angles do not depend on it; border lines need view-space normals and stay off");
   }
   ctx.outputs["gbuffer"] = Value::of_gbuffer(std::make_shared<gbuffer::GBuffer>(std::move(*gb)));
   return {};
@@ -72,7 +75,10 @@ Status run_gbuffer_input(NodeContext& ctx) {
   Value v = Value::of_gbuffer(std::shared_ptr<const gbuffer::GBuffer>(gb, [](const gbuffer::GBuffer*) {}));
   v.owned = false;
   ctx.outputs["gbuffer"] = v;
-  ctx.notes.push_back("caller's G-buffer \"" + name + "\", planes used: " + join(ctx.semantics));
+  std::vector<std::string> used = ctx.semantics;
+  for (const auto& s : ctx.optional_semantics)
+    if (gb->has(s)) used.push_back(s);
+  ctx.notes.push_back("caller's G-buffer \"" + name + "\", planes used: " + join(used));
   return {};
 }
 

@@ -27,6 +27,7 @@ Expected<Results> run(const Plan& plan, const RunInputs& inputs, Trace* trace) {
     ctx.node = step.node;
     ctx.params = &step.params;
     ctx.semantics = step.semantics;
+    ctx.optional_semantics = step.optional_semantics;
     ctx.run_inputs = &inputs;
     for (const auto& [port, src] : step.inputs) {
       auto it = alive.find(src);

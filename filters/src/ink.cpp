@@ -1,4 +1,4 @@
-// detect_ink: wires the validity masks and the two edge classifiers together.
+// detect_ink: validity, the five edge classifiers, priorities, styling.
 #include <inkwell/filters/ink.h>
 
 #include "ink_internal.h"
@@ -26,18 +26,22 @@ bool known_kernel(KernelKind k) {
 }
 
 // A plane the params need: present, width x height, `channels` channels, sized consistently.
-Status find_plane(const gbuffer::GBuffer& gb, const char* semantic, int channels, const char* reason,
-                  const PlaneF*& out) {
-  out = gb.find(semantic);
-  if (!out) return Status::input_error(std::string("ink: needs the ") + semantic + " plane (" + reason + ")");
-  if (!out->same_size(gb.width, gb.height) || out->channels != channels ||
-      out->data.size() != out->pixel_count() * static_cast<size_t>(channels)) {
+Status check_plane(const gbuffer::GBuffer& gb, const PlaneF* plane, const char* semantic, int channels) {
+  if (!plane->same_size(gb.width, gb.height) || plane->channels != channels ||
+      plane->data.size() != plane->pixel_count() * static_cast<size_t>(channels)) {
     std::ostringstream s;
-    s << "ink: the " << semantic << " plane is " << out->width << "x" << out->height << "x" << out->channels
+    s << "ink: the " << semantic << " plane is " << plane->width << "x" << plane->height << "x" << plane->channels
       << ", expected " << gb.width << "x" << gb.height << "x" << channels;
     return Status::input_error(s.str());
   }
   return {};
+}
+
+Status require_plane(const gbuffer::GBuffer& gb, const char* semantic, int channels, const char* reason,
+                     const PlaneF*& out) {
+  out = gb.find(semantic);
+  if (!out) return Status::input_error(std::string("ink: needs the ") + semantic + " plane (" + reason + ")");
+  return check_plane(gb, out, semantic, channels);
 }
 
 // gb.valid, or all-valid when the G-buffer carries no mask.
@@ -58,7 +62,24 @@ Status validity(const gbuffer::GBuffer& gb, Mask& out) {
   return {};
 }
 
+bool has(const std::vector<std::string>& list, const char* s) {
+  return list.empty() || std::find(list.begin(), list.end(), s) != list.end();
+}
+
+constexpr size_t idx(EdgeType t) { return static_cast<size_t>(t); }
+
 }  // namespace
+
+const char* to_string(EdgeType type) {
+  switch (type) {
+    case EdgeType::Silhouette: return "silhouette";
+    case EdgeType::Border: return "border";
+    case EdgeType::Crease: return "crease";
+    case EdgeType::Material: return "material";
+    case EdgeType::Object: return "object";
+  }
+  return "?";
+}
 
 Status validate(const InkParams& p) {
   if (!known_kernel(p.kernel)) {
@@ -66,24 +87,53 @@ Status validate(const InkParams& p) {
                                " is not one of sobel3, sobel5, scharr3, prewitt3");
   }
   // Written as !(inside) so that NaN is rejected too.
-  if (!(p.depth_threshold > 0 && p.depth_threshold <= 10)) {
-    return Status::usage_error("ink: depth_threshold = " + value_text(p.depth_threshold) + " is outside (0, 10]");
+  if (!(p.depth_rel > 0 && p.depth_rel <= 10)) {
+    return Status::usage_error("ink: depth_rel = " + value_text(p.depth_rel) + " is outside (0, 10]");
   }
   if (!(p.crease_deg > 0 && p.crease_deg < 180)) {
     return Status::usage_error("ink: crease_deg = " + value_text(p.crease_deg) + " is outside (0, 180)");
   }
+  if (!(p.crease_span_px >= 1 && p.crease_span_px <= 8)) {
+    return Status::usage_error("ink: crease_span_px = " + std::to_string(p.crease_span_px) + " is outside [1, 8]");
+  }
+  if (!(p.border_facing >= 0 && p.border_facing <= 1)) {
+    return Status::usage_error("ink: border_facing = " + value_text(p.border_facing) + " is outside [0, 1]");
+  }
+  if (!(p.width_px >= 0.5f && p.width_px <= 64)) {
+    return Status::usage_error("ink: width_px = " + value_text(p.width_px) + " is outside [0.5, 64]");
+  }
+  if (!(p.width_ref_depth >= 0 && p.width_ref_depth < 1e30f)) {
+    return Status::usage_error("ink: width_ref_depth = " + value_text(p.width_ref_depth) + " is outside [0, 1e30)");
+  }
   return {};
 }
 
-std::vector<std::string> ink_semantics(const InkParams& p) {
+std::vector<std::string> ink_semantics(const InkParams& p, const std::vector<std::string>& available) {
   std::vector<std::string> out;
-  if (p.silhouette) out.emplace_back(gbuffer::kDepth);
-  if (p.crease) out.emplace_back(gbuffer::kNormal);
+  auto add = [&](const char* s, bool required) {
+    if ((required || has(available, s)) && std::find(out.begin(), out.end(), s) == out.end()) out.emplace_back(s);
+  };
+  const bool any = p.silhouette || p.border || p.crease || p.material || p.object;
+  // Required planes first; then planes used when present: depth orders the pixels of an id
+  // pair and scales widths, normals and object ids let borders be told from silhouettes.
+  add(gbuffer::kDepth, p.silhouette || p.border);
+  if (p.crease) add(gbuffer::kNormal, true);
+  if (any) add(gbuffer::kDepth, false);
+  if (p.border) add(gbuffer::kNormal, false);
+  if (p.material) add(gbuffer::kMaterialId, false);
+  if (p.object || p.border) add(gbuffer::kObjectId, false);
   return out;
 }
 
-Status detect_ink(const gbuffer::GBuffer& gb, InkMasks& out, const InkParams& p) {
+Status detect_ink(const gbuffer::GBuffer& source, InkMasks& out, const InkParams& p) {
   INKWELL_TRY(validate(p));
+  // The packed formats: the filter sees normals and depth as a renderer's RGBA8/16 target holds them.
+  gbuffer::GBuffer quantized;
+  if (p.format != GBufferFormat::Float32) {
+    INKWELL_TRY(quantize_through(source, p.format, quantized).with_context("ink: format " +
+                                                                           std::string(to_string(p.format))));
+  }
+  const gbuffer::GBuffer& gb = p.format == GBufferFormat::Float32 ? source : quantized;
   if (gb.width <= 0 || gb.height <= 0) {
     return Status::input_error("ink: the G-buffer is empty (" + std::to_string(gb.width) + "x" +
                                std::to_string(gb.height) + ")");
@@ -91,37 +141,72 @@ Status detect_ink(const gbuffer::GBuffer& gb, InkMasks& out, const InkParams& p)
   // Look up only what the params need: a plane they do not need is never read.
   const PlaneF* depth = nullptr;
   const PlaneF* normal = nullptr;
-  if (p.silhouette) INKWELL_TRY(find_plane(gb, gbuffer::kDepth, 1, "silhouette is on", depth));
-  if (p.crease) INKWELL_TRY(find_plane(gb, gbuffer::kNormal, 3, "crease is on", normal));
+  if (p.silhouette || p.border) INKWELL_TRY(require_plane(gb, gbuffer::kDepth, 1, "silhouette or border is on", depth));
+  if (p.crease) INKWELL_TRY(require_plane(gb, gbuffer::kNormal, 3, "crease is on", normal));
+  if (!depth && (depth = gb.find(gbuffer::kDepth))) INKWELL_TRY(check_plane(gb, depth, gbuffer::kDepth, 1));
+  if (!normal && p.border && (normal = gb.find(gbuffer::kNormal)))
+    INKWELL_TRY(check_plane(gb, normal, gbuffer::kNormal, 3));
+  const PlaneF* material = p.material ? gb.find(gbuffer::kMaterialId) : nullptr;
+  const PlaneF* object = (p.object || p.border) ? gb.find(gbuffer::kObjectId) : nullptr;
+  if (material) INKWELL_TRY(check_plane(gb, material, gbuffer::kMaterialId, 1));
+  if (object) INKWELL_TRY(check_plane(gb, object, gbuffer::kObjectId, 1));
 
   try {
-    InkMasks masks;
-    masks.coverage = PlaneF(gb.width, gb.height, 1, 0.f);
-    if (p.silhouette || p.crease) {
-      Mask valid;
-      INKWELL_TRY(validity(gb, valid));
-      const Mask footprint = detail::erode_box(valid, kernel_weights(p.kernel).radius());
-      if (p.silhouette) {
-        masks.silhouette = detail::background_boundary(valid);
-        PlaneF jumps;
-        INKWELL_TRY(detail::depth_edges(*depth, valid, footprint, p.kernel, p.depth_threshold, jumps)
-                        .with_context("ink"));
-        for (size_t i = 0; i < jumps.data.size(); ++i)
-          masks.silhouette.data[i] = std::max(masks.silhouette.data[i], jumps.data[i]);
+    InkMasks m;
+    const int w = gb.width, h = gb.height;
+    Mask valid;
+    INKWELL_TRY(validity(gb, valid));
+    const SeparableKernel k = kernel_weights(p.kernel);
+    PlaneF* lines = m.lines;
+
+    // 1. Centre lines per type.
+    if (p.silhouette || p.border) {
+      lines[idx(EdgeType::Silhouette)] = detail::background_boundary(valid);
+      PlaneF jumps;
+      INKWELL_TRY(detail::depth_jumps(*depth, valid, detail::erode_box(valid, k.radius()), k, p.depth_rel, jumps)
+                      .with_context("ink"));
+      PlaneF& sil = lines[idx(EdgeType::Silhouette)];
+      for (size_t i = 0; i < jumps.data.size(); ++i) sil.data[i] = std::max(sil.data[i], jumps.data[i]);
+      const bool border_ok = p.border && normal && object && gb.intrinsics.known() &&
+                             gb.normal_space == gbuffer::NormalSpace::View;
+      if (border_ok) {
+        lines[idx(EdgeType::Border)] =
+            detail::split_borders(sil, *normal, *object, *depth, gb.intrinsics, p.border_facing);
+      } else if (p.border) {
+        m.notes.push_back("border: off (needs view-space normals, camera intrinsics and object ids: pass a camera)");
       }
-      if (p.crease) {
-        INKWELL_TRY(detail::normal_edges(*normal, valid, footprint, p.kernel, p.crease_deg, masks.crease)
-                        .with_context("ink"));
-        if (p.silhouette)  // a pixel that is both is a silhouette
-          for (size_t i = 0; i < masks.crease.data.size(); ++i)
-            if (masks.silhouette.data[i] > 0) masks.crease.data[i] = 0.f;
+      if (!p.silhouette) sil = PlaneF();
+    }
+    if (p.crease) {
+      const Mask footprint = detail::erode_box(valid, k.radius() * p.crease_span_px);
+      INKWELL_TRY(detail::normal_creases(*normal, valid, footprint, k, p.crease_span_px, p.crease_deg,
+                                         lines[idx(EdgeType::Crease)])
+                      .with_context("ink"));
+    }
+    if (material) lines[idx(EdgeType::Material)] = detail::id_changes(*material, depth, valid);
+    else if (p.material) m.notes.push_back("material: off (no material id plane)");
+    if (p.object && object) lines[idx(EdgeType::Object)] = detail::id_changes(*object, depth, valid);
+    else if (p.object) m.notes.push_back("object: off (no object id plane)");
+
+    // 2. One type per pixel, in priority order (silhouette > border > crease > material > object).
+    PlaneF taken(w, h, 1, 0.f);
+    for (PlaneF& l : m.lines) {
+      if (l.empty()) continue;
+      for (size_t i = 0; i < l.data.size(); ++i) {
+        if (taken.data[i] > 0) l.data[i] = 0.f;
+        if (l.data[i] > 0) taken.data[i] = 1.f;
       }
     }
-    for (const PlaneF* m : {&masks.silhouette, &masks.crease})
-      if (!m->empty())
-        for (size_t i = 0; i < m->data.size(); ++i)
-          masks.coverage.data[i] = std::max(masks.coverage.data[i], m->data[i]);
-    out = std::move(masks);
+
+    // 3. Width and anti-aliasing; the union of the styled types.
+    m.coverage = PlaneF(w, h, 1, 0.f);
+    for (int t = 0; t < kEdgeTypeCount; ++t) {
+      if (m.lines[t].empty()) continue;
+      INKWELL_TRY(detail::stroke(m.lines[t], depth, p.width_px, p.width_ref_depth, m.styled[t]));
+      for (size_t i = 0; i < m.coverage.data.size(); ++i)
+        m.coverage.data[i] = std::max(m.coverage.data[i], m.styled[t].data[i]);
+    }
+    out = std::move(m);
   } catch (const std::bad_alloc&) {
     return Status::input_error("ink: out of memory for the masks of a " + std::to_string(gb.width) + "x" +
                                std::to_string(gb.height) + " G-buffer");

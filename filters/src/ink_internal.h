@@ -1,8 +1,10 @@
-// Private pieces of detect_ink (not installed): validity masks and the two
-// edge classifiers. Every mask is width x height, 1 channel, values {0, 1}.
+// Private pieces of detect_ink (not installed): validity masks, the edge
+// classifiers and line styling. Every mask is width x height, 1 channel, {0, 1}
+// unless it says otherwise.
 #pragma once
 
 #include <inkwell/filters/kernels.h>
+#include <inkwell/gbuffer/gbuffer.h>
 #include <inkwell/gbuffer/plane.h>
 #include <inkwell/gbuffer/status.h>
 
@@ -23,18 +25,31 @@ void for_each_row(int height, const Body& body) {
 /// Outside the image counts as the replicated edge pixel, which is already in the box. O(pixels * r).
 Mask erode_box(const Mask& valid, int radius);
 
-/// 1 on a valid pixel with an invalid 8-neighbour and on an invalid pixel with a valid
-/// one: a ~2 px line centred on the surface/background boundary. O(pixels).
+/// 1 on a valid pixel with an invalid 8-neighbour: the surface side of the
+/// surface/background boundary (the nearer side: background is infinitely far). O(pixels).
 PlaneF background_boundary(const Mask& valid);
 
-/// 1 where |normalised grad depth| / depth > threshold, on pixels whose kernel footprint
-/// is valid (`footprint`) and whose depth is > 0. Invalid depth never enters the filter.
-Status depth_edges(const PlaneF& depth, const Mask& valid, const Mask& footprint, KernelKind kind, float threshold,
-                   PlaneF& out);
+/// 1 on the nearer pixel of a depth jump: -D2(1/z) / (1/z) > depth_rel along x or y, where
+/// D2 is the kernel's second-derivative taps (smoothed across), on pixels whose footprint is valid.
+Status depth_jumps(const PlaneF& depth, const Mask& valid, const Mask& footprint, const SeparableKernel& k,
+                   float depth_rel, PlaneF& out);
 
-/// 1 where |delta n| = sqrt(sum_c gx_c^2 + gy_c^2) (normalised) > 2 sin(crease_deg / 2), on pixels
-/// whose kernel footprint is valid. Invalid normals never enter the filter.
-Status normal_edges(const PlaneF& normal, const Mask& valid, const Mask& footprint, KernelKind kind,
-                    float crease_deg, PlaneF& out);
+/// 1 where the normals on either side (derivative halves, spread `span` px) differ by more
+/// than crease_deg, along x or y, on pixels whose footprint is valid. Cosines only.
+Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footprint, const SeparableKernel& k,
+                      int span, float crease_deg, PlaneF& out);
+
+/// 1 on the nearer pixel of each valid 4-neighbour pair whose ids differ.
+PlaneF id_changes(const PlaneF& ids, const PlaneF* depth, const Mask& valid);
+
+/// Moves same-object silhouette pixels whose surface faces the camera (|N.V| >= facing)
+/// from `silhouette` into the returned border mask. `nearer_object` is the object id.
+PlaneF split_borders(PlaneF& silhouette, const PlaneF& normal, const PlaneF& object_id, const PlaneF& depth,
+                     const gbuffer::Intrinsics& k, float facing);
+
+/// Coverage of a stroke of width w (px) centred on the line pixels: clamp(w/2 + 1/2 - d, 0, 1)
+/// with d the Euclidean distance to the nearest line pixel centre. `width_at` gives w per
+/// line pixel (constant or depth-scaled). O(pixels).
+Status stroke(const PlaneF& lines, const PlaneF* depth, float width_px, float width_ref_depth, PlaneF& out);
 
 }  // namespace inkwell::filters::detail

@@ -57,24 +57,43 @@ SeparableKernel kernel_weights(KernelKind kind) {
     case KernelKind::Sobel3:
       k.derivative = {-1, 0, 1};
       k.smoothing = {1, 2, 1};
+      k.second = {1, -2, 1};
       break;
     case KernelKind::Sobel5:
       k.derivative = {-1, -2, 0, 2, 1};
       k.smoothing = {1, 4, 6, 4, 1};
+      k.second = {1, 0, -2, 0, 1};  // OpenCV getDerivKernels(2, 0, 5)
       break;
     case KernelKind::Scharr3:
       k.derivative = {-1, 0, 1};
       k.smoothing = {3, 10, 3};
+      k.second = {1, -2, 1};
       break;
     case KernelKind::Prewitt3:
       k.derivative = {-1, 0, 1};
       k.smoothing = {1, 1, 1};
+      k.second = {1, -2, 1};
       break;
   }
   INKWELL_CHECK(!k.derivative.empty(), "unknown KernelKind " + std::to_string(static_cast<int>(kind)));
   check_shape(k);
   k.step_response = step_response_of(k);
   return k;
+}
+
+DerivativeHalves derivative_halves(const SeparableKernel& k, int stride) {
+  INKWELL_CHECK(stride >= 1, "derivative_halves: stride must be >= 1");
+  const int r = k.radius();
+  DerivativeHalves h;
+  h.plus.assign(static_cast<size_t>(2 * r * stride + 1), 0.f);
+  h.minus.assign(h.plus.size(), 0.f);
+  for (int i = -r; i <= r; ++i) {
+    const float d = k.derivative[static_cast<size_t>(i + r)];
+    const size_t at = static_cast<size_t>((i + r) * stride);
+    if (d > 0) h.plus[at] = d;
+    if (d < 0) h.minus[at] = -d;
+  }
+  return h;
 }
 
 }  // namespace inkwell::filters

@@ -95,6 +95,28 @@ Status sobel(const PlaneF& src, PlaneF& gx, PlaneF& gy, const SobelParams& p) {
   return {};
 }
 
+Status separable_filter(const PlaneF& src, const std::vector<float>& along_x, const std::vector<float>& along_y,
+                        PlaneF& dst) {
+  INKWELL_TRY(check_shape(src));
+  INKWELL_TRY(check_finite(src, "input"));
+  if (along_x.size() % 2 == 0 || along_y.size() % 2 == 0) {
+    return Status::usage_error("separable_filter: taps must have odd length");
+  }
+  PlaneF out;
+  try {
+    const cv::Mat s(src.height, src.width, CV_32FC(src.channels), const_cast<float*>(src.data.data()));
+    out = PlaneF(src.width, src.height, src.channels);
+    filter(s, along_x, along_y, out);
+  } catch (const cv::Exception& e) {
+    return Status::internal_error("separable_filter: OpenCV failed on a " + size_text(src) + " plane: " + e.what());
+  } catch (const std::bad_alloc&) {
+    return Status::input_error("separable_filter: out of memory for a " + size_text(src) + " float plane");
+  }
+  INKWELL_TRY(check_finite(out, "output"));
+  dst = std::move(out);
+  return {};
+}
+
 Status sobel_magnitude(const PlaneF& src, PlaneF& magnitude, const SobelParams& p) {
   PlaneF gx, gy;
   INKWELL_TRY(sobel(src, gx, gy, p));

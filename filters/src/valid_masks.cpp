@@ -33,12 +33,13 @@ PlaneF background_boundary(const Mask& valid) {
   PlaneF out(w, h, 1, 0.f);
   for_each_row(h, [&](int y) {
     for (int x = 0; x < w; ++x) {
-      const std::uint8_t v = valid.at(x, y);
-      bool differs = false;
-      // Neighbours outside the image are not background: the border is not a silhouette.
-      for (int j = std::max(0, y - 1); j <= std::min(h - 1, y + 1) && !differs; ++j)
-        for (int i = std::max(0, x - 1); i <= std::min(w - 1, x + 1) && !differs; ++i) differs = valid.at(i, j) != v;
-      out.at(x, y) = differs ? 1.f : 0.f;
+      if (!valid.at(x, y)) continue;
+      bool touches_background = false;
+      // Neighbours outside the image are not background: the image border is not a silhouette.
+      for (int j = std::max(0, y - 1); j <= std::min(h - 1, y + 1) && !touches_background; ++j)
+        for (int i = std::max(0, x - 1); i <= std::min(w - 1, x + 1) && !touches_background; ++i)
+          touches_background = !valid.at(i, j);
+      out.at(x, y) = touches_background ? 1.f : 0.f;
     }
   });
   return out;

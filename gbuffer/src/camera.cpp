@@ -155,6 +155,7 @@ Status normals_to_view(GBuffer& gb, const Camera& camera) {
     }
   }
   gb.normal_space = NormalSpace::View;
+  if (camera.fx > 0 && camera.fy > 0) gb.intrinsics = Intrinsics{camera.fx, camera.fy, camera.cx, camera.cy};
   return {};
 }
 

@@ -119,6 +119,9 @@ Status read_impl(const std::string& path, const ReadParams& p, GBuffer& gb) {
     }
   }
   INKWELL_TRY(require_semantics(path, mapping, names, wanted));
+  for (const std::string& s : p.optional_semantics) {
+    if (mapping.channels.count(s) && std::find(wanted.begin(), wanted.end(), s) == wanted.end()) wanted.push_back(s);
+  }
 
   // The frame is the display window; every part we read from must agree on it.
   std::set<int> used_parts;

@@ -213,6 +213,7 @@ Status write_exr_layers(const std::string& path, const std::vector<std::pair<std
     }
     const std::vector<std::string> chans =
         plane->channels == 1 ? std::vector<std::string>{name}
+        : name == "image"    ? std::vector<std::string>{"R", "G", "B", "A"}  // the main image: what viewers show
                              : std::vector<std::string>{name + ".R", name + ".G", name + ".B", name + ".A"};
     for (const std::string& c : chans) {
       if (!seen.insert(c).second) return Status::usage_error(path + ": channel " + c + " would be written twice");

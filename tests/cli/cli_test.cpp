@@ -49,22 +49,62 @@ TEST_F(Cli, CompositeWritesInkedPngAndSaysWhere) {
   EXPECT_EQ(files(), (std::vector<std::string>{"inked.png"}));
 }
 
+namespace {
+
+/// Pixel counts of a grey 8-bit PNG: full ink (255), partial (1..254), total.
+struct GreyCounts {
+  size_t full = 0, partial = 0, total = 0;
+  int channels = 0;
+};
+
+GreyCounts grey_counts(const fs::path& png) {
+  GreyCounts c;
+  auto in = OIIO::ImageInput::open(png.string());
+  if (!in) return c;
+  c.channels = in->spec().nchannels;
+  std::vector<unsigned char> px(in->spec().image_pixels() * c.channels);
+  if (!in->read_image(0, 0, 0, c.channels, OIIO::TypeDesc::UINT8, px.data())) return c;
+  c.total = px.size();
+  for (unsigned char v : px) {
+    c.full += v == 255;
+    c.partial += v != 0 && v != 255;
+  }
+  return c;
+}
+
+}  // namespace
+
 TEST_F(Cli, InkOutputIsAGreyCoverageImage) {
   auto r = run_cli("composite " + sample() + " -o lines.png --output ink", m_dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  auto in = OIIO::ImageInput::open((m_dir / "lines.png").string());
+  const GreyCounts aa = grey_counts(m_dir / "lines.png");
+  EXPECT_EQ(aa.channels, 1);
+  EXPECT_GT(aa.full, 1000u);  // suzanne, torus, cube and the horizon all carry lines
+  EXPECT_LT(aa.full, aa.total / 4);
+  EXPECT_GT(aa.partial, 0u);  // 2 px lines are anti-aliased by coverage
+
+  // A 1 px line has no partial pixels: coverage is written linearly (1 -> 255), never sRGB-encoded.
+  r = run_cli("composite " + sample() + " -o thin.png --output ink --set ink.width_px=1", m_dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const GreyCounts thin = grey_counts(m_dir / "thin.png");
+  EXPECT_GT(thin.full, 500u);
+  EXPECT_EQ(thin.partial, 0u);
+}
+
+TEST_F(Cli, AllOutputsGoToOneExrAsLayers) {
+  auto r = run_cli("composite " + sample() + " -o layers.exr --output all", m_dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto in = OIIO::ImageInput::open((m_dir / "layers.exr").string());
   ASSERT_TRUE(in);
-  EXPECT_EQ(in->spec().nchannels, 1);
-  std::vector<unsigned char> px(in->spec().image_pixels());
-  ASSERT_TRUE(in->read_image(0, 0, 0, 1, OIIO::TypeDesc::UINT8, px.data()));
-  size_t ink = 0, other = 0;
-  for (unsigned char v : px) {
-    ink += v == 255;
-    other += v != 0 && v != 255;
+  std::vector<std::string> names;
+  for (int c = 0; c < in->spec().nchannels; ++c) names.push_back(in->spec().channel_name(c));
+  for (const char* want : {"R", "A", "ink", "ink.silhouette", "ink.border", "ink.crease", "ink.material",
+                           "ink.object", "beauty.R"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
   }
-  EXPECT_GT(ink, 1000u);  // suzanne, torus, cube and the horizon all carry lines
-  EXPECT_LT(ink, px.size() / 4);
-  EXPECT_EQ(other, 0u);  // binary masks written linearly: 1 -> 255, never sRGB-encoded
+  r = run_cli("composite " + sample() + " -o layers.png --output image,ink", m_dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("several outputs need an .exr file"), std::string::npos) << r.err;
 }
 
 TEST_F(Cli, TraceShowsOnlyWhatRanAndWhatWasRead) {

@@ -57,7 +57,7 @@ TEST(ApplySet, ParsesAsDeclaredType) {
   Graph g = default_graph();
   ASSERT_TRUE(apply_set(g, "ink.crease_deg=30").ok());
   ASSERT_TRUE(apply_set(g, "ink.crease=false").ok());
-  ASSERT_TRUE(apply_set(g, "ink.color=1,0,0").ok());
+  ASSERT_TRUE(apply_set(g, "ink.crease_color=1,0,0").ok());
   EXPECT_EQ(std::get<double>(g.find("ink")->params.at("crease_deg")), 30.0);
   EXPECT_EQ(std::get<bool>(g.find("ink")->params.at("crease")), false);
 }

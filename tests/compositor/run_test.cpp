@@ -50,6 +50,20 @@ TEST(Compile, InkOnlyReadsNormalAndDepth) {
   EXPECT_EQ(semantics_of(*plan, "beauty"), (std::vector<std::string>{"<node culled>"}));
 }
 
+TEST(Compile, IdsAreOptionalAndIdsOffDropsThem) {
+  auto plan = compile(test::memory_graph(), {"ink"});
+  ASSERT_TRUE(plan.ok());
+  const auto& in = plan->steps.front();
+  ASSERT_EQ(in.node, "in");
+  EXPECT_EQ(in.optional_semantics, (std::vector<std::string>{"object_id", "material_id"}));
+  Graph g = test::memory_graph();
+  ASSERT_TRUE(apply_set(g, "ink.ids=false").ok());
+  ASSERT_TRUE(apply_set(g, "ink.border=false").ok());
+  auto no_ids = compile(g, {"ink"});
+  ASSERT_TRUE(no_ids.ok());
+  EXPECT_TRUE(no_ids->steps.front().optional_semantics.empty());
+}
+
 TEST(Compile, CreaseOffDropsTheNormalPlane) {
   Graph g = test::memory_graph();
   ASSERT_TRUE(apply_set(g, "ink.crease=false").ok());

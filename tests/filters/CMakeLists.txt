@@ -11,5 +11,14 @@ inkwell_add_gtest(inkwell_filters_golden_tests LABELS filters golden
   SOURCES golden_sobel_test.cpp
   LIBS inkwell::filters OpenImageIO::OpenImageIO)
 inkwell_add_gtest(inkwell_filters_sweep_tests LABELS filters sweep
-  SOURCES sweep_test.cpp
+  SOURCES sweep_test.cpp ink_invariance_test.cpp
+  LIBS inkwell::filters OpenImageIO::OpenImageIO)
+# Packed G-buffer formats: codec bounds, hard cases, and a check on the public bunny / far scenes
+# (read with OpenImageIO directly, like the golden tests; skipped without ../shared).
+inkwell_add_gtest(inkwell_filters_format_tests LABELS filters unit
+  SOURCES packed_format_test.cpp packed_format_cases_test.cpp packed_format_scene_test.cpp
+  LIBS inkwell::filters OpenImageIO::OpenImageIO)
+# Ink hard cases: non-finite and extreme inputs, tiny images, the OpenEXR test images as planes.
+inkwell_add_gtest(inkwell_filters_ink_hard_cases_tests LABELS filters unit
+  SOURCES ink_hard_cases_test.cpp
   LIBS inkwell::filters OpenImageIO::OpenImageIO)

@@ -1,15 +1,12 @@
-# Golden tests against a real line renderer: the default graph's ink on each
-# public scene, scored by ../shared/tools/ink_score.py against Blender Freestyle
-# (F1 within 2 px). Each floor is a regression guard set a little under the F1
-# measured when it was last raised (README "Accuracy" has the measured figures).
-set(INKWELL_GOLDEN_SCENES
-  "bunny:0.92" "suzanne_trio:0.78" "mechanical:0.83" "open:0.91" "far:0.91" "suzanne_trio_1080p:0.70")
-foreach(entry ${INKWELL_GOLDEN_SCENES})
-  string(REPLACE ":" ";" parts ${entry})
-  list(GET parts 0 scene)
-  list(GET parts 1 floor)
-  add_test(NAME golden.ink_f1.${scene}
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ink_f1.sh $<TARGET_FILE:inkwell> ${scene} ${floor})
-  set_tests_properties(golden.ink_f1.${scene} PROPERTIES LABELS "golden;filters" SKIP_RETURN_CODE 77
-                       TIMEOUT 300 ENVIRONMENT "${INKWELL_TEST_ENV}")
-endforeach()
+# Golden tests against a real line renderer: the default graph's ink on every scene
+# of ../shared/data/scenes, ONE parameter set for all, scored by
+# ../shared/tools/ink_score.py against Blender Freestyle (F1 within 2 px).
+# Floors: the mean published in the README ("Accuracy") minus 0.01, and a per-scene
+# floor; without ids each public scene must beat the tuned-once Sobel peer.
+add_test(NAME golden.ink_f1.with_ids
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/score_scenes.py $<TARGET_FILE:inkwell>
+                 --mode ids --mean-floor 0.972 --scene-floor 0.95)
+add_test(NAME golden.ink_f1.normal_depth_only
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/score_scenes.py $<TARGET_FILE:inkwell> --mode noids)
+set_tests_properties(golden.ink_f1.with_ids golden.ink_f1.normal_depth_only PROPERTIES
+                     LABELS "golden;filters" SKIP_RETURN_CODE 77 TIMEOUT 600 ENVIRONMENT "${INKWELL_TEST_ENV}")

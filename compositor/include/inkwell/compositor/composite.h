@@ -14,7 +14,7 @@ struct CompositeRequest {
   std::string input;                      ///< G-buffer EXR; given to the graph's read_exr node
   std::string output;                     ///< .png .tif .tiff .exr; written via a temporary file
   std::string graph_file;                 ///< empty = default_graph()
-  std::string output_name = "image";      ///< which graph output to write
+  std::string output_name = "image";      ///< graph output to write; "a,b" or "all": one EXR layer each
   std::string camera;                     ///< camera.json for every read_exr node (empty = none)
   std::string preset;                     ///< pass-name preset (empty = auto)
   std::vector<std::string> channels;      ///< --ch overrides "semantic=channels"

@@ -25,6 +25,7 @@ struct PlanStep {
   ParamSet params;
   std::map<std::string, Source> inputs;
   std::vector<std::string> semantics;  ///< for G-buffer producers: planes consumers need
+  std::vector<std::string> optional_semantics;  ///< ... and planes they use when the source has them
 };
 
 struct Plan {

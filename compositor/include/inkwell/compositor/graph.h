@@ -53,7 +53,8 @@ Expected<Graph> load_graph_file(const std::string& path);
 std::string graph_to_json(const Graph& graph);
 
 /// read_exr -> ink_lines -> over the beauty. Outputs: "image" (inked beauty, RGBA),
-/// "ink" (ink coverage, grey), "silhouette" and "crease" (per-type masks), "beauty".
+/// "ink" (all ink coverage, grey), "ink.silhouette", "ink.border", "ink.crease",
+/// "ink.material", "ink.object" (per-type coverage), "beauty".
 Graph default_graph();
 
 /// Apply one "node.key=value" assignment (--set); the value is parsed as the key's

@@ -31,8 +31,10 @@ struct NodeContext {
   const ParamSet* params = nullptr;                          ///< resolved, checked
   std::map<std::string, std::shared_ptr<const Value>> inputs;  ///< by input port
   std::map<std::string, Value> outputs;                      ///< to fill, by output port
-  /// Producers of G-buffers: the semantic planes the remaining consumers read.
+  /// Producers of G-buffers: the semantic planes the remaining consumers read, and those
+  /// they read only when the source has them (ids: a file without them still inks).
   std::vector<std::string> semantics;
+  std::vector<std::string> optional_semantics;
   const RunInputs* run_inputs = nullptr;
   std::vector<std::string> notes;  ///< facts for the trace (channels read, NaN counts, assumptions)
 };
@@ -45,7 +47,8 @@ struct NodeType {
   std::vector<ParamSpec> params;
   /// Checks across fields, after each field passed its own spec. May be empty.
   std::function<Status(const ParamSet&)> validate;
-  /// The G-buffer semantics this node reads from its gbuffer input `port`. May be empty.
+  /// The G-buffer semantics this node reads from its gbuffer input `port`; a name written
+  /// "?name" is optional (read when present). May be empty.
   std::function<std::vector<std::string>(const ParamSet&, const std::string& port)> needs;
   std::function<Status(NodeContext&)> run;
 

@@ -1,32 +1,33 @@
-// Ink lines from a G-buffer: one mask per edge type, and their union.
+// Ink lines from a G-buffer: one mask per edge type, styled, and their union.
 //
-// silhouette: a depth discontinuity (relative jump, so 5 % means 5 % at 1 m and
-//             at 1 km) or a surface pixel next to background, and vice versa.
-// crease:     the angle between neighbouring normals exceeds crease_deg. Only
-//             evaluated where the whole kernel footprint is valid surface: a
-//             background normal is never differenced.
-// A pixel that is both is a silhouette. Masks are 1 channel floats in {0, 1}
-// (coverage; anti-aliasing comes later), width x height of the G-buffer.
-//
-// Details that matter:
-// - Validity is gb.valid (1 = surface); an empty mask means every pixel is surface.
-//   Background depth and normals are never read into a gradient (they are
-//   replaced by 0 before filtering and masked out after).
-// - The background boundary is drawn on both sides (valid pixel with an invalid
-//   8-neighbour, and vice versa): ~2 px centred on the boundary, like Freestyle.
-//   The image border is not background.
-// - Depth edges: step-normalised Sobel |grad d| divided by the centre depth, only
-//   where the (2r+1)^2 kernel footprint is valid. A surface pixel with depth <= 0
-//   has no relative scale and gets no depth edge. Known limit of this first node:
-//   a plane seen at a grazing angle has a large |grad d| / d and inks as a false
-//   edge (suzanne_trio's ground at 0.05: ~19k silhouette pixels, mostly ground).
-// - Crease: |delta n| = sqrt(sum_c gx_c^2 + gy_c^2) of the step-normalised normal
-//   components vs the chord 2 sin(crease_deg / 2); footprint-valid pixels only.
-// - Only the planes of ink_semantics(p) are read; a missing one is an Input error
-//   ("ink: needs the normal plane (crease is on)"). Both types off: coverage is all 0.
+// Edge types (each pixel gets at most one, in this priority):
+//  silhouette: the nearer pixel of a depth discontinuity, or a surface pixel next
+//              to background. The depth test is the relative second difference
+//              of 1/z: -D2(1/z) / (1/z) > depth_rel on the nearer side. 1/z is an
+//              affine function of the pixel position on any plane (perspective
+//              projection), so D2 is exactly 0 on planes at any angle — the grazing
+//              ground planes get no lines — and dividing by 1/z makes it scale-free:
+//              a 1 % jump reads 1 % at 1 m and at 1 km.
+//  border:     a silhouette inside one object whose nearer surface faces the camera
+//              (|N.V| >= border_facing): a surface that ends instead of turning away
+//              (the rim of an open tube). Needs view-space normals, the camera
+//              intrinsics and the object id; without them border stays empty.
+//  crease:     the angle between the normals on either side of the pixel exceeds
+//              crease_deg: the derivative kernel's two halves (taps spread crease_span_px
+//              apart) give two smoothed normals A and B, and A.B < cos(crease_deg)|A||B|
+//              is tested as cosines, never through acos. The band this marks is thinned
+//              to the pair of adjacent pixels where the turn peaks (2 px, symmetric).
+//  material, object: the id changes between 4-neighbours; the nearer pixel of the pair
+//              carries the line.
+// Kernels are only evaluated where their whole footprint is valid surface: background
+// depth and (0,0,0) background normals never enter a filter. Centre lines are 1 px; the
+// styled masks (`coverage`, per type) draw each line width_px wide with analytic
+// coverage (the area of the pixel under a stroke of that width around the centre
+// line), not a blur of a hard mask. All masks are 1-channel floats in [0, 1].
 #pragma once
 
 #include <inkwell/filters/kernels.h>
+#include <inkwell/filters/packed_format.h>
 #include <inkwell/gbuffer/gbuffer.h>
 
 #include <string>
@@ -34,28 +35,44 @@
 
 namespace inkwell::filters {
 
+enum class EdgeType { Silhouette, Border, Crease, Material, Object };
+inline constexpr int kEdgeTypeCount = 5;
+/// "silhouette", "border", "crease", "material", "object".
+const char* to_string(EdgeType type);
+
 struct InkParams {
-  KernelKind kernel = KernelKind::Sobel3;  // edge kernel for depth and normals
-  bool silhouette = true;                   // draw depth / background edges (needs depth)
-  bool crease = true;                       // draw normal edges (needs normal)
-  float depth_threshold = 0.05f;  // relative depth jump that counts as an edge, step-normalised |grad d| / d; (0, 10]
-  float crease_deg = 60.f;        // angle between neighbouring normals that counts as a crease, degrees; (0, 180)
+  KernelKind kernel = KernelKind::Sobel3;  // edge kernel for depth (2nd order) and normals (1st order halves)
+  GBufferFormat format = GBufferFormat::Float32;  // what the filter sees: float32, or the lecture's packed rgba16 / rgba8 (cheaper, coarser)
+  bool silhouette = true;    // depth and background edges (reads depth)
+  bool border = true;        // open-surface borders (reads depth, normal, object_id; needs a camera)
+  bool crease = true;        // normal edges (reads normal)
+  bool material = true;      // material id changes (reads material_id when the file has it)
+  bool object = true;        // object id changes (reads object_id when the file has it)
+  float depth_rel = 0.01f;   // relative 2nd difference of 1/z that counts as a depth jump; (0, 10]. Accuracy: lower finds smaller jumps, and noise
+  float crease_deg = 60.f;   // angle between the normals on either side that counts as a crease, degrees; (0, 180)
+  int crease_span_px = 2;    // each side's normal is sampled this many pixels from the centre; [1, 8]
+  float border_facing = 0.5f;  // |N.V| at or above which a same-object silhouette is a border; [0, 1]
+  float width_px = 2.f;      // line width in pixels; [0.5, 64]. Cost grows with width (distance transform is O(pixels))
+  float width_ref_depth = 0; // > 0: width scales as width_px * width_ref_depth / depth (thinner far away); 0 = constant
 };
-/// Usage error naming field, value and range, e.g. "ink: crease_deg = 200 is outside (0, 180)". O(1).
 Status validate(const InkParams& p);
 
-/// The G-buffer semantic planes detect_ink reads for these params (nothing else is needed):
-/// "depth" when silhouette, "normal" when crease. O(1).
-std::vector<std::string> ink_semantics(const InkParams& p);
+/// The G-buffer semantic planes detect_ink reads for these params. Ids are optional: pass
+/// `available` (the semantics the source has; empty = assume all) so that a missing id
+/// plane turns that type off instead of failing.
+std::vector<std::string> ink_semantics(const InkParams& p, const std::vector<std::string>& available = {});
 
 struct InkMasks {
-  PlaneF silhouette;  ///< empty when p.silhouette is false
-  PlaneF crease;      ///< empty when p.crease is false
-  PlaneF coverage;    ///< union of the enabled types
+  /// Centre lines per edge type (1 px, {0,1}); empty when the type is off or cannot be computed.
+  PlaneF lines[kEdgeTypeCount];
+  /// Styled coverage per type (width and anti-aliasing applied), same emptiness as lines.
+  PlaneF styled[kEdgeTypeCount];
+  PlaneF coverage;  ///< styled union of all types
+  std::vector<std::string> notes;  ///< e.g. "border: off (no camera intrinsics)"
 };
 
-/// Fill `out` (left untouched on error). Errors: params (Usage), missing or mis-sized plane (Input).
-/// Cost: one separable filter pass per channel used (depth: 1, normal: 3) plus O(pixels) classification.
+/// Cost: a few separable filter passes (1/z: 2, normals: 4 x 3 channels) plus O(pixels)
+/// classification and one distance transform per enabled type.
 Status detect_ink(const gbuffer::GBuffer& gb, InkMasks& out, const InkParams& p = {});
 
 }  // namespace inkwell::filters

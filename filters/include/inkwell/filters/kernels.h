@@ -30,8 +30,21 @@ struct SeparableKernel {
   std::vector<float> derivative;  ///< first-derivative taps, odd length, antisymmetric
   std::vector<float> smoothing;   ///< smoothing taps, same length, symmetric
   float step_response = 1;        ///< response to a unit step (see above), > 0
+  /// Second-derivative taps, same length, symmetric, summing to 0 ([1,-2,1], Sobel5 [1,0,-2,0,1]).
+  /// Normalised so that a step from a to b reads b - a on the pixel next to it (on the a side).
+  std::vector<float> second;
   int radius() const { return static_cast<int>(derivative.size() / 2); }
 };
+
+/// The derivative split into its two sides, as non-negative taps: plus = the taps on the +x side,
+/// minus = the mirrored taps on the -x side, so derivative = plus - minus. `stride` spreads the
+/// taps `stride` pixels apart (a dilated kernel, length 2 * radius * stride + 1), measuring a
+/// change across a wider baseline with the same weights.
+struct DerivativeHalves {
+  std::vector<float> plus;
+  std::vector<float> minus;
+};
+DerivativeHalves derivative_halves(const SeparableKernel& k, int stride = 1);
 
 /// The weights of `kind` (integer-valued, as published; not normalised). Cost: O(taps).
 SeparableKernel kernel_weights(KernelKind kind);

@@ -13,6 +13,8 @@
 #include <inkwell/gbuffer/plane.h>
 #include <inkwell/gbuffer/status.h>
 
+#include <vector>
+
 namespace inkwell::filters {
 
 enum class Border { Replicate };
@@ -25,6 +27,12 @@ struct SobelParams {
 
 /// gx, gy get src's size and channel count (unchanged on error). Cost: two separable passes per channel.
 Status sobel(const PlaneF& src, PlaneF& gx, PlaneF& gy, const SobelParams& p = {});
+
+/// dst = src correlated with `along_x` (taps along x) then `along_y`, replicate border,
+/// per channel (the building block every kernel of kernels.h runs through). Taps odd length.
+/// Input must be finite. Cost: two 1D passes per channel, O(pixels * taps).
+Status separable_filter(const PlaneF& src, const std::vector<float>& along_x, const std::vector<float>& along_y,
+                        PlaneF& dst);
 
 /// Per-channel gradient magnitude sqrt(gx^2 + gy^2) (what Blender's Sobel node outputs
 /// with normalize = false). Cost: sobel() plus O(values).

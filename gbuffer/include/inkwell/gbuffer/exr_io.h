@@ -56,6 +56,7 @@ struct ReadParams {
   std::string preset;                           ///< empty = auto-detect
   std::map<std::string, std::string> overrides; ///< semantic -> channel spec (--ch)
   std::vector<std::string> semantics;           ///< planes to decode; empty = every mapped one
+  std::vector<std::string> optional_semantics;  ///< decoded when the file has them, skipped silently otherwise
   BackgroundParams background;
   ReadLimits limits;
 };
@@ -85,7 +86,7 @@ struct WriteParams {
 /// the temporary file is removed and PATH is untouched. Missing/unwritable folder: Input error.
 Status write_image(const std::string& path, const PlaneF& image, const WriteParams& p = {});
 
-/// Write several named planes into one EXR (e.g. ink.silhouette, ink.crease), same rules.
+/// Write several named planes into one EXR (a 4-channel layer named "image" becomes R,G,B,A) (e.g. ink.silhouette, ink.crease), same rules.
 /// A 1-channel layer N becomes channel `N`; a 4-channel one `N.R, N.G, N.B, N.A`. Same size required.
 Status write_exr_layers(const std::string& path, const std::vector<std::pair<std::string, const PlaneF*>>& layers,
                         const WriteParams& p = {});

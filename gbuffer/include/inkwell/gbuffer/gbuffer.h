@@ -33,12 +33,20 @@ const std::vector<std::string>& semantic_names();
 enum class NormalSpace { Unknown, World, View };
 const char* to_string(NormalSpace space);
 
+/// Pinhole intrinsics in pixels (pixel centres at col + 0.5, row + 0.5; camera looks down -Z,
+/// +Y up): the view ray of pixel (x, y) is ((x + 0.5 - cx) / fx, -(y + 0.5 - cy) / fy, -1).
+struct Intrinsics {
+  double fx = 0, fy = 0, cx = 0, cy = 0;  ///< 0 = unknown
+  bool known() const { return fx > 0 && fy > 0; }
+};
+
 struct GBuffer {
   int width = 0;
   int height = 0;
   std::map<std::string, PlaneF> planes;  ///< by semantic name
   Mask valid;                            ///< 1 = surface, 0 = background
   NormalSpace normal_space = NormalSpace::Unknown;
+  Intrinsics intrinsics;  ///< set with a camera (view-dependent ops need it)
   /// Facts a user should see in the trace: assumptions made, NaN/Inf counts.
   std::vector<std::string> notes;
 
