@@ -7,6 +7,6 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 preset=release
 if [ "${CI:-}" = "true" ]; then preset=ci; fi
-cmake --preset "$preset" >/dev/null
+cmake --preset "$preset" -DINKWELL_BUILD_TESTS=ON >/dev/null
 cmake --build --preset "$preset" -j"$(nproc)"
-ctest --preset "$preset" -j"$(nproc)"
+ctest --preset "$preset" -j"$(nproc)" --no-tests=error
