@@ -16,11 +16,29 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(gbuffer)
 add_subdirectory(filters)
+
+# The GL module (offscreen OSMesa context, GLSL filters). Optional: without OSMesa the
+# CPU paths build and test exactly as before.
+option(INKWELL_WITH_GL "Build inkwell::gl (OpenGL 4.5 core through OSMesa)" ON)
+if(INKWELL_WITH_GL)
+  find_library(INKWELL_OSMESA_LIBRARY NAMES OSMesa OSMesa32 OSMesa16)
+  find_path(INKWELL_OSMESA_INCLUDE_DIR GL/osmesa.h)
+  find_path(INKWELL_GLCOREARB_INCLUDE_DIR GL/glcorearb.h)
+  if(INKWELL_OSMESA_LIBRARY AND INKWELL_OSMESA_INCLUDE_DIR AND INKWELL_GLCOREARB_INCLUDE_DIR)
+    message(STATUS "inkwell: GL module on (OSMesa: ${INKWELL_OSMESA_LIBRARY})")
+    add_subdirectory(gl)
+  else()
+    message(WARNING "inkwell: OSMesa not found (libOSMesa, GL/osmesa.h, GL/glcorearb.h; Debian: "
+                    "libosmesa6-dev): INKWELL_WITH_GL turned OFF, the GL module and its tests are skipped")
+    set(INKWELL_WITH_GL OFF CACHE BOOL "Build inkwell::gl (OpenGL 4.5 core through OSMesa)" FORCE)
+  endif()
+endif()
 add_subdirectory(compositor)
 
 if(INKWELL_BUILD_SAMPLES)
   add_subdirectory(samples)
 endif()
+add_subdirectory(bench)
 if(INKWELL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

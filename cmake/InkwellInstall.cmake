@@ -2,14 +2,20 @@
 # own project can `find_package(inkwell)` and link `inkwell::compositor`.
 include(CMakePackageConfigHelpers)
 
-install(TARGETS inkwell_gbuffer inkwell_filters inkwell_compositor
+set(INKWELL_INSTALLED_LIBS inkwell_gbuffer inkwell_filters inkwell_compositor)
+set(INKWELL_INSTALLED_MODULES gbuffer filters compositor)
+if(TARGET inkwell_gl)
+  list(APPEND INKWELL_INSTALLED_LIBS inkwell_gl)
+  list(APPEND INKWELL_INSTALLED_MODULES gl)
+endif()
+install(TARGETS ${INKWELL_INSTALLED_LIBS}
         EXPORT inkwellTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS inkwell RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(module gbuffer filters compositor)
+foreach(module ${INKWELL_INSTALLED_MODULES})
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/include/
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()

@@ -1,0 +1,21 @@
+# inkwell::gl — offscreen OpenGL 4.5 core context (OSMesa) and GLSL filters with CPU parity.
+# OSMesa/GL are PRIVATE: no GL type in the public headers. Shaders are embedded at configure
+# time (a change to gl/shaders/* re-runs CMake), so nothing is read from the tree at run time.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fullscreen.vert INKWELL_FULLSCREEN_VERT)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/shaders/separable.frag INKWELL_SEPARABLE_FRAG)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/shaders/embed.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fullscreen.vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/separable.frag)
+
+file(GLOB INKWELL_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(inkwell_gl ${INKWELL_GL_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.cpp)
+add_library(inkwell::gl ALIAS inkwell_gl)
+set_target_properties(inkwell_gl PROPERTIES EXPORT_NAME gl OUTPUT_NAME inkwell_gl)
+target_include_directories(inkwell_gl PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(inkwell_gl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(inkwell_gl SYSTEM PRIVATE ${INKWELL_OSMESA_INCLUDE_DIR} ${INKWELL_GLCOREARB_INCLUDE_DIR})
+# A plain library path (not an imported target) keeps the exported package free of OSMesa.
+target_link_libraries(inkwell_gl PUBLIC inkwell_gbuffer inkwell_filters PRIVATE $<BUILD_INTERFACE:${INKWELL_OSMESA_LIBRARY}>)
+inkwell_target_defaults(inkwell_gl)

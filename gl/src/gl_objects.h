@@ -1,0 +1,44 @@
+// Shader program building and float textures. Private to inkwell_gl; a Program needs its
+// context current while it lives and when it dies (unless released to a PassCache).
+#pragma once
+
+#include "gl_api.h"
+
+#include <inkwell/gbuffer/status.h>
+
+#include <string>
+
+namespace inkwell::gl::detail {
+
+class Program {
+ public:
+  explicit Program(const GlApi& gl) : m_gl(gl) {}
+  ~Program() {
+    if (m_id) m_gl.DeleteProgram(m_id);
+  }
+  Program(const Program&) = delete;
+  Program& operator=(const Program&) = delete;
+  /// Compiles and links; the error names the stage and carries the driver's log.
+  Status build(const char* name, const char* vertex_source, const char* fragment_source);
+  GLuint id() const { return m_id; }
+  GLint uniform(const char* name) const { return m_gl.GetUniformLocation(m_id, name); }
+  /// Hands the program over (to a PassCache); this holder no longer deletes it.
+  GLuint release() {
+    const GLuint id = m_id;
+    m_id = 0;
+    return id;
+  }
+
+ private:
+  const GlApi& m_gl;
+  GLuint m_id = 0;
+};
+
+/// An RGBA32F (or R32F/RG32F for 1/2 channels) w x h texture, NEAREST, CLAMP_TO_EDGE,
+/// filled from `data` (rows bottom-up in GL terms = Plane row 0 first) or left undefined.
+void define_float_texture(const GlApi& gl, GLuint tex, int w, int h, int channels, const float* data);
+
+/// GL_RED/GL_RG/GL_RGB/GL_RGBA for 1..4 channels.
+GLenum pixel_format(int channels);
+
+}  // namespace inkwell::gl::detail

@@ -1,0 +1,40 @@
+// One offscreen context per test executable (driver start-up costs milliseconds each time).
+#pragma once
+
+#include <inkwell/gl/context.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+namespace inkwell::test {
+
+/// The context parameters for this run: 4.5, except under GALLIUM_DRIVER=softpipe, which offers
+/// 3.3 core in Mesa 22.3 (the GLSL filters are GLSL 330 for that reason).
+inline gl::ContextParams test_context_params() {
+  gl::ContextParams p;
+  const char* d = std::getenv("GALLIUM_DRIVER");
+  if (d && std::string(d) == "softpipe") p.major = 3, p.minor = 3;
+  return p;
+}
+
+/// The shared context, or nullptr with a gtest failure (the GL module was built, so a
+/// context must be available: no silent skip).
+inline gl::Context* test_context() {
+  static std::unique_ptr<gl::Context> ctx = [] {
+    auto c = gl::create_offscreen_context(test_context_params());
+    if (!c) {
+      std::fprintf(stderr, "%s\n", c.status().message().c_str());
+      return std::unique_ptr<gl::Context>();
+    }
+    std::printf("[gl] %s | %s\n", (*c)->renderer().c_str(), (*c)->version().c_str());
+    return std::move(*c);
+  }();
+  if (!ctx) ADD_FAILURE() << "no OpenGL context";
+  return ctx.get();
+}
+
+}  // namespace inkwell::test
