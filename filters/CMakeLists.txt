@@ -6,5 +6,5 @@ set_target_properties(inkwell_filters PROPERTIES EXPORT_NAME filters OUTPUT_NAME
 target_include_directories(inkwell_filters PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(inkwell_filters PUBLIC inkwell_gbuffer PRIVATE opencv_core opencv_imgproc TBB::tbb)
+target_link_libraries(inkwell_filters PUBLIC inkwell_gbuffer PRIVATE opencv_core opencv_imgproc opencv_ximgproc TBB::tbb)
 inkwell_target_defaults(inkwell_filters)

@@ -1,9 +1,10 @@
-// score_lines: threshold, Zhang-Suen skeletons, distance-transform matching.
+// score_lines: threshold, Zhang-Suen skeletons (OpenCV ximgproc), distance-transform matching.
 // Mirrors shared/tools/ink_score.py step by step (see line_score.h).
 #include <inkwell/filters/line_score.h>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/ximgproc.hpp>
 
 #include <cmath>
 #include <cstdint>
@@ -16,31 +17,6 @@ namespace {
 
 std::string size_text(const PlaneF& p) {
   return std::to_string(p.width) + "x" + std::to_string(p.height) + "x" + std::to_string(p.channels);
-}
-
-/// One Zhang-Suen sub-iteration (`second` picks the second rule set), all decisions taken on
-/// the image as it was before the sub-iteration (as OpenCV's marker image). Returns pixels removed.
-size_t thin_pass(Mask& m, bool second, std::vector<size_t>& marked) {
-  const int w = m.width, h = m.height;
-  marked.clear();
-  for (int y = 1; y < h - 1; ++y) {
-    const std::uint8_t* up = m.row(y - 1);
-    const std::uint8_t* mid = m.row(y);
-    const std::uint8_t* dn = m.row(y + 1);
-    for (int x = 1; x < w - 1; ++x) {
-      if (!mid[x]) continue;  // removing a background pixel changes nothing
-      const int p2 = up[x], p3 = up[x + 1], p4 = mid[x + 1], p5 = dn[x + 1];
-      const int p6 = dn[x], p7 = dn[x - 1], p8 = mid[x - 1], p9 = up[x - 1];
-      const int a = (p2 == 0 && p3 == 1) + (p3 == 0 && p4 == 1) + (p4 == 0 && p5 == 1) + (p5 == 0 && p6 == 1) +
-                    (p6 == 0 && p7 == 1) + (p7 == 0 && p8 == 1) + (p8 == 0 && p9 == 1) + (p9 == 0 && p2 == 1);
-      const int b = p2 + p3 + p4 + p5 + p6 + p7 + p8 + p9;
-      const int m1 = second ? p2 * p4 * p8 : p2 * p4 * p6;
-      const int m2 = second ? p2 * p6 * p8 : p4 * p6 * p8;
-      if (a == 1 && b >= 2 && b <= 6 && m1 == 0 && m2 == 0) marked.push_back(static_cast<size_t>(y) * w + x);
-    }
-  }
-  for (size_t i : marked) m.data[i] = 0;
-  return marked.size();
 }
 
 Mask threshold(const PlaneF& p, float level) {
@@ -88,11 +64,20 @@ Status validate(const LineScoreParams& p) {
 }
 
 void thin_zhang_suen(Mask& mask) {
-  for (auto& v : mask.data) v = v ? 1 : 0;
-  std::vector<size_t> marked;
-  for (;;) {
-    const size_t removed = thin_pass(mask, false, marked) + thin_pass(mask, true, marked);
-    if (removed == 0) break;
+  if (mask.empty()) return;
+  // OpenCV's contrib thinning: the very routine ink_score.py calls (cv2.ximgproc.thinning).
+  cv::Mat m(mask.height, mask.width, CV_8U);
+  for (int y = 0; y < mask.height; ++y) {
+    const std::uint8_t* src = mask.row(y);
+    auto* dst = m.ptr<std::uint8_t>(y);
+    for (int x = 0; x < mask.width; ++x) dst[x] = src[x] ? 255 : 0;
+  }
+  cv::Mat thin;
+  cv::ximgproc::thinning(m, thin, cv::ximgproc::THINNING_ZHANGSUEN);
+  for (int y = 0; y < mask.height; ++y) {
+    const auto* src = thin.ptr<std::uint8_t>(y);
+    std::uint8_t* dst = mask.row(y);
+    for (int x = 0; x < mask.width; ++x) dst[x] = src[x] ? 1 : 0;
   }
 }
 
