@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
@@ -140,7 +141,12 @@ Expected<std::vector<SweepRow>> run_sweep(const SweepRequest& r, std::vector<Pla
     if (!outs->scored.empty()) {
       const Value* v = find_output(*res, outs->scored);
       if (!v || !v->plane) return Status::internal_error(where + ": no plane for output " + outs->scored);
-      Status s = filters::score_lines(*v->plane, reference, row.score, r.score);
+      // Score the coverage as `composite -o x.png` writes it (8 bit, linear): a width-2 line's
+      // neighbours carry exactly 0.5, which reads 128/255 > 0.5 in the PNG but not in float, so
+      // scoring the float plane would disagree with ink_score.py on the written file.
+      PlaneF as_written = *v->plane;
+      for (float& c : as_written.data) c = std::round(std::clamp(c, 0.f, 1.f) * 255.f) / 255.f;
+      Status s = filters::score_lines(as_written, reference, row.score, r.score);
       if (!s.ok()) return s.with_context("--ref " + r.reference + " vs output \"" + outs->scored + "\"");
       row.scored = true;
     }

@@ -10,6 +10,7 @@ inkwell_add_gtest(sweep_image_read_tests LABELS gbuffer unit
 inkwell_add_gtest(sweep_tests LABELS compositor sweep
   SOURCES sweep_test.cpp sweep_errors_test.cpp
   LIBS inkwell::compositor nlohmann_json::nlohmann_json)
+add_dependencies(sweep_tests inkwell)
 inkwell_add_gtest(sweep_cli_tests LABELS cli sweep
   SOURCES sweep_cli_test.cpp
   LIBS inkwell::gbuffer)

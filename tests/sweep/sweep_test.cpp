@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -188,15 +189,13 @@ TEST(Sweep, WideSheetsAreScaledDown) {
 
 TEST(Sweep, JsonMetricsAndScoresAgainstAReference) {
   const fs::path dir = temp_dir("json");
-  // Reference: the sample's own ink at crease_deg 45, so that row must score 1. Written as
-  // float EXR: 8-bit PNG would round coverage 0.5 (not ink) up to 128/255 (ink).
+  // Reference: the sample's own ink at crease_deg 45, written as `composite -o x.png` writes it
+  // (8-bit PNG, the form the sweep scores), so that row must score 1.
   auto base = sample_sweep({"ink.crease_deg=45"});
   std::vector<PlaneF> ref_tile;
   ASSERT_TRUE(run_sweep(base, &ref_tile).ok());
-  const std::string ref = (dir / "ref.exr").string();
-  inkwell::gbuffer::WriteParams exact;
-  exact.type = inkwell::gbuffer::SampleType::Float;
-  ASSERT_TRUE(inkwell::gbuffer::write_image(ref, ref_tile.at(0), exact).ok());
+  const std::string ref = (dir / "ref.png").string();
+  ASSERT_TRUE(inkwell::gbuffer::write_image(ref, ref_tile.at(0)).ok());
 
   auto r = sample_sweep({"ink.crease_deg=20,45,90"});
   r.reference = ref;
@@ -242,4 +241,40 @@ TEST(Sweep, ImageOutputScoresTheInkMaskAgainstFreestyle) {
                 row.score.f1, row.score.precision, row.score.recall);
   }
   EXPECT_EQ(tiles.at(0).channels, 4);
+}
+
+// A sweep's F1 is the F1 of the file `inkwell composite --output ink` writes for the same
+// parameters (8-bit PNG, read back as ink_score.py reads it). Sobel5 is the case where scoring
+// the float plane disagreed: its width-2 lines have neighbours at exactly 0.5 coverage.
+TEST(Sweep, ScoreEqualsTheScoreOfTheWrittenPng) {
+  INKWELL_REQUIRE_SHARED(exr, "scenes/bunny/gbuffer.exr");
+  INKWELL_REQUIRE_SHARED(camera, "scenes/bunny/camera.json");
+  INKWELL_REQUIRE_SHARED(ref, "scenes/bunny/freestyle.png");
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("inkwell_sweep_png_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string png = (dir / "lines.png").string();
+  const std::string cmd = "'" + inkwell::test::cli_path() + "' composite '" + exr + "' --camera '" + camera +
+                          "' -o '" + png + "' --output ink --set ink.kernel=sobel5 >/dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  auto written = inkwell::gbuffer::read_line_image(png);
+  auto reference = inkwell::gbuffer::read_line_image(ref);
+  ASSERT_TRUE(written.ok() && reference.ok());
+  inkwell::filters::LineScore direct;
+  ASSERT_TRUE(inkwell::filters::score_lines(*written, *reference, direct).ok());
+
+  inkwell::compositor::SweepRequest r;
+  r.base.input = exr;
+  r.base.camera = camera;
+  r.base.output_name = "ink";
+  auto axis = inkwell::compositor::parse_vary("ink.kernel=sobel5");
+  ASSERT_TRUE(axis.ok());
+  r.axes = {*axis};
+  r.reference = ref;
+  auto rows = run_sweep(r);
+  ASSERT_TRUE(rows.ok()) << rows.status().message();
+  ASSERT_EQ(rows->size(), 1u);
+  EXPECT_DOUBLE_EQ((*rows)[0].score.f1, direct.f1);
+  EXPECT_EQ((*rows)[0].score.ours_px, direct.ours_px);
+  std::filesystem::remove_all(dir);
 }
