@@ -13,9 +13,11 @@ find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(TBB CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)
 
 add_subdirectory(gbuffer)
 add_subdirectory(filters)
+add_subdirectory(scene)
 
 # The GL module (offscreen OSMesa context, GLSL filters). Optional: without OSMesa the
 # CPU paths build and test exactly as before.

@@ -6,8 +6,14 @@ set_target_properties(inkwell_compositor PROPERTIES EXPORT_NAME compositor OUTPU
 target_include_directories(inkwell_compositor PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(inkwell_compositor PUBLIC inkwell_gbuffer inkwell_filters
+target_link_libraries(inkwell_compositor PUBLIC inkwell_gbuffer inkwell_filters inkwell_scene
                       PRIVATE nlohmann_json::nlohmann_json TBB::tbb)
+# The GL backend (render verb, backend=gl on ink nodes) when inkwell::gl is built; without it
+# those features answer with a clear error and everything else works.
+if(TARGET inkwell_gl)
+  target_link_libraries(inkwell_compositor PRIVATE inkwell_gl)
+  target_compile_definitions(inkwell_compositor PRIVATE INKWELL_HAVE_GL=1)
+endif()
 inkwell_target_defaults(inkwell_compositor)
 
 file(GLOB INKWELL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

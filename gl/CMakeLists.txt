@@ -1,11 +1,20 @@
 # inkwell::gl — offscreen OpenGL 4.5 core context (OSMesa) and GLSL filters with CPU parity.
 # OSMesa/GL are PRIVATE: no GL type in the public headers. Shaders are embedded at configure
 # time (a change to gl/shaders/* re-runs CMake), so nothing is read from the tree at run time.
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fullscreen.vert INKWELL_FULLSCREEN_VERT)
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/shaders/separable.frag INKWELL_SEPARABLE_FRAG)
+# Every gl/shaders/*.vert|*.frag is embedded at configure time under its file name
+# (detail::shader_source("separable.frag")); a change there re-runs CMake, and nothing
+# is read from the tree at run time.
+file(GLOB INKWELL_GL_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.vert
+     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl)
+list(SORT INKWELL_GL_SHADERS)
+set(INKWELL_SHADER_TABLE "")
+foreach(shader ${INKWELL_GL_SHADERS})
+  get_filename_component(shader_name ${shader} NAME)
+  file(READ ${shader} shader_text)
+  string(APPEND INKWELL_SHADER_TABLE "    {\"${shader_name}\", R\"inkwell_glsl(${shader_text})inkwell_glsl\"},\n")
+endforeach()
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/shaders/embed.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.cpp @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fullscreen.vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/separable.frag)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${INKWELL_GL_SHADERS})
 
 file(GLOB INKWELL_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(inkwell_gl ${INKWELL_GL_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.cpp)
@@ -17,5 +26,5 @@ target_include_directories(inkwell_gl PUBLIC
 target_include_directories(inkwell_gl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(inkwell_gl SYSTEM PRIVATE ${INKWELL_OSMESA_INCLUDE_DIR} ${INKWELL_GLCOREARB_INCLUDE_DIR})
 # A plain library path (not an imported target) keeps the exported package free of OSMesa.
-target_link_libraries(inkwell_gl PUBLIC inkwell_gbuffer inkwell_filters PRIVATE $<BUILD_INTERFACE:${INKWELL_OSMESA_LIBRARY}>)
+target_link_libraries(inkwell_gl PUBLIC inkwell_gbuffer inkwell_filters inkwell_scene PRIVATE $<BUILD_INTERFACE:${INKWELL_OSMESA_LIBRARY}>)
 inkwell_target_defaults(inkwell_gl)

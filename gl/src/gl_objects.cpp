@@ -32,6 +32,8 @@ GLuint compile(const GlApi& gl, GLenum stage, const char* source, std::string& e
 }  // namespace
 
 Status Program::build(const char* name, const char* vertex_source, const char* fragment_source) {
+  if (!vertex_source || !fragment_source)
+    return Status::internal_error(std::string("OpenGL: ") + name + ": shader source not embedded");
   std::string error;
   const GLuint vs = compile(m_gl, GL_VERTEX_SHADER, vertex_source, error);
   if (!vs) return Status::internal_error(std::string("OpenGL: ") + name + ": vertex shader: " + error);

@@ -4,6 +4,9 @@
 
 #include "gl_api.h"
 
+#include <map>
+#include <string>
+
 namespace inkwell::gl::detail {
 
 struct PassCache {
@@ -16,6 +19,11 @@ struct PassCache {
   GLuint tex[3] = {0, 0, 0};
   GLuint fbo[2] = {0, 0};
   int width = 0, height = 0, channels = 0;  ///< what tex[] holds (channels 1..4)
+
+  /// Other passes' programs by name ("gbuffer", "ink.depth", ...), built on first use.
+  std::map<std::string, GLuint> programs;
+  // Passes that keep textures or framebuffers between calls add their own member below
+  // (one struct per pass, GL names only), never reuse another pass's.
 };
 
 }  // namespace inkwell::gl::detail

@@ -1,10 +1,10 @@
-// GLSL sources embedded at build time (gl/shaders/*, see gl/CMakeLists.txt).
+// GLSL sources embedded at build time (every gl/shaders/* file, see gl/CMakeLists.txt).
 #pragma once
 
 namespace inkwell::gl::detail {
 
-extern const char* const kFullscreenVert;  ///< fullscreen.vert
-extern const char* const kSeparableFrag;   ///< separable.frag
+/// The text of gl/shaders/<name> ("separable.frag"), or nullptr if no such file was embedded.
+const char* shader_source(const char* name);
 
 /// Upper bound on taps per 1D pass (u_taps' size in separable.frag).
 constexpr int kMaxTaps = 63;

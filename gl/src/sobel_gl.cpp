@@ -102,7 +102,7 @@ class Runner {
   Status setup() {
     if (!m_c.separable) {
       detail::Program prog(m_gl);
-      INKWELL_TRY(prog.build("separable.frag", detail::kFullscreenVert, detail::kSeparableFrag));
+      INKWELL_TRY(prog.build("separable.frag", detail::shader_source("fullscreen.vert"), detail::shader_source("separable.frag")));
       m_c.u_src = prog.uniform("u_src");
       m_c.u_count = prog.uniform("u_count");
       m_c.u_taps = prog.uniform("u_taps");

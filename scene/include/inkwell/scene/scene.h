@@ -1,0 +1,84 @@
+// Scene: meshes placed in world space, their materials, lights and a camera, as a
+// G-buffer pass (and later the toon and fur passes) draws them.
+//
+// A scene comes from inkwell's scene JSON (samples/scenes/README.md describes the keys),
+// from a Blender export's scene.json (files.geometry + objects[].obj_group/pass_index,
+// as in ../shared/data/scenes), or from a single mesh file plus a camera.
+// Conventions: world space is right-handed; the camera looks down its -Z with +Y up
+// (OpenGL / Blender camera space); matrices are row-major and transform column vectors
+// (p_world = model * [x y z 1]^T), as in Blender's camera.json.
+#pragma once
+
+#include <inkwell/gbuffer/status.h>
+#include <inkwell/scene/mesh.h>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace inkwell::scene {
+
+using Mat4 = std::array<std::array<double, 4>, 4>;  ///< row-major, column vectors
+Mat4 identity();
+
+/// A pinhole camera in pixels, with the clip range the pass projects with.
+struct RenderCamera {
+  int width = 960, height = 540;     // image size in pixels, [1, 16384]
+  double fx = 0, fy = 0;             // focal lengths in pixels, > 0
+  double cx = 0, cy = 0;             // principal point in pixels (pixel centres at col + 0.5, row 0 = top)
+  double near_clip = 0.1;            // scene units, > 0
+  double far_clip = 1000;            // scene units, > near_clip
+  Mat4 view = identity();            // world -> camera (rigid)
+  std::string source;                // "camera.json", "look-at in scene.json", ...
+};
+Status validate(const RenderCamera& c);
+
+/// look-at camera: eye, target, up in world space; vertical field of view in degrees (0, 180).
+Expected<RenderCamera> look_at_camera(const std::array<double, 3>& eye, const std::array<double, 3>& target,
+                                      const std::array<double, 3>& up, double fov_y_deg, int width, int height,
+                                      double near_clip, double far_clip);
+
+/// Blender's camera.json (resolution, intrinsics_px, view_matrix, clip_start, clip_end).
+Expected<RenderCamera> load_render_camera(const std::string& camera_json);
+
+/// Same camera at another resolution (intrinsics scaled; aspect may change: fx, fy scale apart).
+RenderCamera resized(const RenderCamera& c, int width, int height);
+
+struct Material {
+  std::string name;
+  int id = 1;                                   // material id written to the G-buffer, >= 1
+  std::array<float, 4> base_color{0.8f, 0.8f, 0.8f, 1.f};  // scene-linear Rec.709 RGBA
+};
+
+struct Light {
+  enum class Type { Sun, Point } type = Type::Sun;
+  std::array<double, 3> direction{0, 0, -1};    // Sun: direction light travels, world space
+  std::array<double, 3> position{0, 0, 0};      // Point: world position
+  std::array<float, 3> color{1, 1, 1};          // linear RGB
+  float energy = 1;                             // Sun: W/m^2, Point: W
+};
+
+/// One mesh placed in the world. Its ids are already the G-buffer's (remapped by the loader).
+struct MeshInstance {
+  std::string name;      // object name (for messages and the trace)
+  TriangleMesh mesh;
+  Mat4 model = identity();  // object -> world
+};
+
+struct Scene {
+  std::vector<MeshInstance> meshes;
+  std::vector<Material> materials;   // materials[i].id is what the triangles carry
+  std::vector<Light> lights;
+  std::optional<RenderCamera> camera;
+  std::vector<std::string> notes;    // assumptions and repairs, for the trace
+  size_t triangle_count() const;
+};
+
+/// A scene JSON (inkwell's or a Blender export's, told apart by their keys) or a mesh file
+/// (.obj/.ply/.off/.stl: one instance, identity model, no camera). Relative paths resolve
+/// against the JSON's folder. Errors name the file and key
+/// ("scene.json: meshes[2].transform: expected 16 numbers").
+Expected<Scene> load_scene(const std::string& path);
+
+}  // namespace inkwell::scene
