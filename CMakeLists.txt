@@ -18,6 +18,7 @@ find_package(OpenMesh CONFIG REQUIRED)
 add_subdirectory(gbuffer)
 add_subdirectory(filters)
 add_subdirectory(scene)
+add_subdirectory(toon)
 
 # The GL module (offscreen OSMesa context, GLSL filters). Optional: without OSMesa the
 # CPU paths build and test exactly as before.

@@ -9,6 +9,7 @@ namespace inkwell::compositor {
 void add_io_nodes(std::map<std::string, NodeType>& types);
 void add_ink_nodes(std::map<std::string, NodeType>& types);
 void add_blend_nodes(std::map<std::string, NodeType>& types);
+void add_toon_nodes(std::map<std::string, NodeType>& types);
 
 namespace {
 
@@ -19,6 +20,7 @@ std::map<std::string, NodeType>& registry() {
     add_io_nodes(t);
     add_ink_nodes(t);
     add_blend_nodes(t);
+    add_toon_nodes(t);
     return t;
   }();
   return types;

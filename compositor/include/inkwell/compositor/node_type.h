@@ -2,7 +2,8 @@
 // planes it reads) and the one call it makes. A node wraps one op; the math
 // lives in the modules (filters::detect_ink, compositor::over, ...).
 //
-// Built-in types: read_exr, gbuffer_input, pass, ink_lines, over, multiply, mix.
+// Built-in types: read_exr, gbuffer_input, pass, ink_lines, over, multiply, mix, cel_shade,
+// gooch_shade.
 // A renderer can register its own with register_node_type().
 #pragma once
 
