@@ -13,5 +13,5 @@ target_include_directories(inkwell_toon PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(inkwell_toon PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
-target_link_libraries(inkwell_toon PUBLIC inkwell_gbuffer PRIVATE TBB::tbb)
+target_link_libraries(inkwell_toon PUBLIC inkwell_gbuffer inkwell_scene PRIVATE TBB::tbb)
 inkwell_target_defaults(inkwell_toon)
