@@ -5,7 +5,8 @@
 # (detail::shader_source("separable.frag")); a change there re-runs CMake, and nothing
 # is read from the tree at run time.
 file(GLOB INKWELL_GL_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.vert
-     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl)
+     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl
+     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.geom)  # *.geom: silhouette_pass.cpp's line expansion
 list(SORT INKWELL_GL_SHADERS)
 set(INKWELL_SHADER_TABLE "")
 foreach(shader ${INKWELL_GL_SHADERS})
@@ -28,3 +29,4 @@ target_include_directories(inkwell_gl SYSTEM PRIVATE ${INKWELL_OSMESA_INCLUDE_DI
 # A plain library path (not an imported target) keeps the exported package free of OSMesa.
 target_link_libraries(inkwell_gl PUBLIC inkwell_gbuffer inkwell_filters inkwell_scene PRIVATE $<BUILD_INTERFACE:${INKWELL_OSMESA_LIBRARY}>)
 inkwell_target_defaults(inkwell_gl)
+target_link_libraries(inkwell_gl PUBLIC inkwell_toon)  # toon_pass.cpp: the shared cel/Gooch GLSL

@@ -18,6 +18,7 @@
 
 namespace inkwell::cli {
 std::function<int()> add_sweep_command(CLI::App& app, CLI::App*& sub);  // sweep_cmd.cpp
+std::function<int()> add_render_command(CLI::App& app, CLI::App*& sub);  // render_cmd.cpp
 }  // namespace inkwell::cli
 
 namespace {
@@ -31,6 +32,7 @@ const char* kExamples = R"(Examples:
   inkwell composite shot.exr -o out.png --ch normal=ViewLayer.Normal --ch depth=ViewLayer.Depth.Z
   inkwell composite shot.####.exr --frames 1-100 -o out.####.png
   inkwell composite shot.exr -o out.png --graph my_graph.json
+  inkwell composite shot.exr --camera camera.json -o out.png --backend gl --trace
   inkwell sweep shot.exr --vary ink.crease_deg=30,45,60 -o sheet.png --ref freestyle.png --output ink
   inkwell info shot.exr
   inkwell nodes
@@ -110,6 +112,9 @@ int real_main(int argc, char** argv) {
   comp->add_option("--set", req.sets, "node.param=value (repeatable), e.g. ink.crease_deg=45");
   comp->add_option("--frames", frames, "frame list for a pattern input: 1-100, 1,5,9-12");
   comp->add_option("--bits", req.bit_depth, "8 or 16 (PNG/TIFF), 16 or 32 (EXR); default 8 / 16");
+  comp->add_option("--backend", req.backend, "ink backend of every ink_lines node: cpu (default) or gl (GLSL on an "
+                                             "offscreen OpenGL context, same lines)")
+      ->check(CLI::IsMember({"cpu", "gl"}));
   comp->add_flag("--trace", trace, "print each node that ran, its time and memory (stderr)");
 
   std::string info_path, info_preset, info_camera;
@@ -126,6 +131,8 @@ int real_main(int argc, char** argv) {
 
   CLI::App* sweep = nullptr;
   const std::function<int()> run_sweep = cli::add_sweep_command(app, sweep);
+  CLI::App* render = nullptr;
+  const std::function<int()> run_render = cli::add_render_command(app, render);
 
   try {
     app.parse(argc, argv);
@@ -141,6 +148,7 @@ int real_main(int argc, char** argv) {
   if (info->parsed()) return cmd_info(info_path, info_preset, info_ch, info_camera, decode);
   if (nodes->parsed()) return cmd_nodes();
   if (sweep->parsed()) return run_sweep();
+  if (render->parsed()) return run_render();
   return cli::kExitUsage;
 }
 

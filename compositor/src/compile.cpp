@@ -1,5 +1,5 @@
 // compile(): check the whole graph, then plan only what the requested outputs need.
-#include "suggest.h"
+#include <inkwell/gbuffer/suggest.h>
 
 #include <inkwell/compositor/evaluate.h>
 #include <inkwell/gbuffer/gbuffer.h>
@@ -11,7 +11,7 @@
 namespace inkwell::compositor {
 namespace {
 
-using detail::suggestion;
+using inkwell::suggestion;
 
 std::string node_where(const Graph& g, const std::string& node) { return g.source + ": node \"" + node + "\""; }
 

@@ -62,6 +62,9 @@ Expected<Graph> request_graph(const CompositeRequest& r) {
     if (!r.preset.empty()) n->params["preset"] = r.preset;
     if (!r.channels.empty()) n->params["channels"] = join(r.channels, ";");
   }
+  if (!r.backend.empty())
+    for (auto& n : g.nodes)
+      if (n.type == "ink_lines") n.params["backend"] = r.backend;  // checked against the node's choices by compile()
   for (const auto& s : r.sets) INKWELL_TRY(apply_set(g, s));
   return g;
 }

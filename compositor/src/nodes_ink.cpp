@@ -1,4 +1,6 @@
-// ink_lines: wraps filters::detect_ink, colours each edge type and stacks them.
+// ink_lines: wraps filters::detect_ink (or its GL twin, param backend), colours each edge type
+// and stacks them.
+#include "ink_backend.h"
 #include "node_helpers.h"
 
 #include <inkwell/compositor/blend.h>
@@ -44,7 +46,7 @@ std::vector<double> type_color(const ParamSet& p, EdgeType t) {
 Status run_ink(NodeContext& ctx) {
   const gbuffer::GBuffer& gb = input_gbuffer(ctx, "gbuffer");
   filters::InkMasks masks;
-  INKWELL_TRY(filters::detect_ink(gb, masks, ink_params(*ctx.params)));
+  INKWELL_TRY(detect_ink_on(ctx.params->text("backend"), gb, masks, ink_params(*ctx.params), ctx.notes));
   for (const auto& n : masks.notes) ctx.notes.push_back(n);
 
   // Stack the coloured types, lowest priority first, so a silhouette is drawn on top.
@@ -84,6 +86,8 @@ void add_ink_nodes(std::map<std::string, NodeType>& types) {
       string_param("kernel", "sobel3", "edge kernel", {"sobel3", "sobel5", "scharr3", "prewitt3"}),
       string_param("format", "float32", "G-buffer format the filter sees: float32, or the packed rgba16 / rgba8 "
                                         "(normal in RGB, high depth bits in alpha)", {"float32", "rgba16", "rgba8"}),
+      string_param("backend", "cpu", "where the lines are computed: cpu (OpenCV), or gl (GLSL on an offscreen "
+                                     "OpenGL context; same lines, see tests/gl_ink/README.md)", {"cpu", "gl"}),
       string_param("preset", "custom", "colours: toon = all black; gooch = silhouettes black, creases white; "
                                        "custom = the *_color params",
                    {"custom", "toon", "gooch"}),

@@ -1,6 +1,6 @@
 // run_sweep's preparation: checking the axes, planning every combination before any
 // pixel work, and running each distinct read_exr configuration once.
-#include "suggest.h"
+#include <inkwell/gbuffer/suggest.h>
 #include "sweep_internal.h"
 
 #include <inkwell/gbuffer/gbuffer.h>

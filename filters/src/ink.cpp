@@ -44,18 +44,12 @@ Status require_plane(const gbuffer::GBuffer& gb, const char* semantic, int chann
   return check_plane(gb, out, semantic, channels);
 }
 
-// gb.valid, or all-valid when the G-buffer carries no mask.
+// gb.valid (checked), or all-valid when the G-buffer carries no mask.
 Status validity(const gbuffer::GBuffer& gb, Mask& out) {
+  INKWELL_TRY(check_valid_mask(gb));
   if (gb.valid.empty()) {
     out = Mask(gb.width, gb.height, 1, 1);
     return {};
-  }
-  if (!gb.valid.same_size(gb.width, gb.height) || gb.valid.channels != 1 ||
-      gb.valid.data.size() != gb.valid.pixel_count()) {
-    std::ostringstream s;
-    s << "ink: the valid mask is " << gb.valid.width << "x" << gb.valid.height << "x" << gb.valid.channels
-      << ", expected " << gb.width << "x" << gb.height << "x1";
-    return Status::input_error(s.str());
   }
   out = gb.valid;
   for (auto& v : out.data) v = v ? 1 : 0;  // any non-zero byte is a surface
@@ -69,6 +63,32 @@ bool has(const std::vector<std::string>& list, const char* s) {
 constexpr size_t idx(EdgeType t) { return static_cast<size_t>(t); }
 
 }  // namespace
+
+Status find_ink_planes(const gbuffer::GBuffer& gb, const InkParams& p, InkPlanes& pl) {
+  pl = InkPlanes{};
+  if (p.silhouette || p.border) INKWELL_TRY(require_plane(gb, gbuffer::kDepth, 1, "silhouette or border is on", pl.depth));
+  if (p.crease) INKWELL_TRY(require_plane(gb, gbuffer::kNormal, 3, "crease is on", pl.normal));
+  if (!pl.depth && (pl.depth = gb.find(gbuffer::kDepth))) INKWELL_TRY(check_plane(gb, pl.depth, gbuffer::kDepth, 1));
+  if (!pl.normal && p.border && (pl.normal = gb.find(gbuffer::kNormal)))
+    INKWELL_TRY(check_plane(gb, pl.normal, gbuffer::kNormal, 3));
+  pl.material = p.material ? gb.find(gbuffer::kMaterialId) : nullptr;
+  pl.object = (p.object || p.border) ? gb.find(gbuffer::kObjectId) : nullptr;
+  if (pl.material) INKWELL_TRY(check_plane(gb, pl.material, gbuffer::kMaterialId, 1));
+  if (pl.object) INKWELL_TRY(check_plane(gb, pl.object, gbuffer::kObjectId, 1));
+  return {};
+}
+
+Status check_valid_mask(const gbuffer::GBuffer& gb) {
+  if (gb.valid.empty()) return {};
+  if (!gb.valid.same_size(gb.width, gb.height) || gb.valid.channels != 1 ||
+      gb.valid.data.size() != gb.valid.pixel_count()) {
+    std::ostringstream s;
+    s << "ink: the valid mask is " << gb.valid.width << "x" << gb.valid.height << "x" << gb.valid.channels
+      << ", expected " << gb.width << "x" << gb.height << "x1";
+    return Status::input_error(s.str());
+  }
+  return {};
+}
 
 const char* to_string(EdgeType type) {
   switch (type) {
@@ -139,17 +159,12 @@ Status detect_ink(const gbuffer::GBuffer& source, InkMasks& out, const InkParams
                                std::to_string(gb.height) + ")");
   }
   // Look up only what the params need: a plane they do not need is never read.
-  const PlaneF* depth = nullptr;
-  const PlaneF* normal = nullptr;
-  if (p.silhouette || p.border) INKWELL_TRY(require_plane(gb, gbuffer::kDepth, 1, "silhouette or border is on", depth));
-  if (p.crease) INKWELL_TRY(require_plane(gb, gbuffer::kNormal, 3, "crease is on", normal));
-  if (!depth && (depth = gb.find(gbuffer::kDepth))) INKWELL_TRY(check_plane(gb, depth, gbuffer::kDepth, 1));
-  if (!normal && p.border && (normal = gb.find(gbuffer::kNormal)))
-    INKWELL_TRY(check_plane(gb, normal, gbuffer::kNormal, 3));
-  const PlaneF* material = p.material ? gb.find(gbuffer::kMaterialId) : nullptr;
-  const PlaneF* object = (p.object || p.border) ? gb.find(gbuffer::kObjectId) : nullptr;
-  if (material) INKWELL_TRY(check_plane(gb, material, gbuffer::kMaterialId, 1));
-  if (object) INKWELL_TRY(check_plane(gb, object, gbuffer::kObjectId, 1));
+  InkPlanes planes;
+  INKWELL_TRY(find_ink_planes(gb, p, planes));
+  const PlaneF* depth = planes.depth;
+  const PlaneF* normal = planes.normal;
+  const PlaneF* material = planes.material;
+  const PlaneF* object = planes.object;
 
   try {
     InkMasks m;

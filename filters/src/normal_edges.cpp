@@ -11,6 +11,12 @@
 
 namespace inkwell::filters::detail {
 
+namespace {
+// 1 - cos below this is float rounding, not a turn (a 1e-12 turn is an angle of 1.4e-6 rad);
+// the GLSL twin (gl/shaders/ink_classify.frag) uses the same cut.
+constexpr double kTurnNoise = 1e-12;
+}  // namespace
+
 Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footprint, const SeparableKernel& k,
                       int span, float crease_deg, PlaneF& out) {
   const int w = normal.width, h = normal.height;
@@ -32,7 +38,10 @@ Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footp
     const double dot = double(a[0]) * b[0] + double(a[1]) * b[1] + double(a[2]) * b[2];
     const double la = double(a[0]) * a[0] + double(a[1]) * a[1] + double(a[2]) * a[2];
     const double lb = double(b[0]) * b[0] + double(b[1]) * b[1] + double(b[2]) * b[2];
-    return la > 0 && lb > 0 ? 1 - dot / std::sqrt(la * lb) : 0;
+    // Turns below kTurnNoise are rounding (normals a float ulp apart give ~1e-16): they count
+    // as 0, so that no peak is chosen between noise values beside a real crease.
+    const double t = la > 0 && lb > 0 ? 1 - dot / std::sqrt(la * lb) : 0;
+    return t > kTurnNoise ? t : 0;
   };
 
   const DerivativeHalves halves = derivative_halves(k, span);

@@ -133,6 +133,7 @@ Status quantize_through(const gbuffer::GBuffer& gb, GBufferFormat f, gbuffer::GB
       if (name != gbuffer::kNormal && name != gbuffer::kDepth) decoded.planes[name] = plane;
     }
     decoded.normal_space = gb.normal_space;
+    decoded.intrinsics = gb.intrinsics;  // the camera is not packed, but view-dependent types need it
     decoded.notes = gb.notes;
     out = std::move(decoded);
     return {};

@@ -164,6 +164,8 @@ Status write_image(const std::string& path, const PlaneF& image, const WritePara
     spec.channelnames = nch == 1 ? std::vector<std::string>{"Y"} : std::vector<std::string>{"R", "G", "B", "A"};
     spec.alpha_channel = nch == 4 ? 3 : -1;
     spec.attribute("compression", "zip");
+    for (const auto& [name, value] : p.attributes)
+      if (!name.empty()) spec.attribute(name, value);
     return write_file(path, *target, spec, OIIO::TypeDesc::FLOAT, image.data.data());
   }
   const bool u16 = *type == SampleType::U16;
@@ -239,6 +241,8 @@ Status write_exr_layers(const std::string& path, const std::vector<std::pair<std
   OIIO::ImageSpec spec(width, height, total, *type == SampleType::Float ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF);
   spec.channelnames = names;
   spec.attribute("compression", "zip");
+  for (const auto& [name, value] : p.attributes)
+    if (!name.empty()) spec.attribute(name, value);
   return write_file(path, *target, spec, OIIO::TypeDesc::FLOAT, data.data());
 }
 

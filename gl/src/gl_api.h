@@ -50,7 +50,42 @@
   X(PFNGLUNIFORM1IPROC, Uniform1i)                                               \
   X(PFNGLUNIFORM2IPROC, Uniform2i)                                               \
   X(PFNGLUNIFORM1FPROC, Uniform1f)                                               \
-  X(PFNGLUNIFORM1FVPROC, Uniform1fv)
+  X(PFNGLUNIFORM1FVPROC, Uniform1fv)                                             \
+  /* gbuffer_pass.cpp: vertex buffers, depth test, integer targets */            \
+  X(PFNGLGENBUFFERSPROC, GenBuffers)                                             \
+  X(PFNGLBINDBUFFERPROC, BindBuffer)                                             \
+  X(PFNGLBUFFERDATAPROC, BufferData)                                             \
+  X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)                           \
+  X(PFNGLVERTEXATTRIBIPOINTERPROC, VertexAttribIPointer)                         \
+  X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray)                   \
+  X(PFNGLENABLEPROC, Enable)                                                     \
+  X(PFNGLDISABLEPROC, Disable)                                                   \
+  X(PFNGLDEPTHFUNCPROC, DepthFunc)                                               \
+  X(PFNGLDEPTHMASKPROC, DepthMask)                                               \
+  X(PFNGLCLEARBUFFERFVPROC, ClearBufferfv)                                       \
+  X(PFNGLCLEARBUFFERUIVPROC, ClearBufferuiv)                                     \
+  X(PFNGLUNIFORMMATRIX3FVPROC, UniformMatrix3fv)                                 \
+  X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)                                 \
+  /* ink_gl*.cpp, host_context.cpp: samplers, state save / restore, texture checks */ \
+  X(PFNGLUNIFORM3FVPROC, Uniform3fv)                                             \
+  X(PFNGLUNIFORM4FPROC, Uniform4f)                                               \
+  X(PFNGLPOLYGONMODEPROC, PolygonMode)                                           \
+  X(PFNGLGENSAMPLERSPROC, GenSamplers)                                           \
+  X(PFNGLDELETESAMPLERSPROC, DeleteSamplers)                                     \
+  X(PFNGLBINDSAMPLERPROC, BindSampler)                                           \
+  X(PFNGLSAMPLERPARAMETERIPROC, SamplerParameteri)                               \
+  X(PFNGLISENABLEDPROC, IsEnabled)                                               \
+  X(PFNGLCOLORMASKPROC, ColorMask)                                               \
+  X(PFNGLGETBOOLEANVPROC, GetBooleanv)                                           \
+  X(PFNGLGETTEXLEVELPARAMETERIVPROC, GetTexLevelParameteriv)                     \
+  X(PFNGLISTEXTUREPROC, IsTexture)                                               \
+  X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                                       \
+  /* toon_pass.cpp: the Gooch ramp and the material table (1D textures) */      \
+  X(PFNGLTEXIMAGE1DPROC, TexImage1D)                                             \
+  /* silhouette_pass.cpp: depth bias of the triangles, additive line coverage */ \
+  X(PFNGLPOLYGONOFFSETPROC, PolygonOffset)                                       \
+  X(PFNGLBLENDFUNCPROC, BlendFunc)                                               \
+  X(PFNGLUNIFORM2FVPROC, Uniform2fv)
 
 namespace inkwell::gl::detail {
 

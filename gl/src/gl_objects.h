@@ -3,6 +3,7 @@
 #pragma once
 
 #include "gl_api.h"
+#include "pass_cache.h"
 
 #include <inkwell/gbuffer/status.h>
 
@@ -20,6 +21,9 @@ class Program {
   Program& operator=(const Program&) = delete;
   /// Compiles and links; the error names the stage and carries the driver's log.
   Status build(const char* name, const char* vertex_source, const char* fragment_source);
+  /// Same with a geometry stage between them (silhouette_pass.cpp; GLSL 330 core has it).
+  Status build(const char* name, const char* vertex_source, const char* geometry_source,
+               const char* fragment_source);
   GLuint id() const { return m_id; }
   GLint uniform(const char* name) const { return m_gl.GetUniformLocation(m_id, name); }
   /// Hands the program over (to a PassCache); this holder no longer deletes it.
@@ -37,6 +41,20 @@ class Program {
 /// An RGBA32F (or R32F/RG32F for 1/2 channels) w x h texture, NEAREST, CLAMP_TO_EDGE,
 /// filled from `data` (rows bottom-up in GL terms = Plane row 0 first) or left undefined.
 void define_float_texture(const GlApi& gl, GLuint tex, int w, int h, int channels, const float* data);
+
+/// The program `key` of this context's cache, built on first use from the embedded shaders
+/// `vertex` and `fragment` (gl/shaders/ file names) with `prelude` (defines, shared GLSL
+/// functions) inserted right after the fragment shader's #version line.
+Status cached_program(const GlApi& gl, PassCache& cache, const char* key, const char* vertex, const char* fragment,
+                      const std::string& prelude, GLuint& out);
+
+/// cached_program with a geometry shader `geometry` (a gl/shaders/ file name); `prelude` goes
+/// after the #version line of every stage, so all three see the same defines.
+Status cached_program(const GlApi& gl, PassCache& cache, const char* key, const char* vertex, const char* geometry,
+                      const char* fragment, const std::string& prelude, GLuint& out);
+
+/// ok, or an Internal error "<who>: OpenGL failed at <step>: GL error 0x0505 (...)"; clears the flags.
+Status gl_check(const GlApi& gl, const char* who, const char* step);
 
 /// GL_RED/GL_RG/GL_RGB/GL_RGBA for 1..4 channels.
 GLenum pixel_format(int channels);

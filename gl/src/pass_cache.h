@@ -9,6 +9,44 @@
 
 namespace inkwell::gl::detail {
 
+/// gbuffer_pass.cpp: the vertex buffer and the last size's render targets, reused while the
+/// size, format and ids setting stay the same (allocation costs more than a small draw).
+struct GBufferPassCache {
+  GLuint vao = 0, vbo = 0, fbo = 0;
+  GLuint tex[4] = {0, 0, 0, 0};  ///< surface (normal+depth), object id or coverage, material id, depth buffer
+  int width = 0, height = 0;     ///< what tex[] holds (0 = nothing yet)
+  int format = -1;               ///< filters::GBufferFormat of tex[0], -1 = none
+  bool ids = false;              ///< tex[1..2] are R32UI ids (else tex[1] is R8 coverage)
+};
+
+/// ink_gl_passes.cpp: the ink passes' textures (InkTex slots there), one framebuffer per pass,
+/// the NEAREST sampler bound over host textures, and a VAO; kept for calls of the same size.
+struct InkPassCache {
+  static constexpr int kTextures = 13, kFramebuffers = 7;
+  GLuint tex[kTextures] = {};
+  GLuint fbo[kFramebuffers] = {};
+  GLuint sampler = 0, vao = 0;
+  int width = 0, height = 0;  ///< what tex[] holds (0 = nothing yet)
+  int upload_width = 0, upload_height = 0;  ///< what the upload slots hold (detect_ink_gl only)
+};
+
+/// toon_pass.cpp: vertex buffer, the last size's targets (colour, normal+depth, object id,
+/// material id, depth buffer) and the two 1D lookup textures (Gooch ramp, material colours).
+struct ToonPassCache {
+  GLuint vao = 0, vbo = 0, fbo = 0;
+  GLuint tex[5] = {0, 0, 0, 0, 0};
+  GLuint ramp = 0, materials = 0;
+  int width = 0, height = 0;  ///< what tex[] holds (0 = nothing yet)
+};
+
+/// silhouette_pass.cpp: triangle and edge vertex buffers, the last size's targets (RGBA8
+/// coverage: r = silhouettes + borders, g = creases; float depth buffer).
+struct SilhouettePassCache {
+  GLuint tri_vao = 0, tri_vbo = 0, edge_vao = 0, edge_vbo = 0, fbo = 0;
+  GLuint tex[2] = {0, 0};
+  int width = 0, height = 0;  ///< what tex[] holds (0 = nothing yet)
+};
+
 struct PassCache {
   GLuint separable = 0;  ///< fullscreen.vert + separable.frag, 0 until first use
   GLint u_src = -1, u_count = -1, u_taps = -1, u_dir = -1, u_divisor = -1;
@@ -24,6 +62,10 @@ struct PassCache {
   std::map<std::string, GLuint> programs;
   // Passes that keep textures or framebuffers between calls add their own member below
   // (one struct per pass, GL names only), never reuse another pass's.
+  GBufferPassCache gbuffer;  ///< gbuffer_pass.cpp (programs["gbuffer"], ["gbuffer.coverage"])
+  InkPassCache ink;          ///< ink_gl_passes.cpp (programs["ink.<pass>"])
+  ToonPassCache toon;        ///< toon_pass.cpp (programs["toon.cel"], ["toon.gooch"])
+  SilhouettePassCache silhouette;  ///< silhouette_pass.cpp (programs["sil.*"])
 };
 
 }  // namespace inkwell::gl::detail

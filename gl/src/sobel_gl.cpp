@@ -87,12 +87,6 @@ Status check_finite(const char* name, const PlaneF& p, const char* what) {
   return {};
 }
 
-Status gl_check(const GlApi& gl, const char* name, const char* step) {
-  const std::string e = detail::gl_error_text(gl);
-  if (e.empty()) return {};
-  return Status::internal_error(std::string(name) + ": OpenGL failed at " + step + ": " + e);
-}
-
 class Runner {
  public:
   Runner(const GlApi& gl, detail::PassCache& cache, const char* name)

@@ -75,6 +75,26 @@ TEST(PackedFormat, Float32IsExactIdentity) {
   EXPECT_EQ(seen.valid.data, valid.data);
 }
 
+TEST(PackedFormat, QuantizeThroughKeepsCameraAndNormalSpace) {
+  // Packing drops nothing a view-dependent edge type needs: the intrinsics and the normal
+  // space travel with the decoded planes (borders need both).
+  const int w = 4, h = 2;
+  PlaneF depth(w, h, 1, 2.f), normal(w, h, 3, 0.f);
+  for (size_t p = 0; p < normal.pixel_count(); ++p) normal.data[p * 3 + 2] = 1.f;
+  gbuffer::GBuffer gb = make_gbuffer(w, h, depth, normal, Mask(w, h, 1, 1));
+  gb.intrinsics = {100, 110, 2, 1};
+  gb.normal_space = gbuffer::NormalSpace::View;
+  for (GBufferFormat f : {GBufferFormat::Rgba8, GBufferFormat::Rgba16, GBufferFormat::Float32}) {
+    gbuffer::GBuffer seen;
+    ASSERT_TRUE(filters::quantize_through(gb, f, seen).ok());
+    EXPECT_EQ(seen.intrinsics.fx, 100) << filters::to_string(f);
+    EXPECT_EQ(seen.intrinsics.fy, 110) << filters::to_string(f);
+    EXPECT_EQ(seen.intrinsics.cx, 2) << filters::to_string(f);
+    EXPECT_EQ(seen.intrinsics.cy, 1) << filters::to_string(f);
+    EXPECT_EQ(seen.normal_space, gbuffer::NormalSpace::View) << filters::to_string(f);
+  }
+}
+
 // --- normals ---------------------------------------------------------------
 
 TEST(PackedFormat, NormalCodesAreRoundedHandValues) {

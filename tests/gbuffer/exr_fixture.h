@@ -2,6 +2,8 @@
 // OIIO directly) for synthetic files with chosen parts, windows and types.
 #pragma once
 
+#include "scratch_dir.h"
+
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
@@ -15,28 +17,6 @@
 #include <vector>
 
 namespace inkwell::test {
-
-/// A fresh empty folder under the system temp dir, removed at destruction.
-class ScratchDir {
- public:
-  ScratchDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    m_path = std::filesystem::temp_directory_path() /
-             ("inkwell-" + std::string(info->test_suite_name()) + "-" + info->name() + "-" +
-              std::to_string(::getpid()));
-    std::filesystem::remove_all(m_path);
-    std::filesystem::create_directories(m_path);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(m_path, ec);
-  }
-  std::string file(const std::string& name) const { return (m_path / name).string(); }
-  const std::filesystem::path& path() const { return m_path; }
-
- private:
-  std::filesystem::path m_path;
-};
 
 /// One part of a synthetic EXR. value(channel, x, y) gets absolute data-window coordinates.
 struct TestPart {

@@ -19,6 +19,7 @@ struct CompositeRequest {
   std::string preset;                     ///< pass-name preset (empty = auto)
   std::vector<std::string> channels;      ///< --ch overrides "semantic=channels"
   std::vector<std::string> sets;          ///< --set "node.key=value", applied last
+  std::string backend;                    ///< "cpu" | "gl": backend of every ink_lines node (empty = the graph's)
   int bit_depth = 0;                      ///< PNG/TIFF 8 or 16, EXR 16 (half) or 32 (float); 0 = default
 };
 

@@ -71,6 +71,20 @@ struct InkMasks {
   std::vector<std::string> notes;  ///< e.g. "border: off (no camera intrinsics)"
 };
 
+/// The planes detect_ink reads for p, looked up and checked (size and channels) with
+/// detect_ink's own messages ("ink: needs the normal plane (crease is on)"); planes used only
+/// when present stay nullptr when absent. Every backend calls this, so all accept and reject
+/// the same G-buffers. O(1).
+struct InkPlanes {
+  const PlaneF* depth = nullptr;
+  const PlaneF* normal = nullptr;
+  const PlaneF* material = nullptr;
+  const PlaneF* object = nullptr;
+};
+Status find_ink_planes(const gbuffer::GBuffer& gb, const InkParams& p, InkPlanes& out);
+/// gb.valid is empty (all surface) or width x height x 1; else detect_ink's Input error. O(1).
+Status check_valid_mask(const gbuffer::GBuffer& gb);
+
 /// Cost: a few separable filter passes (1/z: 2, normals: 4 x 3 channels) plus O(pixels)
 /// classification and one distance transform per enabled type.
 Status detect_ink(const gbuffer::GBuffer& gb, InkMasks& out, const InkParams& p = {});

@@ -75,6 +75,9 @@ enum class SampleType { Auto, U8, U16, Half, Float };
 struct WriteParams {
   /// Auto: EXR -> half, PNG/TIFF -> 8 bit. EXR accepts Half/Float, PNG/TIFF U8/U16.
   SampleType type = SampleType::Auto;
+  /// EXR only: string attributes for the header (name, value), e.g. {"inkwell/depth",
+  /// "planar view depth ..."}; ignored by PNG/TIFF. Names must not be empty.
+  std::vector<std::pair<std::string, std::string>> attributes;
 };
 
 /// Write a 1-channel (grey) or 4-channel (RGBA, premultiplied, linear) image.

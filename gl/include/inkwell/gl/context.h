@@ -27,9 +27,9 @@ struct PassCache;  // compiled programs, private to inkwell_gl (src/pass_cache.h
 struct ContextParams {
   int width = 16;   // default framebuffer width in pixels, [1, max_size().width]
   int height = 16;  // default framebuffer height in pixels, [1, max_size().height]
-  // Lowest acceptable core profile version, >= 3.3. The GLSL filters of this module are
-  // written in GLSL 330 so that they also run on Mesa's softpipe (3.3 core in Mesa 22.3);
-  // passes that need 4.5 (the mesh G-buffer pass) keep the default.
+  // Lowest acceptable core profile version, >= 3.3. Every pass of this module (filters, ink,
+  // the mesh G-buffer pass) is written in GLSL 330 so that it also runs on Mesa's softpipe
+  // (3.3 core in Mesa 22.3); 4.5 is the default because llvmpipe offers it.
   int major = 4;
   int minor = 5;
 };

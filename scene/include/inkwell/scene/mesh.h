@@ -1,8 +1,9 @@
 // TriangleMesh: the triangles a G-buffer pass draws, with the ids it writes.
 //
-// What goes in: a mesh file (OBJ with o/usemtl groups, PLY, OFF, STL) read through
-// OpenMesh, or arrays a program fills by hand. What comes out: flat arrays, ready to
-// upload (no OpenMesh type appears here).
+// What goes in: a mesh file (OBJ with o/usemtl groups and per-corner vn, read by
+// inkwell; PLY, OFF, STL read through OpenMesh), or arrays a program fills by hand.
+// What comes out: flat arrays, ready to upload (no OpenMesh type appears here). Every
+// face of the file is kept, non-manifold and inconsistently wound ones included.
 // Invariants after load_mesh / sanitize_mesh:
 //  - positions: 3 floats per vertex, finite; indices: 3 per triangle, each < vertex count.
 //  - corner_normals: empty (draw flat: face normals) or 9 floats per triangle (one unit
@@ -43,6 +44,8 @@ struct MeshReport {
   size_t repaired_normals = 0;        ///< non-finite or zero corner normals replaced by the face normal
   size_t non_manifold_edges = 0;      ///< edges shared by more than two triangles (drawn as they are)
   size_t inconsistent_edges = 0;      ///< edges two triangles traverse in the same direction (winding flips)
+  size_t rescaled_normals = 0;        ///< finite corner normals with |length - 1| > 1e-3, rescaled to unit
+  size_t unread_faces = 0;            ///< faces the file lists but its reader could not keep (see load_mesh)
 };
 
 struct MeshLoadParams {
@@ -52,11 +55,20 @@ Status validate(const MeshLoadParams& p);
 
 /// Reads an .obj, .ply, .off or .stl file. Errors name the file and what was wrong
 /// ("bunny.ply: no triangles", "x.obj: line 12: face index 40 > 38 vertices").
-/// Cost: O(file size); OpenMesh does the parsing.
+/// OBJ: inkwell's own reader keeps every face, the o/usemtl ids and per-corner vn exactly
+/// (OpenMesh's OBJ reader drops groups and material names). PLY/OFF/STL: OpenMesh parses;
+/// the face count is checked against the file's header, faces OpenMesh could not keep
+/// (a repeated or out-of-range vertex index) are counted in MeshReport::unread_faces.
+/// Polygons are fan-triangulated from their first corner. Cost: O(file size).
 Expected<TriangleMesh> load_mesh(const std::string& path, const MeshLoadParams& p = {}, MeshReport* report = nullptr);
 
 /// Enforces the invariants above in place and reports what it changed. An empty mesh is
-/// valid (it draws nothing). Cost: O(triangles log triangles) (edge census).
+/// valid (it draws nothing). Empty id arrays become all 1; names are padded so that
+/// object_names[id - 1] / material_names[id - 1] exist. Error (nothing changed) when the
+/// arrays disagree in size or an id is < 1. Corner normals within 1e-3 of unit length are
+/// kept bit for bit (they are what the source renderer shaded with).
+/// The edge census works on vertex indices: a seam of duplicated vertices counts as two
+/// borders, not as a shared edge. Cost: O(triangles log triangles).
 Status sanitize_mesh(TriangleMesh& mesh, MeshReport* report = nullptr);
 
 }  // namespace inkwell::scene

@@ -59,7 +59,10 @@ struct Light {
   float energy = 1;                             // Sun: W/m^2, Point: W
 };
 
-/// One mesh placed in the world. Its ids are already the G-buffer's (remapped by the loader).
+/// One mesh placed in the world. Its ids are already the G-buffer's (remapped by the loader:
+/// a Blender export's pass_index values, inkwell JSON's object_id / materials[].id), and its
+/// object_names / material_names are the scene-wide tables indexed by those ids (id - 1;
+/// ids nobody uses have an empty name).
 struct MeshInstance {
   std::string name;      // object name (for messages and the trace)
   TriangleMesh mesh;
@@ -79,6 +82,11 @@ struct Scene {
 /// (.obj/.ply/.off/.stl: one instance, identity model, no camera). Relative paths resolve
 /// against the JSON's folder. Errors name the file and key
 /// ("scene.json: meshes[2].transform: expected 16 numbers").
+/// inkwell JSON: every key is checked (a typo is an error with a suggestion). Blender
+/// export: only the keys inkwell uses are read (the exporter writes many descriptive ones);
+/// its geometry is already in world space, so matrix_world is not applied; the OBJ is split
+/// into one instance per objects[].obj_group, and a group no object claims is an error
+/// (every triangle the renderer drew must be drawn). Cost: that of load_mesh per file.
 Expected<Scene> load_scene(const std::string& path);
 
 }  // namespace inkwell::scene

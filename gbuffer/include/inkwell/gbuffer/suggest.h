@@ -1,12 +1,14 @@
-// "Did you mean ...?" for misspelled keys, node types and ports (private).
+// "Did you mean ...?" for misspelled keys, node types, ports and OBJ groups: one helper for
+// every module's error messages (header-only, no dependencies).
 #pragma once
 
 #include <algorithm>
 #include <string>
 #include <vector>
 
-namespace inkwell::compositor::detail {
+namespace inkwell {
 
+/// Levenshtein distance (insert, delete, substitute cost 1). O(|a| |b|).
 inline size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
   for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
@@ -20,7 +22,9 @@ inline size_t edit_distance(const std::string& a, const std::string& b) {
   return prev[b.size()];
 }
 
-/// " (did you mean \"x\"?)" when a candidate is within a third of the word's length, else the list.
+/// " (did you mean \"x\"?)" for the closest candidate within a third of the word's length
+/// (a candidate that starts with a word of 3+ letters wins: "fov" -> "fov_y_deg", not
+/// "far"), else " (expected one of: a, b, c)".
 inline std::string suggestion(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;
   size_t best_d = word.size() / 3 + 1;
@@ -31,10 +35,18 @@ inline std::string suggestion(const std::string& word, const std::vector<std::st
       best = c;
     }
   }
+  if (word.size() >= 3) {
+    for (const auto& c : candidates) {
+      if (c.size() > word.size() && c.compare(0, word.size(), word) == 0) {
+        best = c;
+        break;
+      }
+    }
+  }
   if (!best.empty()) return " (did you mean \"" + best + "\"?)";
   std::string list;
   for (const auto& c : candidates) list += (list.empty() ? "" : ", ") + c;
   return " (expected one of: " + list + ")";
 }
 
-}  // namespace inkwell::compositor::detail
+}  // namespace inkwell

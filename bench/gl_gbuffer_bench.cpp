@@ -1,0 +1,135 @@
+// gl::render_gbuffer per format (float32, rgba16, rgba8) at 960x540 and 1920x1080: median of
+// 10 runs (after one warm-up that builds the program and the targets), split into upload,
+// draw, readback (glReadPixels) and decode (unpack_gbuffer, ids, NaN guard: CPU only).
+// On this sandbox fresh pages cost ~2 ms per MB on first touch, and readback and decode write
+// 24 + ~40 bytes per pixel into new buffers: min is printed beside the median. To see the
+// cost without those faults (glibc keeping freed memory for reuse), run with
+// GLIBC_TUNABLES=glibc.malloc.mmap_threshold=33554432:glibc.malloc.trim_threshold=4294967296
+// Scene: ../shared/data/scenes/suzanne_trio (7022 triangles) when it is there (argv[1], or
+// INKWELL_SHARED_DATA, or the path compiled in), else a procedural one of similar size.
+// Prints figures only; nothing is asserted (STYLE.md §7).
+#include <inkwell/gl/context.h>
+#include <inkwell/gl/gbuffer_pass.h>
+#include <inkwell/scene/scene.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#ifndef INKWELL_BENCH_SHARED_DATA
+#define INKWELL_BENCH_SHARED_DATA ""
+#endif
+
+namespace {
+
+namespace scene = inkwell::scene;
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// 12 UV spheres of 24x24 quads (~13k triangles) on a ground quad, seen by a look-at camera.
+scene::Scene procedural(scene::RenderCamera& cam) {
+  scene::Scene s;
+  const double pi = 3.14159265358979323846;
+  const int n = 24;
+  for (int k = 0; k < 12; ++k) {
+    scene::TriangleMesh m;
+    const double cx = (k % 4) * 2.5 - 3.75, cz = -(k / 4) * 2.5 - 4;
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) {
+        const double th = pi * j / n, ph = 2 * pi * i / n;
+        const double d[3] = {std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph)};
+        m.positions.insert(m.positions.end(), {float(cx + d[0]), float(1 + d[1]), float(cz + d[2])});
+      }
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const std::uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 2, e = a + n + 1;
+        m.indices.insert(m.indices.end(), {a, b, c, a, c, e});
+        m.object_id.insert(m.object_id.end(), {k + 2, k + 2});
+        m.material_id.insert(m.material_id.end(), {2, 2});
+      }
+    s.meshes.push_back({"sphere" + std::to_string(k), std::move(m), scene::identity()});
+  }
+  scene::TriangleMesh ground;
+  ground.positions = {-50, 0, 50, 50, 0, 50, 50, 0, -50, -50, 0, -50};
+  ground.indices = {0, 1, 2, 0, 2, 3};
+  ground.object_id = {1, 1};
+  ground.material_id = {1, 1};
+  s.meshes.push_back({"ground", std::move(ground), scene::identity()});
+  cam = *scene::look_at_camera({0, 3, 4}, {0, 0.5, -6}, {0, 1, 0}, 40, 960, 540, 0.1, 200);
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string root = argc > 1 ? argv[1] : "";
+  if (root.empty()) {
+    const char* env = std::getenv("INKWELL_SHARED_DATA");
+    root = env && *env ? env : INKWELL_BENCH_SHARED_DATA;
+  }
+  const std::filesystem::path dir = std::filesystem::path(root) / "scenes" / "suzanne_trio";
+  scene::Scene sc;
+  scene::RenderCamera cam;
+  std::string what;
+  if (!root.empty() && std::filesystem::exists(dir / "scene.json")) {
+    auto s = scene::load_scene((dir / "scene.json").string());
+    auto c = scene::load_render_camera((dir / "camera.json").string());
+    if (!s || !c) {
+      std::fprintf(stderr, "%s\n", (!s ? s.status() : c.status()).message().c_str());
+      return 3;
+    }
+    sc = std::move(*s);
+    cam = *c;
+    what = "suzanne_trio";
+  } else {
+    sc = procedural(cam);
+    what = "procedural (no ../shared/data/scenes/suzanne_trio)";
+  }
+  inkwell::gl::ContextParams cp;
+  cp.major = 3, cp.minor = 3;  // what render_file asks for
+  auto ctx = inkwell::gl::create_offscreen_context(cp);
+  if (!ctx) {
+    std::fprintf(stderr, "%s\n", ctx.status().message().c_str());
+    return 3;
+  }
+  std::printf("renderer: %s | %s\nscene: %s, %zu triangles\n", (*ctx)->renderer().c_str(), (*ctx)->version().c_str(),
+              what.c_str(), sc.triangle_count());
+  std::printf("%-10s %-8s %10s %10s %12s %10s %10s %10s\n", "size", "format", "upload_ms", "draw_ms", "readback_ms",
+              "decode_ms", "total_ms", "(min)");
+  constexpr int kRuns = 10;
+  for (const auto& [w, h] : {std::pair{960, 540}, std::pair{1920, 1080}}) {
+    const scene::RenderCamera c = scene::resized(cam, w, h);
+    for (auto f : {inkwell::filters::GBufferFormat::Float32, inkwell::filters::GBufferFormat::Rgba16,
+                   inkwell::filters::GBufferFormat::Rgba8}) {
+      inkwell::gl::GBufferPassParams p;
+      p.format = f;
+      std::vector<double> up, draw, read, decode, total;
+      for (int r = 0; r <= kRuns; ++r) {
+        inkwell::gbuffer::GBuffer gb;
+        inkwell::gl::GBufferPassTimings t;
+        const inkwell::Status s = inkwell::gl::render_gbuffer(**ctx, sc, c, p, gb, &t);
+        if (!s) {
+          std::fprintf(stderr, "%s\n", s.message().c_str());
+          return 4;
+        }
+        if (r == 0) continue;  // warm-up: program build, target allocation
+        up.push_back(t.upload_ms);
+        draw.push_back(t.draw_ms);
+        read.push_back(t.readback_ms);
+        decode.push_back(t.decode_ms);
+        total.push_back(t.upload_ms + t.draw_ms + t.readback_ms + t.decode_ms);
+      }
+      std::printf("%4dx%-5d %-8s %10.2f %10.2f %12.2f %10.2f %10.2f %10.2f\n", w, h, inkwell::filters::to_string(f),
+                  median(up), median(draw), median(read), median(decode), median(total),
+                  *std::min_element(total.begin(), total.end()));
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,68 @@
+// `inkwell render`: flag parsing over compositor::render_file (one library call).
+#include "exit_codes.h"
+
+#include <inkwell/compositor/render.h>
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <functional>
+#include <memory>
+
+namespace inkwell::cli {
+namespace {
+
+struct RenderFlags {
+  compositor::RenderRequest req;
+  std::string size;
+  std::string format = "float32";
+  bool trace = false;
+};
+
+int fail(const Status& s) {
+  std::fprintf(stderr, "inkwell: %s\n", s.message().c_str());
+  return exit_code(s);
+}
+
+int run(RenderFlags& f) {
+  compositor::RenderRequest& r = f.req;
+  if (!f.size.empty()) {
+    auto wh = compositor::parse_size(f.size);
+    if (!wh) return fail(wh.status());
+    r.width = wh->first;
+    r.height = wh->second;
+  }
+  if (!filters::parse_gbuffer_format(f.format, r.format)) {
+    return fail(Status::usage_error("--format " + f.format + ": expected float32, rgba16 or rgba8"));
+  }
+  compositor::RenderReport rep;
+  const Status s = compositor::render_file(r, &rep);
+  if (f.trace && (s.ok() || rep.width > 0)) std::fputs(rep.to_text().c_str(), stderr);
+  if (!s.ok()) return fail(s);
+  std::printf("wrote %s (%dx%d, %s, %zu triangles)\n", r.output.c_str(), rep.width, rep.height, f.format.c_str(),
+              rep.triangles);
+  std::printf("wrote camera %s\n", rep.camera_output.c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+/// Register `inkwell render` on `app`; `sub` gets the subcommand, the returned function runs it.
+std::function<int()> add_render_command(CLI::App& app, CLI::App*& sub) {
+  auto f = std::make_shared<RenderFlags>();
+  compositor::RenderRequest& r = f->req;
+  sub = app.add_subcommand("render", "rasterise a scene or mesh into a G-buffer EXR (Blender's layout) and a "
+                                     "camera.json, on the GPU (OpenGL)");
+  sub->add_option("scene", r.scene, "scene JSON (inkwell or Blender export) or mesh: .obj .ply .off .stl")->required();
+  sub->add_option("-o,--out", r.output, "G-buffer EXR; the camera goes to the same path with .camera.json")->required();
+  sub->add_option("--camera", r.camera, "camera.json (Blender's keys) overriding the scene's camera; a mesh without "
+                                        "one gets a default look-at framing it");
+  sub->add_option("--size", f->size, "output size WxH, e.g. 1920x1080 (default: the camera's; 960x540 for the "
+                                     "default camera)");
+  sub->add_option("--format", f->format, "render target: float32 (exact), rgba16 or rgba8 (normal in RGB, 1/z "
+                                         "depth in alpha, decoded back; default float32)");
+  sub->add_flag("--trace", f->trace, "print the timings, the renderer and the notes (stderr)");
+  return [f]() { return run(*f); };
+}
+
+}  // namespace inkwell::cli

@@ -1,0 +1,43 @@
+// ink_lines' backends. The GL one is compiled only when inkwell::gl is built (INKWELL_HAVE_GL).
+#include "ink_backend.h"
+
+#ifdef INKWELL_HAVE_GL
+#include <inkwell/gl/context.h>
+#include <inkwell/gl/ink_gl.h>
+
+#include <memory>
+#endif
+
+namespace inkwell::compositor::detail {
+
+Status detect_ink_on(const std::string& backend, const gbuffer::GBuffer& gb, filters::InkMasks& out,
+                     const filters::InkParams& p, std::vector<std::string>& notes) {
+  if (backend != "gl") {
+    notes.push_back("backend: cpu");
+    return filters::detect_ink(gb, out, p);
+  }
+#ifdef INKWELL_HAVE_GL
+  // Frames run in parallel on TBB threads and a context is current on one thread: one per
+  // thread, made on first use (driver start-up costs milliseconds, the ink programs ~100 ms).
+  thread_local std::unique_ptr<gl::Context> context;
+  if (!context) {
+    gl::ContextParams cp;
+    cp.major = 3;  // the ink shaders are GLSL 330: softpipe's 3.3 will do
+    cp.minor = 3;
+    auto made = gl::create_offscreen_context(cp);
+    if (!made) {
+      return Status::input_error("backend gl: OpenGL is not available (" + made.status().message() +
+                                 "); backend cpu needs none");
+    }
+    context = std::move(*made);
+  }
+  notes.push_back("backend: gl (" + context->renderer() + ", " + context->version() + ")");
+  return gl::detect_ink_gl(*context, gb, out, p);
+#else
+  (void)gb, (void)out, (void)p;
+  return Status::input_error("backend gl: this inkwell was built without OpenGL (INKWELL_WITH_GL=OFF or no "
+                             "OSMesa); backend cpu needs none");
+#endif
+}
+
+}  // namespace inkwell::compositor::detail

@@ -1,0 +1,21 @@
+// Where ink_lines computes its masks: the CPU (filters::detect_ink) or the GL twin
+// (gl::detect_ink_gl on an offscreen context per thread). Private to the compositor.
+#pragma once
+
+#include <inkwell/filters/ink.h>
+#include <inkwell/gbuffer/gbuffer.h>
+#include <inkwell/gbuffer/status.h>
+
+#include <string>
+#include <vector>
+
+namespace inkwell::compositor::detail {
+
+/// detect_ink on `backend` ("cpu" | "gl"); appends "backend: ..." (with the GL renderer) to
+/// `notes` for the trace. Without GL (built without it, INKWELL_GL_DISABLE=1, no driver) "gl"
+/// is an Input error that says so; "cpu" never touches GL. The GL context is created on a
+/// thread's first gl call and kept for the thread's later frames (programs and textures too).
+Status detect_ink_on(const std::string& backend, const gbuffer::GBuffer& gb, filters::InkMasks& out,
+                     const filters::InkParams& p, std::vector<std::string>& notes);
+
+}  // namespace inkwell::compositor::detail

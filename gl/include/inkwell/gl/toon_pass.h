@@ -1,0 +1,79 @@
+// The toon forward pass: draws a scene::Scene through a scene::RenderCamera once, shaded with
+// cel (1-3 tones) or Gooch warm-to-cool shading, and writes in the same draw the G-buffer
+// planes the image-space inks run on.
+//
+// What comes out (ToonResult):
+//  - color: RGBA32F, scene-linear, premultiplied: alpha 1 on surface, (0, 0, 0, 0) on
+//    background. Shading math = toon/shaders/toon_shading.glsl (the CPU relight ops' text).
+//  - gbuffer: the G-buffer pass's float32 planes with ids and world normals, by the same
+//    conventions (gbuffer_pass.h): planar depth from the interpolated view z, unit normals
+//    turned toward the viewer, object_id / material_id, valid; so render_toon's planes equal
+//    render_gbuffer's for the same scene and camera (tested).
+// Lighting: one directional light, N.L from the CORNER normals computed per vertex and
+// interpolated (Gouraud-style N.L: a band edge follows the mesh's interpolation, as in a
+// real-time cel shader); the band (cel) or the ramp lookup (Gooch) is decided per fragment.
+// The facing flip is applied per fragment, to the interpolated N.L: flipping is a sign, and a
+// sign commutes with interpolation, so this equals interpolating the N.L of normals turned
+// toward the viewer, except on triangles whose corners face different ways (silhouette
+// triangles), where a per-vertex flip would mix the two sides and disagree with the
+// G-buffer's normal. The Gooch highlight N.H uses the per-fragment normal and view vector.
+// Invariants: no NaN/Inf in any output (zero normals give N.L = 0 and no highlight); the size
+// must fit ctx.max_size(). Programs, targets and the lookup textures stay on the context.
+#pragma once
+
+#include <inkwell/gbuffer/gbuffer.h>
+#include <inkwell/gbuffer/status.h>
+#include <inkwell/gl/context.h>
+#include <inkwell/scene/scene.h>
+#include <inkwell/toon/shading.h>
+
+#include <array>
+#include <cstddef>
+#include <optional>
+
+namespace inkwell::gl {
+
+enum class ToonShading { Cel, Gooch };
+const char* to_string(ToonShading s);
+
+struct ToonPassParams {
+  ToonShading shading = ToonShading::Cel;  // cel | gooch
+  toon::CelParams cel;                     // bands and colours (shading = Cel)
+  toon::GoochParams gooch;                 // tints, highlight, ramp size (shading = Gooch)
+  // Unit-free direction TOWARD the light, world space (normalised here, non-zero, finite).
+  // Unset: minus the direction of the scene's first Sun light; no Sun: from the upper left
+  // behind the camera, view-space (-1, 1, 1) / sqrt(3) (noted in the G-buffer's notes).
+  std::optional<std::array<double, 3>> light;
+  // Silhouette by surface angle (lecture class 1): fragments with |V.N| < surface_angle take
+  // silhouette_color. [0, 1); 0 = off. Marks the rim of curved surfaces, and also whole flat
+  // faces seen at a grazing angle (the method's known flaw); width varies with curvature.
+  float surface_angle = 0;
+  std::array<float, 3> silhouette_color{0.f, 0.f, 0.f};  // scene-linear RGB >= 0
+  std::array<float, 3> default_base_color{0.8f, 0.8f, 0.8f};  // k_d of material ids the scene does not list, >= 0
+  float background_depth = 1e10f;  // depth plane value where nothing was hit, scene units, (0, FLT_MAX]
+};
+/// Usage error naming the field, value and range ("ToonPassParams.surface_angle = 1: ..."). O(1).
+Status validate(const ToonPassParams& p);
+
+struct ToonResult {
+  PlaneF color;              ///< 4 channels RGBA, premultiplied, row 0 = top
+  gbuffer::GBuffer gbuffer;  ///< normal (world), depth, object_id, material_id, valid, notes
+  std::array<double, 3> light_world{0, 0, 1};  ///< the unit direction toward the light that was used
+};
+
+/// Milliseconds per phase (glFinish between phases); the first call's program build is not counted.
+struct ToonPassTimings {
+  double upload_ms = 0;    // build_scene_vertices (CPU, double), vertex upload, lookup textures
+  double draw_ms = 0;      // targets (re)allocation on a new size, clear, the draw
+  double readback_ms = 0;  // glReadPixels of the 4 colour targets
+  double decode_ms = 0;    // unpack_gbuffer, ids, background and NaN guard (CPU)
+  size_t triangles = 0;    // triangles drawn
+};
+
+/// Render `scene` shaded into `out` (replaced; untouched on error). Errors: bad params or
+/// camera (Usage), a size above ctx.max_size(), bad mesh ids (Input), GL failures (Internal).
+/// Cost: O(triangles) CPU, one draw, 4 readbacks of width x height RGBA32F/R32UI.
+Status render_toon(Context& ctx, const scene::Scene& scene, const scene::RenderCamera& camera,
+                   const ToonPassParams& p, ToonResult& out, ToonPassTimings* timings = nullptr);
+
+}  // namespace inkwell::gl

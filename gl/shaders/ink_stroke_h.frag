@@ -1,0 +1,65 @@
+#version 330 core
+// ink pass 6: the row half of the distance transform and the coverage of each type's stroke,
+// clamp(w/2 + 1/2 - d, 0, 1) (filters/src/stroke.cpp). Constant width: d is the exact
+// Euclidean distance to the nearest line pixel. Depth-scaled width: w is the width of that
+// nearest pixel, w_ref * ref_depth / z clamped to [0.5, 64] (w_ref where z <= 0); of equally
+// near pixels in different columns the widest wins, in one column the upper one (the CPU's
+// chamfer labels break such ties in their scan order, so these pixels may differ).
+//   o_s123 = (styled types 1..3, 0);  o_s45 = (styled types 4, 5, coverage = max of the five, 0)
+// (no value in alpha: glReadPixels in a core profile reads R, G or B alone, never A)
+uniform sampler2D u_dy14;   // pass 5
+uniform sampler2D u_dy5;
+uniform sampler2D u_depth;  // .g = z
+uniform int u_radius;
+uniform float u_width;      // width_px
+uniform float u_ref_depth;  // width_ref_depth (> 0 with a depth plane: scaled)
+uniform int u_scaled;
+layout(location = 0) out vec4 o_s123;
+layout(location = 1) out vec4 o_s45;
+
+const float kNone = 65536.0;
+
+float width_at(ivec2 q) {
+  float z = texelFetch(u_depth, q, 0).g;
+  float w = z > 0.0 ? u_width * u_ref_depth / z : u_width;
+  return clamp(w, 0.5, 64.0);
+}
+
+// One type's candidate at column offset i (local arrays are avoided: softpipe mis-executes
+// their dynamic indexing).
+void consider(float dy, int i, int x, int y, inout float best, inout float width) {
+  if (dy == kNone) return;
+  float d2 = float(i * i) + dy * dy;
+  if (d2 < best) {
+    best = d2;
+    if (u_scaled == 1) width = width_at(ivec2(x, y + int(dy)));
+  } else if (d2 == best && u_scaled == 1) {
+    width = max(width, width_at(ivec2(x, y + int(dy))));  // equally near: the widest stroke
+  }
+}
+
+float coverage_of(float best, float width) {
+  return best < 1e30 ? clamp(width * 0.5 + 0.5 - sqrt(best), 0.0, 1.0) : 0.0;
+}
+
+void main() {
+  ivec2 size = textureSize(u_dy14, 0);
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  vec4 b14 = vec4(1e30), w14 = vec4(u_width);
+  float b5 = 1e30, w5 = u_width;
+  for (int i = -u_radius; i <= u_radius; ++i) {
+    int x = p.x + i;
+    if (x < 0 || x >= size.x) continue;
+    vec4 a = texelFetch(u_dy14, ivec2(x, p.y), 0);
+    consider(a.x, i, x, p.y, b14.x, w14.x);
+    consider(a.y, i, x, p.y, b14.y, w14.y);
+    consider(a.z, i, x, p.y, b14.z, w14.z);
+    consider(a.w, i, x, p.y, b14.w, w14.w);
+    consider(texelFetch(u_dy5, ivec2(x, p.y), 0).r, i, x, p.y, b5, w5);
+  }
+  vec4 s14 = vec4(coverage_of(b14.x, w14.x), coverage_of(b14.y, w14.y), coverage_of(b14.z, w14.z),
+                  coverage_of(b14.w, w14.w));
+  float s5 = coverage_of(b5, w5);
+  o_s123 = vec4(s14.xyz, 0.0);
+  o_s45 = vec4(s14.w, s5, max(max(max(s14.x, s14.y), max(s14.z, s14.w)), s5), 0.0);
+}

@@ -1,0 +1,97 @@
+// Private pieces of the GL ink detector (ink_gl.h), shared by its three files:
+//   ink_gl_plan.cpp     what detect_ink would compute for these params and inputs (types, notes)
+//   ink_gl_passes.cpp   the passes themselves, into PassCache::ink
+//   ink_gl_state.cpp    the guard that saves and restores the host's GL state
+//   ink_gl.cpp          detect_ink_gl: CPU preparation, upload, passes, readback
+//   ink_gl_textures.cpp detect_ink_textures: checks on the host's textures, passes, compose
+#pragma once
+
+#include "gl_api.h"
+#include "pass_cache.h"
+
+#include <inkwell/filters/ink.h>
+#include <inkwell/gbuffer/gbuffer.h>
+#include <inkwell/gbuffer/status.h>
+
+#include <string>
+#include <vector>
+
+namespace inkwell::gl::detail {
+
+/// Slots of InkPassCache::tex. The stroke passes reuse the filter-x textures once pass 3 has
+/// read them: stroke v writes kX0 / kX1, stroke h writes kX2 (styled types 1-3) / kX3 (styled
+/// types 4, 5, coverage).
+enum InkTex {
+  kInDepth, kInNormal, kInValid, kInObject, kInMaterial,  // detect_ink_gl's uploads (R32F / RGBA32F)
+  kSurface, kDepthTex,                                    // pass 1: (normal, valid), (1/z, z, ids)
+  kX0, kX1, kX2, kX3,                                     // pass 2
+  kY,                                                     // pass 3: (dxx, dyy, bits)
+  kClass,                                                 // pass 4: type + 8 x overflow bits
+};
+enum InkFbo { kFboPrepare, kFboFilterX, kFboFilterY, kFboClassify, kFboStrokeV, kFboStrokeH, kFboOut };
+/// Texture units the passes bind (0 .. kInkUnits - 1); the state guard saves them.
+constexpr int kInkUnits = 6;
+/// Capabilities the state guard disables and restores (ink_gl_passes.cpp: kEnables).
+constexpr int kGuardEnables = 15;
+
+/// The textures pass 1 reads (names in the current context, 0 = absent) and how to read them.
+struct InkSources {
+  GLuint depth = 0, normal = 0, packed = 0, valid = 0, object = 0, material = 0;
+  float background_depth = 1e9f;  // planar without valid: depth >= this is background
+  float code_max = 255;           // packed: N
+  filters::DepthRange range;      // packed
+};
+
+/// detect_ink's decisions before any pixel: which types run, which planes they use, the notes
+/// (same text and order as filters/src/ink.cpp), and the stroke search radius.
+struct InkPlan {
+  bool sil_or_border = false, silhouette = false, border_ok = false, crease = false;
+  bool material = false, object = false;  // the type runs (on, and its id plane exists)
+  bool has_depth = false;                 // depth orders id pairs and scales widths
+  bool scaled = false;                    // width_ref_depth > 0 with depth
+  int stroke_radius = 1;                  // R of ink_stroke_v.frag
+  std::vector<std::string> notes;
+  bool type_on(int t) const;  ///< lines[t] is a plane (not empty) in detect_ink's output
+};
+
+struct InkInputsPresent {
+  bool depth = false, normal = false, object = false, material = false;
+  bool intrinsics = false, view_normals = false;
+  float min_depth = 0;  ///< > 0: nearest surface depth (stroke radius of scaled widths)
+};
+InkPlan make_ink_plan(const filters::InkParams& p, const InkInputsPresent& in);
+
+/// Saves the GL state ink_gl.h lists on construction and restores it on destruction.
+class GlStateGuard {
+ public:
+  explicit GlStateGuard(const GlApi& gl);
+  ~GlStateGuard();
+  GlStateGuard(const GlStateGuard&) = delete;
+  GlStateGuard& operator=(const GlStateGuard&) = delete;
+
+ private:
+  const GlApi& m_gl;
+  GLint m_draw_fbo = 0, m_read_fbo = 0, m_viewport[4] = {0, 0, 0, 0}, m_program = 0, m_vao = 0, m_active = 0;
+  GLint m_tex[kInkUnits] = {}, m_sampler[kInkUnits] = {};
+  GLint m_unpack_buffer = 0, m_pack_buffer = 0;
+  GLint m_store[8] = {};
+  GLboolean m_mask[4] = {1, 1, 1, 1};
+  GLint m_polygon_mode = GL_FILL;
+  bool m_enabled[kGuardEnables] = {};
+};
+
+/// Allocates (on a new size) the pass textures and framebuffers, builds the programs.
+Status ensure_ink_targets(const GlApi& gl, PassCache& cache, int w, int h);
+
+/// Passes 1-6 into cache.ink at w x h. The caller holds a GlStateGuard. Needs ensure_ink_targets.
+Status run_ink_passes(const GlApi& gl, PassCache& cache, const InkSources& src, const filters::InkParams& p,
+                      const InkPlan& plan, const gbuffer::Intrinsics& k, bool flip_rows, int w, int h);
+
+/// Pass 7: styled masks into `texture` (attached to kFboOut for the draw only).
+Status compose_ink(const GlApi& gl, PassCache& cache, GLuint texture, int mode, const float colors[][3], int w,
+                   int h);
+
+/// "" or "<what>: GL error ..." (clears the flags).
+std::string ink_gl_error(const GlApi& gl, const char* step);
+
+}  // namespace inkwell::gl::detail

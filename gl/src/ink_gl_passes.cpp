@@ -1,0 +1,268 @@
+// The ink passes (gl/shaders/ink_*.frag) shared by detect_ink_gl and detect_ink_textures, and
+// the textures and framebuffers they draw into.
+#include "gl_objects.h"
+#include "ink_gl_internal.h"
+#include "shaders.h"
+
+#include <inkwell/filters/kernels.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace inkwell::gl::detail {
+
+namespace {
+
+// One pass: its program and the framebuffer's attachments (kSurface ... slots).
+struct PassSpec {
+  const char* name;  // programs["ink.<name>"], shader ink_<name>.frag
+  InkFbo fbo;
+  std::vector<InkTex> targets;
+};
+const PassSpec kPasses[] = {
+    {"prepare", kFboPrepare, {kSurface, kDepthTex}},
+    {"filter_x", kFboFilterX, {kX0, kX1, kX2, kX3}},
+    {"filter_y", kFboFilterY, {kY}},
+    {"classify", kFboClassify, {kClass}},
+    {"stroke_v", kFboStrokeV, {kX0, kX1}},
+    {"stroke_h", kFboStrokeH, {kX2, kX3}},
+    {"compose", kFboOut, {}},
+};
+
+Status program(const GlApi& gl, PassCache& cache, const char* name, GLuint& out) {
+  const std::string key = std::string("ink.") + name;
+  auto it = cache.programs.find(key);
+  if (it == cache.programs.end()) {
+    const std::string frag = std::string("ink_") + name + ".frag";
+    Program prog(gl);
+    INKWELL_TRY(prog.build(frag.c_str(), shader_source("fullscreen.vert"), shader_source(frag.c_str())));
+    it = cache.programs.emplace(key, prog.release()).first;
+  }
+  out = it->second;
+  return {};
+}
+
+Status attach(const GlApi& gl, GLuint fbo, const std::vector<GLuint>& textures) {
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+  std::vector<GLenum> buffers;
+  for (size_t i = 0; i < textures.size(); ++i) {
+    const GLenum at = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i);
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, at, GL_TEXTURE_2D, textures[i], 0);
+    buffers.push_back(at);
+  }
+  gl.DrawBuffers(static_cast<GLsizei>(buffers.size()), buffers.data());
+  const GLenum s = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (s != GL_FRAMEBUFFER_COMPLETE) {
+    std::ostringstream msg;
+    msg << "ink (gl): float framebuffer incomplete (status 0x" << std::hex << s << ")";
+    return Status::internal_error(msg.str());
+  }
+  return {};
+}
+
+// Uniform setters by name (a name the compiler dropped has location -1, which GL ignores).
+struct Uniforms {
+  const GlApi* gl;
+  GLuint prog;
+  GLint at(const char* n) const { return gl->GetUniformLocation(prog, n); }
+  void i(const char* n, int v) const { gl->Uniform1i(at(n), v); }
+  void f(const char* n, float v) const { gl->Uniform1f(at(n), v); }
+  void fv(const char* n, const std::vector<float>& v) const {
+    if (!v.empty()) gl->Uniform1fv(at(n), static_cast<GLsizei>(v.size()), v.data());
+  }
+  void tex(const char* n, int unit, GLuint t) const {
+    gl->ActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+    gl->BindTexture(GL_TEXTURE_2D, t);
+    i(n, unit);
+  }
+};
+
+// Binds the pass's program and framebuffer; the caller sets uniforms, then draw().
+Uniforms begin(const GlApi& gl, PassCache& cache, InkFbo fbo, GLuint prog) {
+  gl.BindFramebuffer(GL_FRAMEBUFFER, cache.ink.fbo[fbo]);
+  gl.UseProgram(prog);
+  return Uniforms{&gl, prog};
+}
+
+void draw(const GlApi& gl) { gl.DrawArrays(GL_TRIANGLES, 0, 3); }
+
+}  // namespace
+
+std::string ink_gl_error(const GlApi& gl, const char* step) {
+  const std::string e = gl_error_text(gl);
+  return e.empty() ? e : std::string("ink (gl): OpenGL failed at ") + step + ": " + e;
+}
+
+Status ensure_ink_targets(const GlApi& gl, PassCache& cache, int w, int h) {
+  InkPassCache& c = cache.ink;
+  if (!c.vao) {
+    gl.GenVertexArrays(1, &c.vao);  // core profile: a draw needs a bound VAO, even empty
+    gl.GenTextures(InkPassCache::kTextures, c.tex);
+    gl.GenFramebuffers(InkPassCache::kFramebuffers, c.fbo);
+    gl.GenSamplers(1, &c.sampler);
+    // Over the host's textures: texelFetch ignores filtering, but completeness does not
+    // (a mipmap MIN_FILTER on a texture without mipmaps would read 0), and neither does compare mode.
+    gl.SamplerParameteri(c.sampler, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.SamplerParameteri(c.sampler, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl.SamplerParameteri(c.sampler, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.SamplerParameteri(c.sampler, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl.SamplerParameteri(c.sampler, GL_TEXTURE_COMPARE_MODE, GL_NONE);
+  }
+  for (const PassSpec& pass : kPasses) {
+    GLuint prog = 0;
+    INKWELL_TRY(program(gl, cache, pass.name, prog));
+  }
+  if (c.width == w && c.height == h) return {};
+  c.width = c.height = 0;  // until every texture is defined and every framebuffer complete
+  for (int t = kSurface; t <= kClass; ++t) define_float_texture(gl, c.tex[t], w, h, 4, nullptr);
+  for (const PassSpec& pass : kPasses) {
+    std::vector<GLuint> names;
+    for (InkTex t : pass.targets) names.push_back(c.tex[t]);
+    if (!names.empty()) INKWELL_TRY(attach(gl, c.fbo[pass.fbo], names));
+  }
+  if (const std::string e = ink_gl_error(gl, "texture allocation"); !e.empty()) return Status::input_error(e);
+  c.width = w;
+  c.height = h;
+  return {};
+}
+
+Status run_ink_passes(const GlApi& gl, PassCache& cache, const InkSources& src, const filters::InkParams& p,
+                      const InkPlan& plan, const gbuffer::Intrinsics& k, bool flip_rows, int w, int h) {
+  const InkPassCache& c = cache.ink;
+  GLuint prog[6];
+  for (int i = 0; i < 6; ++i) INKWELL_TRY(program(gl, cache, kPasses[i].name, prog[i]));
+  gl.BindVertexArray(c.vao);
+  gl.Viewport(0, 0, w, h);
+  for (int u = 0; u < kInkUnits; ++u) gl.BindSampler(static_cast<GLuint>(u), c.sampler);
+
+  // The taps, as filters/src/depth_edges.cpp and normal_edges.cpp build them.
+  const filters::SeparableKernel kern = filters::kernel_weights(p.kernel);
+  std::vector<float> smooth_n = kern.smoothing;
+  float sum = 0;
+  for (float s : smooth_n) sum += s;
+  for (float& s : smooth_n) s /= sum;
+  const filters::DerivativeHalves halves = filters::derivative_halves(kern, p.crease_span_px);
+  const bool do_depth = plan.sil_or_border;
+  const bool do_normal = plan.crease;
+
+  // 1. prepare
+  Uniforms u = begin(gl, cache, kFboPrepare, prog[0]);
+  u.i("u_packed", src.packed ? 1 : 0);
+  u.tex("u_depth", 0, src.depth);
+  u.tex("u_normal", 1, src.normal);
+  u.tex("u_code", 2, src.packed);
+  u.tex("u_valid", 3, src.valid);
+  u.tex("u_object", 4, src.object);
+  u.tex("u_material", 5, src.material);
+  u.i("u_has_depth", src.depth ? 1 : 0);
+  u.i("u_has_normal", src.normal ? 1 : 0);
+  u.i("u_has_valid", src.valid ? 1 : 0);
+  u.i("u_has_object", src.object ? 1 : 0);
+  u.i("u_has_material", src.material ? 1 : 0);
+  u.f("u_cutoff", src.background_depth);
+  u.f("u_code_max", src.code_max);
+  const double near_d = src.range.near_depth, far_d = src.range.far_depth;
+  u.f("u_near", static_cast<float>(near_d));
+  u.f("u_far", static_cast<float>(far_d));
+  u.f("u_inv_near", near_d > 0 ? static_cast<float>(1.0 / near_d) : 0.f);
+  u.f("u_inv_far", far_d > 0 ? static_cast<float>(1.0 / far_d) : 0.f);
+  draw(gl);
+
+  // 2. and 3. the separable filters, row then column
+  for (int pass = 1; pass <= 2; ++pass) {
+    u = begin(gl, cache, pass == 1 ? kFboFilterX : kFboFilterY, prog[pass]);
+    if (pass == 1) {
+      u.tex("u_surface", 0, c.tex[kSurface]);
+      u.tex("u_depth", 1, c.tex[kDepthTex]);
+    } else {
+      u.tex("u_x_depth", 0, c.tex[kX0]);
+      u.tex("u_x_plus", 1, c.tex[kX1]);
+      u.tex("u_x_minus", 2, c.tex[kX2]);
+      u.tex("u_x_smooth", 3, c.tex[kX3]);
+      u.f("u_cos", static_cast<float>(std::cos(static_cast<double>(p.crease_deg) * 3.14159265358979323846 / 180.0)));
+    }
+    u.i("u_r", kern.radius());
+    u.i("u_span", p.crease_span_px);
+    u.fv("u_second", kern.second);
+    u.fv("u_smooth_n", smooth_n);
+    u.fv("u_smooth", kern.smoothing);
+    u.fv("u_plus", halves.plus);
+    u.fv("u_minus", halves.minus);
+    u.i("u_do_depth", do_depth ? 1 : 0);
+    u.i("u_do_normal", do_normal ? 1 : 0);
+    draw(gl);
+  }
+
+  // 4. classify
+  u = begin(gl, cache, kFboClassify, prog[3]);
+  u.tex("u_surface", 0, c.tex[kSurface]);
+  u.tex("u_depth", 1, c.tex[kDepthTex]);
+  u.tex("u_y", 2, c.tex[kY]);
+  u.i("u_r", kern.radius());
+  u.f("u_depth_rel", p.depth_rel);
+  u.i("u_sil_or_border", plan.sil_or_border ? 1 : 0);
+  u.i("u_silhouette", plan.silhouette ? 1 : 0);
+  u.i("u_border_ok", plan.border_ok ? 1 : 0);
+  u.i("u_crease", plan.crease ? 1 : 0);
+  u.i("u_material", plan.material ? 1 : 0);
+  u.i("u_object", plan.object ? 1 : 0);
+  u.i("u_has_depth", plan.has_depth ? 1 : 0);
+  u.f("u_facing", p.border_facing);
+  gl.Uniform4f(gl.GetUniformLocation(prog[3], "u_camera"), static_cast<float>(k.fx), static_cast<float>(k.fy),
+               static_cast<float>(k.cx), static_cast<float>(k.cy));
+  u.i("u_flip_rows", flip_rows ? 1 : 0);
+  draw(gl);
+
+  // 5. and 6. stroke
+  u = begin(gl, cache, kFboStrokeV, prog[4]);
+  u.tex("u_class", 0, c.tex[kClass]);
+  u.i("u_radius", plan.stroke_radius);
+  draw(gl);
+  u = begin(gl, cache, kFboStrokeH, prog[5]);
+  u.tex("u_dy14", 0, c.tex[kX0]);
+  u.tex("u_dy5", 1, c.tex[kX1]);
+  u.tex("u_depth", 2, c.tex[kDepthTex]);
+  u.i("u_radius", plan.stroke_radius);
+  u.f("u_width", p.width_px);
+  u.f("u_ref_depth", p.width_ref_depth);
+  u.i("u_scaled", plan.scaled ? 1 : 0);
+  draw(gl);
+  if (const std::string e = ink_gl_error(gl, "the ink passes"); !e.empty()) return Status::internal_error(e);
+  return {};
+}
+
+Status compose_ink(const GlApi& gl, PassCache& cache, GLuint texture, int mode, const float colors[][3], int w,
+                   int h) {
+  GLuint prog = 0;
+  INKWELL_TRY(program(gl, cache, "compose", prog));
+  const InkPassCache& c = cache.ink;
+  gl.BindFramebuffer(GL_FRAMEBUFFER, c.fbo[kFboOut]);
+  gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+  const GLenum buffers[] = {GL_COLOR_ATTACHMENT0};
+  gl.DrawBuffers(1, buffers);
+  const GLenum s = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+  Status status;
+  if (s != GL_FRAMEBUFFER_COMPLETE) {
+    std::ostringstream msg;
+    msg << "ink (gl): output texture " << texture << " is not colour-renderable (framebuffer status 0x" << std::hex
+        << s << ")";
+    status = Status::input_error(msg.str());
+  } else {
+    gl.BindVertexArray(c.vao);
+    gl.Viewport(0, 0, w, h);
+    Uniforms u = begin(gl, cache, kFboOut, prog);
+    u.tex("u_s123", 0, c.tex[kX2]);
+    u.tex("u_s45", 1, c.tex[kX3]);
+    u.i("u_mode", mode);
+    gl.Uniform3fv(gl.GetUniformLocation(prog, "u_colors"), filters::kEdgeTypeCount, &colors[0][0]);
+    draw(gl);
+  }
+  // Let go of the host's texture: our framebuffer must not keep a reference to it.
+  gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, 0, 0);
+  if (const std::string e = ink_gl_error(gl, "compose"); !e.empty() && status.ok()) return Status::internal_error(e);
+  return status;
+}
+
+}  // namespace inkwell::gl::detail

@@ -1,0 +1,213 @@
+// A Blender export (../shared/data/scenes/*/scene.json, written by export_scene_obj.py):
+// files{geometry, camera}, objects[]{name, obj_group, pass_index, materials[]},
+// materials[]{name, pass_index, base_color}, lights[].
+//
+// Only the keys used here are read: the exporter writes many descriptive ones (bbox,
+// shading, world, ...) and adds more over time; rejecting them would break on every
+// export. The geometry is in world space already, so matrix_world is NOT applied (doing
+// so would move every object a second time); each `o` group becomes one instance.
+#include "detail.h"
+#include "json_util.h"
+
+#include <map>
+
+namespace inkwell::scene::detail {
+namespace {
+
+struct BlenderObject {
+  std::string name, group;
+  int pass_index = 0;
+  std::map<std::string, int> materials;  // name -> pass_index
+  const json* triangles = nullptr;       // the exporter's count, checked against the OBJ
+};
+
+Expected<int> pass_index(const json& j, const Where& w) {
+  auto v = get_int(member(j, "pass_index"), w.key("pass_index"));
+  if (!v) return v.status();
+  if (*v < 1) {
+    return w.key("pass_index").error(std::to_string(*v) + " is 0 or less: the G-buffer keeps 0 for background "
+                                     "(set a pass index >= 1 in Blender)");
+  }
+  return *v;
+}
+
+Status read_materials(const json* list, const Where& w, std::map<std::string, int>& ids, Scene* scene) {
+  if (!list) return {};
+  if (!list->is_array()) return w.error("expected an array");
+  for (size_t i = 0; i < list->size(); ++i) {
+    const json& m = (*list)[i];
+    auto name = get_string(member(m, "name"), w.at(i).key("name"));
+    if (!name) return name.status();
+    auto id = pass_index(m, w.at(i));
+    if (!id) return id.status();
+    ids[*name] = *id;
+    if (!scene) continue;
+    Material mat;
+    mat.name = *name;
+    mat.id = *id;
+    if (const json* c = member(m, "base_color")) {
+      auto rgba = get_numbers(c, w.at(i).key("base_color"), 4, 3);
+      if (!rgba) return rgba.status();
+      for (size_t k = 0; k < rgba->size(); ++k) mat.base_color[k] = static_cast<float>((*rgba)[k]);
+    }
+    scene->materials.push_back(mat);
+  }
+  return {};
+}
+
+Status read_lights(const json* list, const Where& w, Scene& scene) {
+  if (!list) return {};
+  if (!list->is_array()) return w.error("expected an array");
+  for (size_t i = 0; i < list->size(); ++i) {
+    const json& l = (*list)[i];
+    const Where wl = w.at(i);
+    auto type = get_string(member(l, "type"), wl.key("type"));
+    if (!type) return type.status();
+    Light light;
+    if (*type == "SUN") {
+      light.type = Light::Type::Sun;
+    } else if (*type == "POINT") {
+      light.type = Light::Type::Point;
+    } else {
+      scene.notes.push_back(wl.str() + ": light type " + *type + " skipped (inkwell has SUN and POINT)");
+      continue;
+    }
+    auto read3 = [&](const char* key, auto& out) -> Status {
+      const json* v = member(l, key);
+      if (!v) return {};
+      auto x = get_numbers(v, wl.key(key), 3);
+      if (!x) return x.status();
+      for (int k = 0; k < 3; ++k) out[k] = static_cast<std::decay_t<decltype(out[k])>>((*x)[k]);
+      return {};
+    };
+    INKWELL_TRY(read3("direction_world", light.direction));
+    INKWELL_TRY(read3("position_world", light.position));
+    INKWELL_TRY(read3("color", light.color));
+    if (const json* e = member(l, "energy")) {
+      auto v = get_number(e, wl.key("energy"));
+      if (!v) return v.status();
+      light.energy = static_cast<float>(*v);
+    }
+    scene.lights.push_back(light);
+  }
+  return {};
+}
+
+}  // namespace
+
+Expected<Scene> load_blender_scene(const std::string& path, const json& j) {
+  const Where w{path, "", false};
+  Scene scene;
+  const json* files = member(j, "files");
+  auto geometry = get_string(files ? member(*files, "geometry") : nullptr, w.key("files.geometry"));
+  if (!geometry) return geometry.status();
+
+  // Objects and their materials' pass indices.
+  std::map<std::string, int> global_materials;
+  INKWELL_TRY(read_materials(member(j, "materials"), w.key("materials"), global_materials, &scene));
+  const json* objects = member(j, "objects");
+  if (!objects || !objects->is_array() || objects->empty()) return w.key("objects").error("expected a non-empty array");
+  std::vector<BlenderObject> objs;
+  for (size_t i = 0; i < objects->size(); ++i) {
+    const json& o = (*objects)[i];
+    const Where wo = w.key("objects").at(i);
+    BlenderObject b;
+    auto name = get_string(member(o, "name"), wo.key("name"));
+    if (!name) return name.status();
+    b.name = *name;
+    auto group = member(o, "obj_group") ? get_string(member(o, "obj_group"), wo.key("obj_group")) : name;
+    if (!group) return group.status();
+    b.group = *group;
+    auto id = pass_index(o, wo);
+    if (!id) return id.status();
+    b.pass_index = *id;
+    INKWELL_TRY(read_materials(member(o, "materials"), wo.key("materials"), b.materials, nullptr));
+    b.triangles = member(o, "triangles");
+    objs.push_back(std::move(b));
+  }
+
+  auto mesh = load_mesh(resolve_path(path, *geometry));
+  if (!mesh) return mesh.status().with_context(w.key("files.geometry").str());
+  scene.notes = mesh->notes;
+  scene.notes.push_back(path + ": " + *geometry + " is in world space: objects[].matrix_world not applied");
+
+  // Triangles per `o` group, then one instance per object that claims a group.
+  const std::vector<std::string>& groups = mesh->object_names;
+  std::vector<std::vector<std::uint32_t>> by_group(groups.size());
+  for (std::uint32_t t = 0; t < mesh->triangle_count(); ++t) by_group[size_t(mesh->object_id[t] - 1)].push_back(t);
+  std::vector<int> claimed(groups.size(), -1);
+  std::vector<std::pair<int, std::string>> object_names, material_names;
+  for (const auto& [name, id] : global_materials) material_names.emplace_back(id, name);
+  for (size_t i = 0; i < objs.size(); ++i) {
+    const BlenderObject& b = objs[i];
+    const Where wo = w.key("objects").at(i);
+    size_t g = 0;
+    while (g < groups.size() && groups[g] != b.group) ++g;
+    if (g == groups.size()) {
+      return wo.key("obj_group").error("\"" + b.group + "\" is not an `o` group of " + *geometry + suggestion(b.group, groups));
+    }
+    if (claimed[g] >= 0) return wo.key("obj_group").error("\"" + b.group + "\" is claimed by objects[" + std::to_string(claimed[g]) + "] too");
+    claimed[g] = static_cast<int>(i);
+    object_names.emplace_back(b.pass_index, b.name);
+    for (const auto& [name, id] : b.materials) material_names.emplace_back(id, name);
+
+    // usemtl name -> pass_index: the object's own list, then materials[]; a group without
+    // usemtl ("default") takes the object's single material.
+    std::vector<int> remap(mesh->material_names.size(), 0);
+    for (size_t m = 0; m < remap.size(); ++m) {
+      const std::string& name = mesh->material_names[m];
+      if (auto it = b.materials.find(name); it != b.materials.end()) {
+        remap[m] = it->second;
+      } else if (auto g2 = global_materials.find(name); g2 != global_materials.end()) {
+        remap[m] = g2->second;
+      } else if (name == "default" && b.materials.size() == 1) {
+        remap[m] = b.materials.begin()->second;
+      }
+    }
+    MeshInstance inst;
+    inst.name = b.name;
+    inst.mesh = subset(*mesh, by_group[g]);
+    for (size_t t = 0; t < inst.mesh.triangle_count(); ++t) {
+      const int src = inst.mesh.material_id[t];
+      if (remap[size_t(src - 1)] == 0) {
+        return wo.error("material \"" + mesh->material_names[size_t(src - 1)] + "\" (usemtl in " + *geometry +
+                        ") has no pass_index in objects[" + std::to_string(i) + "].materials or materials[]");
+      }
+      inst.mesh.material_id[t] = remap[size_t(src - 1)];
+      inst.mesh.object_id[t] = b.pass_index;
+    }
+    if (b.triangles && b.triangles->is_number_integer() && b.triangles->get<long>() != long(inst.mesh.triangle_count())) {
+      scene.notes.push_back(wo.str() + ": lists " + b.triangles->dump() + " triangles, " + *geometry + " has " +
+                            std::to_string(inst.mesh.triangle_count()));
+    }
+    scene.meshes.push_back(std::move(inst));
+  }
+  for (size_t g = 0; g < groups.size(); ++g) {
+    if (claimed[g] < 0 && !by_group[g].empty()) {
+      return w.key("objects").error("no object has obj_group \"" + groups[g] + "\", but " + *geometry + " has " +
+                                    std::to_string(by_group[g].size()) + " triangles in that group");
+    }
+  }
+  const std::vector<std::string> onames = name_table(object_names), mnames = name_table(material_names);
+  for (MeshInstance& inst : scene.meshes) {
+    inst.mesh.object_names = onames;
+    inst.mesh.material_names = mnames;
+  }
+  for (const auto& [id, name] : material_names) {
+    bool known = false;
+    for (const Material& m : scene.materials) known = known || m.name == name;
+    if (!known) scene.materials.push_back({name, id, Material{}.base_color});
+  }
+
+  INKWELL_TRY(read_lights(member(j, "lights"), w.key("lights"), scene));
+  if (const json* cam = files ? member(*files, "camera") : nullptr) {
+    auto file = get_string(cam, w.key("files.camera"));
+    if (!file) return file.status();
+    auto camera = load_render_camera(resolve_path(path, *file));
+    if (!camera) return camera.status().with_context(w.key("files.camera").str());
+    scene.camera = *camera;
+  }
+  return scene;
+}
+
+}  // namespace inkwell::scene::detail

@@ -1,0 +1,12 @@
+# inkwell::gl's toon forward pass (render_toon): CPU-vs-GLSL parity of the shading at pixel
+# centres, G-buffer equality with render_gbuffer, hard cases, band sweeps, surface-angle
+# silhouettes. Like tests/gl, the small tests run once more under GALLIUM_DRIVER=softpipe.
+if(TARGET inkwell_gl)
+  inkwell_add_gtest(inkwell_toon_gl_tests LABELS gl toon unit
+    SOURCES toon_pass_test.cpp toon_pass_stability_test.cpp
+    LIBS inkwell::gl inkwell::toon inkwell::scene)
+  # softpipe is ~15x slower: everything but the 960x540 timing run of samples/scenes/trio.json.
+  add_test(NAME toon_gl_softpipe COMMAND inkwell_toon_gl_tests --gtest_filter=-ToonPass.TrioTimings)
+  set_tests_properties(toon_gl_softpipe PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=softpipe"
+                       LABELS "gl;toon;softpipe" TIMEOUT 600)
+endif()
