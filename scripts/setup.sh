@@ -7,7 +7,7 @@ PACKAGES=(
   cmake g++ make pkg-config
   libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev
   libopencv-dev
-  libosmesa6-dev libopenmesh-dev
+  libosmesa6-dev libopenmesh-dev libglm-dev
   libcli11-dev nlohmann-json3-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-opencv python3-numpy
