@@ -1,6 +1,8 @@
 // `inkwell render`: flag parsing over compositor::render_file (one library call).
 #include "exit_codes.h"
 
+#include <inkwell/compositor/composite.h>
+#include <inkwell/compositor/evaluate.h>
 #include <inkwell/compositor/render.h>
 
 #include <CLI/CLI.hpp>
@@ -14,6 +16,8 @@ namespace {
 
 struct RenderFlags {
   compositor::RenderRequest req;
+  std::string graph;                // --graph: a graph with a render_toon node; the output is its image
+  std::vector<std::string> sets;    // --set node.key=value (with --graph)
   std::string size;
   std::string format = "float32";
   bool trace = false;
@@ -24,7 +28,30 @@ int fail(const Status& s) {
   return exit_code(s);
 }
 
+// `render SCENE --graph g.json -o out.png`: the scene goes to the graph's render_toon node and
+// the graph's "image" is written (compositor::composite_file, the same call as composite).
+int run_graph(RenderFlags& f) {
+  const compositor::RenderRequest& r = f.req;
+  if (!f.size.empty() || f.format != "float32") {
+    return fail(Status::usage_error("render --graph: --size and --format belong to the G-buffer output; set the "
+                                    "render_toon node's width/height with --set"));
+  }
+  compositor::CompositeRequest c;
+  c.input = r.scene;
+  c.graph_file = f.graph;
+  c.output = r.output;
+  c.camera = r.camera;
+  c.sets = f.sets;
+  compositor::Trace t;
+  const Status s = compositor::composite_file(c, f.trace ? &t : nullptr);
+  if (f.trace) std::fputs(t.to_text().c_str(), stderr);
+  if (!s.ok()) return fail(s);
+  std::printf("wrote %s\n", r.output.c_str());
+  return kExitOk;
+}
+
 int run(RenderFlags& f) {
+  if (!f.graph.empty()) return run_graph(f);
   compositor::RenderRequest& r = f.req;
   if (!f.size.empty()) {
     auto wh = compositor::parse_size(f.size);
@@ -61,6 +88,9 @@ std::function<int()> add_render_command(CLI::App& app, CLI::App*& sub) {
                                      "default camera)");
   sub->add_option("--format", f->format, "render target: float32 (exact), rgba16 or rgba8 (normal in RGB, 1/z "
                                          "depth in alpha, decoded back; default float32)");
+  sub->add_option("--graph", f->graph, "a graph with a render_toon node (samples/graphs/toon_scene.json): the scene "
+                                       "goes to that node and -o gets the graph's image (.png .tif .exr)");
+  sub->add_option("--set", f->sets, "node.param=value for --graph (repeatable), e.g. toon.tones=3");
   sub->add_flag("--trace", f->trace, "print the timings, the renderer and the notes (stderr)");
   return [f]() { return run(*f); };
 }

@@ -47,15 +47,20 @@ Expected<Graph> request_graph(const CompositeRequest& r) {
     if (!loaded) return loaded.status();
     g = std::move(*loaded);
   }
-  std::vector<NodeDecl*> readers;
-  for (auto& n : g.nodes)
+  // Sources that take the input file: read_exr (a G-buffer EXR) or render_toon (a mesh scene).
+  std::vector<NodeDecl*> readers, sources;
+  for (auto& n : g.nodes) {
     if (n.type == "read_exr") readers.push_back(&n);
+    if (n.type == "read_exr" || n.type == "render_toon") sources.push_back(&n);
+  }
   if (!r.input.empty()) {
-    if (readers.size() != 1) {
-      return Status::usage_error(g.source + ": has " + std::to_string(readers.size()) +
-                                 " read_exr nodes; the input file needs exactly one (set files with --set NODE.file=...)");
+    if (sources.size() != 1) {
+      return Status::usage_error(g.source + ": has " + std::to_string(sources.size()) +
+                                 " read_exr/render_toon nodes; the input file needs exactly one (set files with "
+                                 "--set NODE.file=...)");
     }
-    readers[0]->params["file"] = r.input;
+    sources[0]->params["file"] = r.input;
+    if (!r.camera.empty() && sources[0]->type == "render_toon") sources[0]->params["camera"] = r.camera;
   }
   for (NodeDecl* n : readers) {
     if (!r.camera.empty()) n->params["camera"] = r.camera;

@@ -10,6 +10,28 @@
 
 namespace inkwell::compositor::detail {
 
+Expected<gl::Context*> thread_gl_context(const std::string& what) {
+#ifdef INKWELL_HAVE_GL
+  // Frames run in parallel on TBB threads and a context is current on one thread: one per
+  // thread, made on first use (driver start-up costs milliseconds, the ink programs ~100 ms).
+  thread_local std::unique_ptr<gl::Context> context;
+  if (!context) {
+    gl::ContextParams cp;
+    cp.major = 3;  // every pass is GLSL 330: softpipe's 3.3 will do
+    cp.minor = 3;
+    auto made = gl::create_offscreen_context(cp);
+    if (!made) {
+      return Status::input_error(what + ": OpenGL is not available (" + made.status().message() + ")");
+    }
+    context = std::move(*made);
+  }
+  if (Status s = context->make_current(); !s.ok()) return s.with_context(what);
+  return context.get();
+#else
+  return Status::input_error(what + ": this inkwell was built without OpenGL (INKWELL_WITH_GL=OFF or no OSMesa)");
+#endif
+}
+
 Status detect_ink_on(const std::string& backend, const gbuffer::GBuffer& gb, filters::InkMasks& out,
                      const filters::InkParams& p, std::vector<std::string>& notes) {
   if (backend != "gl") {
@@ -17,22 +39,10 @@ Status detect_ink_on(const std::string& backend, const gbuffer::GBuffer& gb, fil
     return filters::detect_ink(gb, out, p);
   }
 #ifdef INKWELL_HAVE_GL
-  // Frames run in parallel on TBB threads and a context is current on one thread: one per
-  // thread, made on first use (driver start-up costs milliseconds, the ink programs ~100 ms).
-  thread_local std::unique_ptr<gl::Context> context;
-  if (!context) {
-    gl::ContextParams cp;
-    cp.major = 3;  // the ink shaders are GLSL 330: softpipe's 3.3 will do
-    cp.minor = 3;
-    auto made = gl::create_offscreen_context(cp);
-    if (!made) {
-      return Status::input_error("backend gl: OpenGL is not available (" + made.status().message() +
-                                 "); backend cpu needs none");
-    }
-    context = std::move(*made);
-  }
-  notes.push_back("backend: gl (" + context->renderer() + ", " + context->version() + ")");
-  return gl::detect_ink_gl(*context, gb, out, p);
+  auto context = thread_gl_context("backend gl");
+  if (!context) return Status::input_error(context.status().message() + "; backend cpu needs none");
+  notes.push_back("backend: gl (" + (*context)->renderer() + ", " + (*context)->version() + ")");
+  return gl::detect_ink_gl(**context, gb, out, p);
 #else
   (void)gb, (void)out, (void)p;
   return Status::input_error("backend gl: this inkwell was built without OpenGL (INKWELL_WITH_GL=OFF or no "

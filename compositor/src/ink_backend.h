@@ -9,7 +9,16 @@
 #include <string>
 #include <vector>
 
+namespace inkwell::gl {
+class Context;
+}
+
 namespace inkwell::compositor::detail {
+
+/// This thread's offscreen GL context (3.3 core or later), made on the thread's first call and
+/// kept for its later frames; an Input error naming OpenGL when there is none (built without
+/// GL, INKWELL_GL_DISABLE=1, no driver). `what` names the caller in the message.
+Expected<gl::Context*> thread_gl_context(const std::string& what);
 
 /// detect_ink on `backend` ("cpu" | "gl"); appends "backend: ..." (with the GL renderer) to
 /// `notes` for the trace. Without GL (built without it, INKWELL_GL_DISABLE=1, no driver) "gl"

@@ -10,6 +10,7 @@ void add_io_nodes(std::map<std::string, NodeType>& types);
 void add_ink_nodes(std::map<std::string, NodeType>& types);
 void add_blend_nodes(std::map<std::string, NodeType>& types);
 void add_toon_nodes(std::map<std::string, NodeType>& types);
+void add_render_nodes(std::map<std::string, NodeType>& types);
 
 namespace {
 
@@ -21,6 +22,7 @@ std::map<std::string, NodeType>& registry() {
     add_ink_nodes(t);
     add_blend_nodes(t);
     add_toon_nodes(t);
+    add_render_nodes(t);
     return t;
   }();
   return types;

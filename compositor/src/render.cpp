@@ -285,6 +285,38 @@ std::string RenderReport::to_text() const {
   return s.str();
 }
 
+#ifdef INKWELL_HAVE_GL
+Expected<scene::RenderCamera> render_camera(const scene::Scene& sc, const std::string& scene_file,
+                                            const std::string& camera_json, int width, int height,
+                                            std::vector<std::string>& notes) {
+  scene::RenderCamera cam;
+  if (!camera_json.empty()) {
+    auto c = scene::load_render_camera(camera_json);
+    if (!c) return c.status();
+    cam = *c;
+  } else if (sc.camera) {
+    cam = *sc.camera;
+  } else {
+    std::string note;
+    auto c = default_camera(sc, width ? width : kDefaultWidth, height ? height : kDefaultHeight, note);
+    if (!c) return c.status().with_context(scene_file);
+    cam = *c;
+    notes.push_back(note);
+  }
+  if (width && (width != cam.width || height != cam.height)) {
+    if (static_cast<long long>(width) * cam.height != static_cast<long long>(height) * cam.width) {
+      notes.push_back("camera: resized " + std::to_string(cam.width) + "x" + std::to_string(cam.height) + " -> " +
+                      std::to_string(width) + "x" + std::to_string(height) +
+                      " changes the aspect: fx and fy scale apart (the field of view is kept per axis)");
+    }
+    const std::string source = cam.source;
+    cam = scene::resized(cam, width, height);
+    cam.source = source + ", resized";
+  }
+  return cam;
+}
+#endif
+
 Status render_file(const RenderRequest& r, RenderReport* report) {
   INKWELL_TRY(validate(r));
 #ifndef INKWELL_HAVE_GL
@@ -308,30 +340,9 @@ Status render_file(const RenderRequest& r, RenderReport* report) {
     if (!loaded) return loaded.status();
     scene::Scene& sc = *loaded;
     rep.notes = sc.notes;
-    scene::RenderCamera cam;
-    if (!r.camera.empty()) {
-      auto c = scene::load_render_camera(r.camera);
-      if (!c) return c.status();
-      cam = *c;
-    } else if (sc.camera) {
-      cam = *sc.camera;
-    } else {
-      std::string note;
-      auto c = default_camera(sc, r.width ? r.width : kDefaultWidth, r.height ? r.height : kDefaultHeight, note);
-      if (!c) return c.status().with_context(r.scene);
-      cam = *c;
-      rep.notes.push_back(note);
-    }
-    if (r.width && (r.width != cam.width || r.height != cam.height)) {
-      if (static_cast<long long>(r.width) * cam.height != static_cast<long long>(r.height) * cam.width) {
-        rep.notes.push_back("camera: resized " + std::to_string(cam.width) + "x" + std::to_string(cam.height) + " -> " +
-                            std::to_string(r.width) + "x" + std::to_string(r.height) +
-                            " changes the aspect: fx and fy scale apart (the field of view is kept per axis)");
-      }
-      const std::string source = cam.source;
-      cam = scene::resized(cam, r.width, r.height);
-      cam.source = source + ", resized";
-    }
+    auto chosen = render_camera(sc, r.scene, r.camera, r.width, r.height, rep.notes);
+    if (!chosen) return chosen.status();
+    const scene::RenderCamera cam = *chosen;
     rep.load_ms = ms_since(t0);
     rep.camera_source = cam.source;
     rep.width = cam.width;

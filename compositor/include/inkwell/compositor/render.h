@@ -16,6 +16,7 @@
 
 #include <inkwell/filters/packed_format.h>
 #include <inkwell/gbuffer/status.h>
+#include <inkwell/scene/scene.h>
 
 #include <string>
 #include <utility>
@@ -34,6 +35,14 @@ struct RenderRequest {
 };
 /// Usage error naming the field (missing paths, a non-.exr output, a half-given size). O(1).
 Status validate(const RenderRequest& r);
+
+/// The camera a render uses: `camera_json` if given, else the scene's, else a look-at framing
+/// the scene's bounding box (noted); then resized to width x height when those are non-zero
+/// (a changed aspect is noted). Shared by render_file and the render_toon node. Errors name the
+/// file. Defined only in builds with inkwell::gl (INKWELL_HAVE_GL); render_file says so otherwise.
+Expected<scene::RenderCamera> render_camera(const scene::Scene& sc, const std::string& scene_file,
+                                            const std::string& camera_json, int width, int height,
+                                            std::vector<std::string>& notes);
 
 /// What one render did, for `--trace` and for programs.
 struct RenderReport {

@@ -1,0 +1,116 @@
+// render_toon: a mesh scene drawn by the toon forward pass (gl::render_toon) as a graph
+// source. It gives the shaded image and the pass's own G-buffer (normal, depth, ids, valid,
+// and the shaded colour as the color plane), so inks, relighting and blending work on it as
+// on an EXR. Needs OpenGL: without it, an Input error naming the node (the rest still works).
+#include "ink_backend.h"
+#include "node_helpers.h"
+
+#include <inkwell/compositor/render.h>
+#include <inkwell/gbuffer/camera.h>
+#include <inkwell/scene/scene.h>
+
+#ifdef INKWELL_HAVE_GL
+#include <inkwell/gl/toon_pass.h>
+#endif
+
+#include <memory>
+
+namespace inkwell::compositor {
+namespace {
+
+using namespace detail;
+
+#ifdef INKWELL_HAVE_GL
+gl::ToonPassParams toon_params(const ParamSet& p) {
+  gl::ToonPassParams t;
+  t.shading = p.text("shading") == "gooch" ? gl::ToonShading::Gooch : gl::ToonShading::Cel;
+  t.cel.tones = static_cast<int>(p.number("tones"));
+  t.cel.dark_below = static_cast<float>(p.number("dark_below"));
+  t.cel.highlight_at = static_cast<float>(p.number("highlight_at"));
+  t.gooch.highlight = p.flag("gooch_highlight");
+  t.surface_angle = static_cast<float>(p.number("surface_angle"));
+  return t;
+}
+
+// World normals -> view space with the render camera (borders and view-dependent nodes need it).
+Status to_view(gbuffer::GBuffer& gb, const scene::RenderCamera& cam) {
+  gbuffer::Camera c;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) c.view_rotation[i][j] = cam.view[i][j];
+  c.width = cam.width;
+  c.height = cam.height;
+  c.fx = cam.fx, c.fy = cam.fy, c.cx = cam.cx, c.cy = cam.cy;
+  c.source = cam.source;
+  return gbuffer::normals_to_view(gb, c);
+}
+#endif
+
+Status run_render_toon(NodeContext& ctx) {
+#ifdef INKWELL_HAVE_GL
+  const ParamSet& p = *ctx.params;
+  auto context = thread_gl_context("render_toon");
+  if (!context) return context.status();
+  const std::string& file = p.text("file");
+  auto loaded = scene::load_scene(file);
+  if (!loaded) return loaded.status();
+  for (const auto& n : loaded->notes) ctx.notes.push_back(n);
+  auto cam = render_camera(*loaded, file, p.text("camera"), static_cast<int>(p.number("width")),
+                           static_cast<int>(p.number("height")), ctx.notes);
+  if (!cam) return cam.status();
+  gl::ToonResult res;
+  INKWELL_TRY(gl::render_toon(**context, *loaded, *cam, toon_params(p), res).with_context(file));
+  auto gb = std::make_shared<gbuffer::GBuffer>(std::move(res.gbuffer));
+  gb->planes[gbuffer::kColor] = res.color;
+  if (p.flag("view_normals")) INKWELL_TRY(to_view(*gb, *cam).with_context(file));
+  ctx.notes.push_back("render_toon: " + file + " (" + std::to_string(cam->width) + "x" + std::to_string(cam->height) +
+                      ", camera " + cam->source + ", " + (*context)->renderer() + ")");
+  for (const auto& n : gb->notes) ctx.notes.push_back(n);
+  ctx.outputs["image"] = Value::of_image(std::move(res.color));
+  ctx.outputs["gbuffer"] = Value::of_gbuffer(std::move(gb));
+  return {};
+#else
+  (void)ctx;
+  return Status::input_error("render_toon: this inkwell was built without OpenGL (INKWELL_WITH_GL=OFF or no OSMesa)");
+#endif
+}
+
+}  // namespace
+
+void add_render_nodes(std::map<std::string, NodeType>& types) {
+  NodeType t;
+  t.name = "render_toon";
+  t.doc = "Draws a mesh scene (scene JSON, Blender export or mesh file) with cel or Gooch shading on the GPU; "
+          "gives the image and the pass's own G-buffer.";
+  t.outputs = {{"image", ValueType::Image, "shaded colour, premultiplied, alpha 0 on background"},
+               {"gbuffer", ValueType::GBuffer, "normal (view space by default), depth, ids, valid; color = the image"}};
+  ParamSpec tones = number_param("tones", 2, 1, 3, "cel: 1 flat, 2 light/dark, 3 light/dark/highlight");
+  tones.type = ParamType::Integer;
+  ParamSpec width = number_param("width", 0, 0, 16384, "output width in pixels; 0 = the camera's");
+  width.type = ParamType::Integer;
+  ParamSpec height = number_param("height", 0, 0, 16384, "output height in pixels; 0 = the camera's");
+  height.type = ParamType::Integer;
+  t.params = {
+      string_param("file", "", "scene JSON, Blender export scene.json or mesh file (required)", {}, true),
+      string_param("camera", "", "camera.json overriding the scene's camera"),
+      width,
+      height,
+      string_param("shading", "cel", "cel (N.L bands) or gooch (warm-to-cool ramp)", {"cel", "gooch"}),
+      tones,
+      number_param("dark_below", 0.3, -1, 1, "cel: N.L below this is dark"),
+      number_param("highlight_at", 0.95, -1, 1, "cel: N.L at or above this is the highlight (3 tones)"),
+      bool_param("gooch_highlight", false, "gooch: add the white max(N.H,0)^32 highlight"),
+      number_param("surface_angle", 0, 0, 1, "|V.N| below this is painted as silhouette (0 = off)", false, true),
+      bool_param("view_normals", true, "rotate the G-buffer's normals into view space (borders need it)"),
+  };
+#ifdef INKWELL_HAVE_GL
+  t.validate = [](const ParamSet& p) {
+    if ((p.number("width") == 0) != (p.number("height") == 0))
+      return Status::usage_error("width and height must both be 0 (the camera's) or both be set");
+    return gl::validate(toon_params(p));
+  };
+#endif
+  t.run = run_render_toon;
+  types[t.name] = t;
+}
+
+}  // namespace inkwell::compositor
