@@ -33,33 +33,67 @@ GLuint compile(const GlApi& gl, GLenum stage, const char* source, std::string& e
 
 }  // namespace
 
-Status Program::build(const char* name, const char* vertex_source, const char* fragment_source) {
-  if (!vertex_source || !fragment_source)
-    return Status::internal_error(std::string("OpenGL: ") + name + ": shader source not embedded");
+namespace {
+
+struct Stage {
+  GLenum type;
+  const char* source;
+  const char* label;  // "vertex", "geometry", "fragment" (for the error)
+};
+
+// Compiles every stage, links them into `id`; the error names the program and the stage.
+template <size_t N>
+Status link_stages(const GlApi& gl, const char* name, const Stage (&stages)[N], GLuint& id) {
+  for (const Stage& st : stages)
+    if (!st.source) return Status::internal_error(std::string("OpenGL: ") + name + ": shader source not embedded");
   std::string error;
-  const GLuint vs = compile(m_gl, GL_VERTEX_SHADER, vertex_source, error);
-  if (!vs) return Status::internal_error(std::string("OpenGL: ") + name + ": vertex shader: " + error);
-  const GLuint fs = compile(m_gl, GL_FRAGMENT_SHADER, fragment_source, error);
-  if (!fs) {
-    m_gl.DeleteShader(vs);
-    return Status::internal_error(std::string("OpenGL: ") + name + ": fragment shader: " + error);
+  GLuint shaders[N] = {};
+  for (size_t i = 0; i < N; ++i) {
+    shaders[i] = compile(gl, stages[i].type, stages[i].source, error);
+    if (!shaders[i]) {
+      for (size_t j = 0; j < i; ++j) gl.DeleteShader(shaders[j]);
+      return Status::internal_error(std::string("OpenGL: ") + name + ": " + stages[i].label + " shader: " + error);
+    }
   }
-  m_id = m_gl.CreateProgram();
-  m_gl.AttachShader(m_id, vs);
-  m_gl.AttachShader(m_id, fs);
-  m_gl.LinkProgram(m_id);
-  m_gl.DeleteShader(vs);
-  m_gl.DeleteShader(fs);
+  id = gl.CreateProgram();
+  for (GLuint sh : shaders) gl.AttachShader(id, sh);
+  gl.LinkProgram(id);
+  for (GLuint sh : shaders) gl.DeleteShader(sh);
   GLint ok = 0;
-  m_gl.GetProgramiv(m_id, GL_LINK_STATUS, &ok);
+  gl.GetProgramiv(id, GL_LINK_STATUS, &ok);
   if (!ok) {
     GLint n = 0;
-    m_gl.GetProgramiv(m_id, GL_INFO_LOG_LENGTH, &n);
+    gl.GetProgramiv(id, GL_INFO_LOG_LENGTH, &n);
     std::vector<char> log(static_cast<size_t>(n > 0 ? n : 1), '\0');
-    m_gl.GetProgramInfoLog(m_id, static_cast<GLsizei>(log.size()), nullptr, log.data());
+    gl.GetProgramInfoLog(id, static_cast<GLsizei>(log.size()), nullptr, log.data());
     return Status::internal_error(std::string("OpenGL: ") + name + ": link: " + log.data());
   }
   return {};
+}
+
+// The embedded shader `file` with `prelude` right after its #version line; false if not embedded.
+bool with_prelude(const char* file, const std::string& prelude, std::string& text) {
+  const char* src = shader_source(file);
+  if (!src) return false;
+  text = src;
+  const size_t eol = text.find('\n');
+  text.insert(eol == std::string::npos ? text.size() : eol + 1, prelude);
+  return true;
+}
+
+}  // namespace
+
+Status Program::build(const char* name, const char* vertex_source, const char* fragment_source) {
+  const Stage stages[] = {{GL_VERTEX_SHADER, vertex_source, "vertex"}, {GL_FRAGMENT_SHADER, fragment_source, "fragment"}};
+  return link_stages(m_gl, name, stages, m_id);
+}
+
+Status Program::build(const char* name, const char* vertex_source, const char* geometry_source,
+                      const char* fragment_source) {
+  const Stage stages[] = {{GL_VERTEX_SHADER, vertex_source, "vertex"},
+                          {GL_GEOMETRY_SHADER, geometry_source, "geometry"},
+                          {GL_FRAGMENT_SHADER, fragment_source, "fragment"}};
+  return link_stages(m_gl, name, stages, m_id);
 }
 
 GLenum pixel_format(int channels) {
@@ -92,67 +126,24 @@ Status cached_program(const GlApi& gl, PassCache& cache, const char* key, const 
                       const std::string& prelude, GLuint& out) {
   auto it = cache.programs.find(key);
   if (it == cache.programs.end()) {
-    const char* vs = shader_source(vertex);
-    const char* fs = shader_source(fragment);
-    std::string frag = fs ? fs : "";
-    const size_t eol = frag.find('\n');
-    frag.insert(eol == std::string::npos ? frag.size() : eol + 1, prelude);
+    std::string fs;
+    const bool ok_f = with_prelude(fragment, prelude, fs);
     Program prog(gl);
-    INKWELL_TRY(prog.build(key, vs, fs ? frag.c_str() : nullptr));
+    INKWELL_TRY(prog.build(key, shader_source(vertex), ok_f ? fs.c_str() : nullptr));
     it = cache.programs.emplace(key, prog.release()).first;
   }
   out = it->second;
   return {};
 }
 
-// The geometry-stage variants (silhouette_pass.cpp), kept apart from the two-stage path above
-// so that its behaviour does not change.
-Status Program::build(const char* name, const char* vertex_source, const char* geometry_source,
-                      const char* fragment_source) {
-  if (!vertex_source || !geometry_source || !fragment_source)
-    return Status::internal_error(std::string("OpenGL: ") + name + ": shader source not embedded");
-  std::string error;
-  const GLenum stages[3] = {GL_VERTEX_SHADER, GL_GEOMETRY_SHADER, GL_FRAGMENT_SHADER};
-  const char* sources[3] = {vertex_source, geometry_source, fragment_source};
-  const char* names[3] = {"vertex", "geometry", "fragment"};
-  GLuint shaders[3] = {0, 0, 0};
-  for (int i = 0; i < 3; ++i) {
-    shaders[i] = compile(m_gl, stages[i], sources[i], error);
-    if (!shaders[i]) {
-      for (int j = 0; j < i; ++j) m_gl.DeleteShader(shaders[j]);
-      return Status::internal_error(std::string("OpenGL: ") + name + ": " + names[i] + " shader: " + error);
-    }
-  }
-  m_id = m_gl.CreateProgram();
-  for (GLuint sh : shaders) m_gl.AttachShader(m_id, sh);
-  m_gl.LinkProgram(m_id);
-  for (GLuint sh : shaders) m_gl.DeleteShader(sh);
-  GLint ok = 0;
-  m_gl.GetProgramiv(m_id, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    GLint n = 0;
-    m_gl.GetProgramiv(m_id, GL_INFO_LOG_LENGTH, &n);
-    std::vector<char> log(static_cast<size_t>(n > 0 ? n : 1), '\0');
-    m_gl.GetProgramInfoLog(m_id, static_cast<GLsizei>(log.size()), nullptr, log.data());
-    return Status::internal_error(std::string("OpenGL: ") + name + ": link: " + log.data());
-  }
-  return {};
-}
-
+// With a geometry stage (silhouette_pass.cpp): the prelude goes into every stage.
 Status cached_program(const GlApi& gl, PassCache& cache, const char* key, const char* vertex, const char* geometry,
                       const char* fragment, const std::string& prelude, GLuint& out) {
   auto it = cache.programs.find(key);
   if (it == cache.programs.end()) {
-    auto with_prelude = [&](const char* name, std::string& text) {
-      const char* src = shader_source(name);
-      if (!src) return false;
-      text = src;
-      const size_t eol = text.find('\n');
-      text.insert(eol == std::string::npos ? text.size() : eol + 1, prelude);
-      return true;
-    };
     std::string vs, gs, fs;
-    const bool ok_v = with_prelude(vertex, vs), ok_g = with_prelude(geometry, gs), ok_f = with_prelude(fragment, fs);
+    const bool ok_v = with_prelude(vertex, prelude, vs), ok_g = with_prelude(geometry, prelude, gs),
+               ok_f = with_prelude(fragment, prelude, fs);
     Program prog(gl);
     INKWELL_TRY(prog.build(key, ok_v ? vs.c_str() : nullptr, ok_g ? gs.c_str() : nullptr, ok_f ? fs.c_str() : nullptr));
     it = cache.programs.emplace(key, prog.release()).first;
