@@ -13,4 +13,7 @@ sample=samples/gbuffers/suzanne_trio_480x270.exr
 camera=samples/gbuffers/suzanne_trio_480x270.camera.json
 ./build/release/compositor/inkwell composite "$sample" --camera "$camera" -o build/quickstart/inked.png
 ./build/release/compositor/inkwell composite "$sample" --camera "$camera" -o build/quickstart/lines.png --output ink
-echo "quickstart: inked image at $(pwd)/build/quickstart/inked.png (ink alone: lines.png)"
+# A mesh scene drawn by the toon pass on the CPU's OpenGL (OSMesa) with the same inks on top.
+./build/release/compositor/inkwell render samples/scenes/trio.json --graph samples/graphs/toon_scene.json \
+  -o build/quickstart/toon.png
+echo "quickstart: inked image at $(pwd)/build/quickstart/inked.png (ink alone: lines.png; toon render: toon.png)"
