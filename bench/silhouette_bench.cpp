@@ -2,7 +2,8 @@
 // (filters::score_lines, ink_score.py's metric, 2 px) and the time of one call, median of 5
 // after one warm-up (which builds the programs and targets), for each method side by side.
 // Time = the whole call (CPU prepare incl. the edge census, draws, readback, plane split).
-// Explicit edges are scored on silhouettes + borders + creases, 2a/2b on their silhouettes.
+// Every method is scored on what it draws: lines + creases (only explicit_edges and image_space
+// draw creases). Columns: total, then the phases of SilhouetteTimings (medians each).
 // Scenes: argv[1] or INKWELL_SHARED_DATA or the path compiled in, + "/scenes/<name>"; a scene
 // whose reference is not 960x540 (suzanne_trio_1080p) is skipped: same geometry as suzanne_trio.
 // Prints figures only; nothing is asserted (STYLE.md §7).
@@ -17,6 +18,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iterator>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -55,9 +58,11 @@ int main(int argc, char** argv) {
     if (std::filesystem::exists(e.path() / "scene.json") && std::filesystem::exists(e.path() / "freestyle.png"))
       dirs.push_back(e.path().string());
   std::sort(dirs.begin(), dirs.end());
-  const M methods[] = {M::ExplicitEdges, M::BackfaceBias, M::Shell};
-  std::printf("%-14s %8s | %-18s | %-18s | %-18s\n", "scene", "tris", "explicit_edges F1/ms", "backface_bias F1/ms",
-              "shell F1/ms");
+  const M methods[] = {M::SurfaceAngle, M::BackfaceBias, M::Shell, M::EdgeExpansion, M::ImageSpace, M::ExplicitEdges};
+  std::printf("%-14s %-15s %8s %6s %6s %6s %9s %9s %9s %9s %9s\n", "scene", "method", "tris", "F1", "P", "R", "ms",
+              "prep_ms", "draw_ms", "read_ms", "ink_ms");
+  // Markdown table at the end (README and report): one row per scene, "F1 / ms" per method.
+  std::vector<std::pair<std::string, std::vector<std::string>>> table;
   for (const std::string& d : dirs) {
     const std::string name = std::filesystem::path(d).filename().string();
     auto s = scene::load_scene(d + "/scene.json");
@@ -71,28 +76,46 @@ int main(int argc, char** argv) {
       continue;
     }
     const scene::RenderCamera cam = scene::resized(*s->camera, 960, 540);
-    std::printf("%-14s %8zu |", name.c_str(), s->triangle_count());
+    table.push_back({name, {}});
     for (M m : methods) {
       gl::SilhouetteParams p;
       p.method = m;
       gl::SilhouetteResult r;
-      std::vector<double> ms;
+      std::vector<double> ms, prep, draw, read, ink;
       bool ok = true;
       for (int i = 0; i < 6 && ok; ++i) {
+        gl::SilhouetteTimings t;
         const auto t0 = std::chrono::steady_clock::now();
-        ok = gl::render_silhouettes(**ctx, *s, cam, p, r).ok();
-        const double t = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        if (i > 0) ms.push_back(t);
+        ok = gl::render_silhouettes(**ctx, *s, cam, p, r, &t).ok();
+        const double total = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        if (i == 0) continue;
+        ms.push_back(total), prep.push_back(t.prepare_ms), draw.push_back(t.draw_ms);
+        read.push_back(t.readback_ms), ink.push_back(t.ink_ms);
       }
-      inkwell::PlaneF ink = r.lines;
-      for (size_t i = 0; i < ink.data.size() && ok; ++i) ink.data[i] = std::max(ink.data[i], r.creases.data[i]);
+      inkwell::PlaneF lines = r.lines;
+      for (size_t i = 0; i < lines.data.size() && ok; ++i) lines.data[i] = std::max(lines.data[i], r.creases.data[i]);
       inkwell::filters::LineScore sc;
-      if (!ok || !inkwell::filters::score_lines(ink, *ref, sc).ok()) {
-        std::printf(" %-18s |", "error");
+      if (!ok || !inkwell::filters::score_lines(lines, *ref, sc).ok()) {
+        std::printf("%-14s %-15s error\n", name.c_str(), gl::to_string(m));
+        table.back().second.push_back("error");
         continue;
       }
-      std::printf("  %.3f / %7.1f    |", sc.f1, median(ms));
+      std::printf("%-14s %-15s %8zu %6.3f %6.3f %6.3f %9.1f %9.1f %9.1f %9.1f %9.1f\n", name.c_str(), gl::to_string(m),
+                  s->triangle_count(), sc.f1, sc.precision, sc.recall, median(ms), median(prep), median(draw),
+                  median(read), median(ink));
+      char cell[64];
+      std::snprintf(cell, sizeof(cell), "%.3f / %.1f ms", sc.f1, median(ms));
+      table.back().second.push_back(cell);
     }
+  }
+  std::printf("\n| scene |");
+  for (M m : methods) std::printf(" %s |", gl::to_string(m));
+  std::printf("\n|---|");
+  for (size_t i = 0; i < std::size(methods); ++i) std::printf("---|");
+  std::printf("\n");
+  for (const auto& [name, cells] : table) {
+    std::printf("| %s |", name.c_str());
+    for (const std::string& c : cells) std::printf(" %s |", c.c_str());
     std::printf("\n");
   }
   return 0;

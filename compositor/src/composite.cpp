@@ -47,20 +47,27 @@ Expected<Graph> request_graph(const CompositeRequest& r) {
     if (!loaded) return loaded.status();
     g = std::move(*loaded);
   }
-  // Sources that take the input file: read_exr (a G-buffer EXR) or render_toon (a mesh scene).
-  std::vector<NodeDecl*> readers, sources;
+  // Sources that take the input file: one read_exr (a G-buffer EXR), or every scene renderer
+  // (render_toon, render_silhouettes: they draw the same scene, e.g. toon colour + its lines).
+  std::vector<NodeDecl*> readers, scenes;
   for (auto& n : g.nodes) {
     if (n.type == "read_exr") readers.push_back(&n);
-    if (n.type == "read_exr" || n.type == "render_toon") sources.push_back(&n);
+    if (n.type == "render_toon" || n.type == "render_silhouettes") scenes.push_back(&n);
   }
   if (!r.input.empty()) {
-    if (sources.size() != 1) {
-      return Status::usage_error(g.source + ": has " + std::to_string(sources.size()) +
-                                 " read_exr/render_toon nodes; the input file needs exactly one (set files with "
-                                 "--set NODE.file=...)");
+    if (readers.size() == 1 && scenes.empty()) {
+      readers[0]->params["file"] = r.input;
+    } else if (readers.empty() && !scenes.empty()) {
+      for (NodeDecl* n : scenes) {
+        n->params["file"] = r.input;
+        if (!r.camera.empty()) n->params["camera"] = r.camera;
+      }
+    } else {
+      return Status::usage_error(g.source + ": has " + std::to_string(readers.size()) + " read_exr and " +
+                                 std::to_string(scenes.size()) +
+                                 " render_toon/render_silhouettes nodes; the input file needs exactly one read_exr "
+                                 "or only scene nodes (set files with --set NODE.file=...)");
     }
-    sources[0]->params["file"] = r.input;
-    if (!r.camera.empty() && sources[0]->type == "render_toon") sources[0]->params["camera"] = r.camera;
   }
   for (NodeDecl* n : readers) {
     if (!r.camera.empty()) n->params["camera"] = r.camera;

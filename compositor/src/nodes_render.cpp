@@ -4,6 +4,7 @@
 // on an EXR. Needs OpenGL: without it, an Input error naming the node (the rest still works).
 #include "ink_backend.h"
 #include "node_helpers.h"
+#include "scene_source.h"
 
 #include <inkwell/compositor/render.h>
 #include <inkwell/gbuffer/camera.h>
@@ -51,19 +52,16 @@ Status run_render_toon(NodeContext& ctx) {
   auto context = thread_gl_context("render_toon");
   if (!context) return context.status();
   const std::string& file = p.text("file");
-  auto loaded = scene::load_scene(file);
-  if (!loaded) return loaded.status();
-  for (const auto& n : loaded->notes) ctx.notes.push_back(n);
-  auto cam = render_camera(*loaded, file, p.text("camera"), static_cast<int>(p.number("width")),
-                           static_cast<int>(p.number("height")), ctx.notes);
-  if (!cam) return cam.status();
+  scene::Scene loaded;
+  scene::RenderCamera camera;
+  INKWELL_TRY(load_scene_source(ctx, loaded, camera));
   gl::ToonResult res;
-  INKWELL_TRY(gl::render_toon(**context, *loaded, *cam, toon_params(p), res).with_context(file));
+  INKWELL_TRY(gl::render_toon(**context, loaded, camera, toon_params(p), res).with_context(file));
   auto gb = std::make_shared<gbuffer::GBuffer>(std::move(res.gbuffer));
   gb->planes[gbuffer::kColor] = res.color;
-  if (p.flag("view_normals")) INKWELL_TRY(to_view(*gb, *cam).with_context(file));
-  ctx.notes.push_back("render_toon: " + file + " (" + std::to_string(cam->width) + "x" + std::to_string(cam->height) +
-                      ", camera " + cam->source + ", " + (*context)->renderer() + ")");
+  if (p.flag("view_normals")) INKWELL_TRY(to_view(*gb, camera).with_context(file));
+  ctx.notes.push_back("render_toon: " + file + " (" + std::to_string(camera.width) + "x" + std::to_string(camera.height) +
+                      ", camera " + camera.source + ", " + (*context)->renderer() + ")");
   for (const auto& n : gb->notes) ctx.notes.push_back(n);
   ctx.outputs["image"] = Value::of_image(std::move(res.color));
   ctx.outputs["gbuffer"] = Value::of_gbuffer(std::move(gb));
@@ -85,15 +83,8 @@ void add_render_nodes(std::map<std::string, NodeType>& types) {
                {"gbuffer", ValueType::GBuffer, "normal (view space by default), depth, ids, valid; color = the image"}};
   ParamSpec tones = number_param("tones", 2, 1, 3, "cel: 1 flat, 2 light/dark, 3 light/dark/highlight");
   tones.type = ParamType::Integer;
-  ParamSpec width = number_param("width", 0, 0, 16384, "output width in pixels; 0 = the camera's");
-  width.type = ParamType::Integer;
-  ParamSpec height = number_param("height", 0, 0, 16384, "output height in pixels; 0 = the camera's");
-  height.type = ParamType::Integer;
-  t.params = {
-      string_param("file", "", "scene JSON, Blender export scene.json or mesh file (required)", {}, true),
-      string_param("camera", "", "camera.json overriding the scene's camera"),
-      width,
-      height,
+  t.params = scene_source_params();
+  t.params.insert(t.params.end(), {
       string_param("shading", "cel", "cel (N.L bands) or gooch (warm-to-cool ramp)", {"cel", "gooch"}),
       tones,
       number_param("dark_below", 0.3, -1, 1, "cel: N.L below this is dark"),
@@ -101,11 +92,10 @@ void add_render_nodes(std::map<std::string, NodeType>& types) {
       bool_param("gooch_highlight", false, "gooch: add the white max(N.H,0)^32 highlight"),
       number_param("surface_angle", 0, 0, 1, "|V.N| below this is painted as silhouette (0 = off)", false, true),
       bool_param("view_normals", true, "rotate the G-buffer's normals into view space (borders need it)"),
-  };
+  });
 #ifdef INKWELL_HAVE_GL
   t.validate = [](const ParamSet& p) {
-    if ((p.number("width") == 0) != (p.number("height") == 0))
-      return Status::usage_error("width and height must both be 0 (the camera's) or both be set");
+    INKWELL_TRY(check_scene_size(p));
     return gl::validate(toon_params(p));
   };
 #endif

@@ -1,7 +1,8 @@
 // render_silhouettes: silhouette_pass_geometry.cpp's vertex arrays drawn by sil_faces.* (depth
-// pre-pass, biased back faces, pushed shell) and sil_edges.* (explicit edges, expanded in a
-// geometry shader) into one RGBA8 target (r = silhouettes + borders, g = creases) over a
-// reversed float depth buffer.
+// pre-pass, biased back faces, pushed shell, the edge-expansion hull) and sil_edges.* (explicit
+// edges, expanded in a geometry shader) into one RGBA8 target (r = silhouettes + borders,
+// g = creases) over a reversed float depth buffer. SurfaceAngle and ImageSpace go to
+// silhouette_pass_image.cpp.
 #include "gl_api.h"
 #include "gl_objects.h"
 #include "gbuffer_pass_internal.h"
@@ -115,7 +116,8 @@ class Pass {
     m_gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     m_gl.ClearBufferfv(GL_COLOR, 0, zero);
     m_gl.ClearBufferfv(GL_DEPTH, 0, &far_depth);
-    const GLsizei tri = static_cast<GLsizei>(g.triangles.size());
+    const GLsizei tri = static_cast<GLsizei>(g.scene_corners);
+    const GLsizei hull = static_cast<GLsizei>(g.triangles.size() - g.scene_corners);
     const GLsizei edges = static_cast<GLsizei>(g.edges.size());
     const float push = p.method == SilhouetteMethod::Shell ? static_cast<float>(p.width_px / cam.fy) : 0.f;
     // 1. Depth of the surfaces the lines must not cross: every face for explicit edges, the
@@ -128,7 +130,7 @@ class Pass {
       m_gl.Enable(GL_POLYGON_OFFSET_FILL);
       m_gl.PolygonOffset(-(0.5f * p.width_px + 1.f), 0.f);
     }
-    faces(proj, explicit_edges ? 0 : 1, 0.f, tri);
+    faces(proj, explicit_edges ? 0 : 1, 0.f, 0, tri);
     m_gl.Disable(GL_POLYGON_OFFSET_FILL);
     m_gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     m_gl.DepthMask(GL_FALSE);  // ink never hides ink
@@ -156,7 +158,10 @@ class Pass {
         m_gl.Enable(GL_POLYGON_OFFSET_FILL);
         m_gl.PolygonOffset(p.offset_factor, p.offset_units);  // toward the camera: positive, reversed depth
       }
-      faces(proj, 2, push, tri);
+      if (p.method == SilhouetteMethod::EdgeExpansion)
+        faces(proj, 2, 0.f, tri, hull);  // the hull, moved on the CPU
+      else
+        faces(proj, 2, push, 0, tri);
       m_gl.Disable(GL_POLYGON_OFFSET_FILL);
     }
     m_gl.Finish();
@@ -176,14 +181,14 @@ class Pass {
   }
 
  private:
-  void faces(const GLfloat proj[16], int keep, float push, GLsizei count) {
+  void faces(const GLfloat proj[16], int keep, float push, GLsizei first, GLsizei count) {
     if (count <= 0) return;
     m_gl.UseProgram(m_faces);
     m_gl.UniformMatrix4fv(m_gl.GetUniformLocation(m_faces, "u_projection"), 1, GL_TRUE, proj);
     m_gl.Uniform1i(m_gl.GetUniformLocation(m_faces, "u_keep"), keep);
     m_gl.Uniform1f(m_gl.GetUniformLocation(m_faces, "u_push_per_depth"), push);
     m_gl.BindVertexArray(m_c.tri_vao);
-    m_gl.DrawArrays(GL_TRIANGLES, 0, count);
+    m_gl.DrawArrays(GL_TRIANGLES, first, count);
   }
 
   void make_arrays() {
@@ -235,11 +240,19 @@ Status render_silhouettes(Context& ctx, const scene::Scene& scene, const scene::
   SilhouetteTimings t;
   try {
     auto t0 = Clock::now();
+    if (p.method == SilhouetteMethod::SurfaceAngle || p.method == SilhouetteMethod::ImageSpace) {
+      INKWELL_TRY(detail::render_silhouettes_by_pass(ctx, scene, camera, p, out, t));
+      if (timings) *timings = t;
+      return {};
+    }
     const bool edges = p.method == SilhouetteMethod::ExplicitEdges;
+    detail::SilGeometryRequest req;
+    req.edges = edges;
+    req.push = p.method == SilhouetteMethod::Shell;
+    req.expand_per_depth = p.method == SilhouetteMethod::EdgeExpansion ? p.width_px / camera.fy : 0.0;
+    req.crease_deg = p.crease_deg;
     detail::SilGeometry g;
-    INKWELL_TRY(detail::build_silhouette_geometry(scene, camera, edges, p.method == SilhouetteMethod::Shell,
-                                                  p.crease_deg, g)
-                    .with_context(kName));
+    INKWELL_TRY(detail::build_silhouette_geometry(scene, camera, req, g).with_context(kName));
     if (g.triangles.size() > static_cast<size_t>(INT_MAX) || g.edges.size() > static_cast<size_t>(INT_MAX)) {
       return Status::input_error(std::string(kName) + ": " + std::to_string(g.triangles.size() / 3) +
                                  " triangles exceed one draw's limit");

@@ -2,6 +2,8 @@
 // normals) and edge lines (with both face normals). Face normals come from the view-space
 // corners' winding, not from transforming object-space normals: a mirroring model matrix then
 // needs no special case, and the facing test only needs the two signs to be comparable.
+// The edge-expansion hull is silhouette_pass_expand.cpp.
+#include "silhouette_math.h"
 #include "silhouette_pass_internal.h"
 
 #include <inkwell/toon/mesh_edges.h>
@@ -16,34 +18,7 @@ namespace inkwell::gl::detail {
 
 namespace {
 
-using Vec3 = std::array<double, 3>;
-constexpr double kMaxView = 1e18;  // as gbuffer_pass_internal.h's kMaxViewCoordinate
-
-Vec3 transform_point(const scene::Mat4& m, const float* p) {
-  Vec3 r{};
-  for (int i = 0; i < 3; ++i) r[i] = m[i][0] * p[0] + m[i][1] * p[1] + m[i][2] * p[2] + m[i][3];
-  return r;
-}
-
-bool usable(const Vec3& p) {
-  for (double c : p)
-    if (!std::isfinite(c) || std::abs(c) > kMaxView) return false;
-  return true;
-}
-
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
-Vec3 unit_or_zero(const Vec3& v) {
-  const double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  if (!(l > 0) || !std::isfinite(l)) return {0, 0, 0};
-  return {v[0] / l, v[1] / l, v[2] / l};
-}
-
-void put(float* dst, const Vec3& v) {
-  for (int i = 0; i < 3; ++i) dst[i] = static_cast<float>(v[i]);
-}
+using namespace sil;
 
 // Bit pattern of a position: the welding key (as classify_edges, equal bits = one vertex).
 struct Key {
@@ -68,8 +43,9 @@ bool non_uniform_scale(const scene::Mat4& m) {
   return hi > lo * (1 + 1e-6);
 }
 
-Status flatten(const scene::MeshInstance& inst, size_t index, const scene::RenderCamera& cam, bool edges, bool push,
-               float crease_deg, SilGeometry& out) {
+Status flatten(const scene::MeshInstance& inst, size_t index, const scene::RenderCamera& cam,
+               const SilGeometryRequest& req, SilGeometry& out) {
+  const bool edges = req.edges, push = req.push, expand = req.expand_per_depth > 0;
   const scene::TriangleMesh& mesh = inst.mesh;
   const std::string where = "mesh " + std::to_string(index) + (inst.name.empty() ? "" : " \"" + inst.name + "\"");
   const scene::Mat4& m = inst.model;
@@ -89,7 +65,7 @@ Status flatten(const scene::MeshInstance& inst, size_t index, const scene::Rende
                                  std::to_string(mesh.indices[i]) + " >= vertex count " + std::to_string(nv));
     }
   }
-  if (edges && non_uniform_scale(m))
+  if ((edges || expand) && non_uniform_scale(m))
     out.notes.push_back(where + ": non-uniform scale; crease angles are measured in object space");
   scene::Mat4 mv{};
   for (int i = 0; i < 4; ++i)
@@ -142,13 +118,15 @@ Status flatten(const scene::MeshInstance& inst, size_t index, const scene::Rende
       out.min_depth = std::min(out.min_depth, -view[tri[k]][2]);
     }
   }
-  if (!edges) return {};
+  if (!edges && !expand) return {};
 
   // Edges: the census on the object-space mesh, ends transformed like the corners.
   toon::EdgeParams ep;
-  ep.crease_deg = crease_deg;
+  ep.crease_deg = req.crease_deg;
   toon::MeshEdges me;
   INKWELL_TRY(toon::classify_edges(mesh, me, ep).with_context(where));
+  if (expand) append_expanded_hull(mesh, view, ok, face, me, mv, req.expand_per_depth, out);
+  if (!edges) return {};
   out.edges.reserve(out.edges.size() + me.edges.size() * 2);
   for (const toon::MeshEdge& e : me.edges) {
     if (e.face0 < 0) continue;
@@ -176,10 +154,13 @@ Status flatten(const scene::MeshInstance& inst, size_t index, const scene::Rende
 
 }  // namespace
 
-Status build_silhouette_geometry(const scene::Scene& s, const scene::RenderCamera& cam, bool edges, bool push,
-                                 float crease_deg, SilGeometry& out) {
+Status build_silhouette_geometry(const scene::Scene& s, const scene::RenderCamera& cam, const SilGeometryRequest& r,
+                                 SilGeometry& out) {
   out = SilGeometry{};
-  for (size_t i = 0; i < s.meshes.size(); ++i) INKWELL_TRY(flatten(s.meshes[i], i, cam, edges, push, crease_deg, out));
+  for (size_t i = 0; i < s.meshes.size(); ++i) INKWELL_TRY(flatten(s.meshes[i], i, cam, r, out));
+  out.scene_corners = out.triangles.size();
+  out.triangles.insert(out.triangles.end(), out.hull.begin(), out.hull.end());
+  out.hull = {};
   return {};
 }
 

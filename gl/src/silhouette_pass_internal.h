@@ -2,9 +2,15 @@
 // vertex arrays the GL side draws, in view space, in double until the final float.
 #pragma once
 
+#include <inkwell/filters/ink.h>
 #include <inkwell/gbuffer/status.h>
+#include <inkwell/gl/context.h>
+#include <inkwell/gl/silhouette_pass.h>
 #include <inkwell/scene/scene.h>
 
+#include <inkwell/toon/mesh_edges.h>
+
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -34,7 +40,9 @@ constexpr std::uint32_t kSilBorder = 1;  ///< one usable face: always drawn as a
 constexpr std::uint32_t kSilCrease = 2;  ///< crease, non-manifold or winding flip (classify_edges)
 
 struct SilGeometry {
-  std::vector<SilTriVertex> triangles;  ///< 3 per triangle
+  std::vector<SilTriVertex> triangles;  ///< 3 per triangle: the scene's, then (EdgeExpansion) the hull's
+  size_t scene_corners = 0;             ///< triangles[0, scene_corners) are the scene's own
+  std::vector<SilTriVertex> hull;       ///< while building: the hull, moved to triangles at the end
   std::vector<SilEdgeVertex> edges;     ///< 2 per edge
   double min_depth = 1e300;             ///< smallest planar depth of a drawn corner (1e300 = none)
   size_t dropped_triangles = 0;         ///< a corner non-finite or beyond 1e18 in view space
@@ -42,10 +50,35 @@ struct SilGeometry {
   std::vector<std::string> notes;
 };
 
-/// Flattens every instance. `edges`: run toon::classify_edges (crease_deg) per mesh and fill
-/// SilGeometry::edges; `push`: compute the welded push normals (else 0). Errors (Input): a
-/// non-finite or non-affine model matrix, a position count not a multiple of 3, a bad index.
-Status build_silhouette_geometry(const scene::Scene& s, const scene::RenderCamera& cam, bool edges, bool push,
-                                 float crease_deg, SilGeometry& out);
+struct SilGeometryRequest {
+  bool edges = false;  ///< run toon::classify_edges (crease_deg) per mesh and fill SilGeometry::edges
+  bool push = false;   ///< compute the welded push normals of the shell (else 0)
+  // > 0: append the edge-expansion hull (already moved: push 0) after the scene's triangles,
+  // every corner moved expand_per_depth * (its planar depth) scene units. 0: none.
+  double expand_per_depth = 0;
+  float crease_deg = 60;
+};
+
+/// Flattens every instance. Errors (Input): a non-finite or non-affine model matrix, a position
+/// count not a multiple of 3, a bad index.
+Status build_silhouette_geometry(const scene::Scene& s, const scene::RenderCamera& cam, const SilGeometryRequest& r,
+                                 SilGeometry& out);
+
+/// The edge-expansion hull of one mesh (silhouette_pass_expand.cpp). `view`: the mesh's
+/// vertices in view space, `usable`: per vertex, finite and within 1e18; `face`: the winding
+/// normal per triangle, view space, unnormalised; `me`: the mesh's edge census; `model_view`
+/// maps its welded positions to view space. Appends to out.hull. O(T + E).
+void append_expanded_hull(const scene::TriangleMesh& mesh, const std::vector<std::array<double, 3>>& view,
+                          const std::vector<char>& usable, const std::vector<std::array<double, 3>>& face,
+                          const toon::MeshEdges& me, const scene::Mat4& model_view, double per_depth,
+                          SilGeometry& out);
+
+/// SilhouetteParams -> the InkParams of the ImageSpace method (width, crease angle, creases on/off).
+filters::InkParams image_space_ink(const SilhouetteParams& p);
+
+/// The two methods that reuse other passes (silhouette_pass_image.cpp): SurfaceAngle through
+/// render_toon, ImageSpace through render_gbuffer + filters::detect_ink.
+Status render_silhouettes_by_pass(Context& ctx, const scene::Scene& scene, const scene::RenderCamera& camera,
+                                  const SilhouetteParams& p, SilhouetteResult& out, SilhouetteTimings& t);
 
 }  // namespace inkwell::gl::detail

@@ -1,7 +1,7 @@
 // Golden: every public scene (../shared/data/scenes/*/scene.json with freestyle.png) through each
 // method, scored against Blender Freestyle with filters::score_lines (ink_score.py's F1, 2 px).
-// Explicit edges are scored on silhouettes + borders + creases (what Freestyle draws by
-// default); 2a/2b only give silhouettes. Floors: see kFloor.
+// Every method is scored on lines + creases (what Freestyle draws by default); only
+// explicit_edges and image_space draw creases. Floors: see floor_of.
 #include <inkwell/filters/line_score.h>
 #include <inkwell/gbuffer/image_read.h>
 #include <inkwell/gl/silhouette_pass.h>
@@ -26,12 +26,21 @@ namespace {
 
 // Loose floor on every scene's F1, per method. Measured on llvmpipe (Mesa 22.3, width 2 px):
 // explicit_edges 0.86 (mechanical: Freestyle also draws material boundaries and the chamfers'
-// 135 deg edges, which are no creases at 60 deg) to 0.999; backface_bias 0.28 and shell 0.36 on
-// `open` (the method inks every visible inner back face of an uncapped cylinder: its known
-// flaw), 0.64-0.98 elsewhere. The floors sit ~0.1 under the lowest so that another driver's
+// 135 deg edges, which are no creases at 60 deg) to 0.999; image_space 0.969-1.000;
+// backface_bias 0.28, shell and edge_expansion 0.36 on `open` (the methods ink every visible
+// inner back face of an uncapped cylinder: their known flaw), 0.64-0.98 elsewhere;
+// surface_angle 0.085 (open) to 0.72 (far): it inks bands of varying width and whole grazing
+// faces, the lecture's warning. The floors sit under the lowest so that another driver's
 // rasterisation does not trip them, while a broken facing test, depth test or y flip (F1 near
-// 0) does.
-double floor_of(M m) { return m == M::ExplicitEdges ? 0.75 : 0.18; }
+// 0) does; surface_angle's 0.04 only catches "no ink at all" or ink in the wrong place.
+double floor_of(M m) {
+  switch (m) {
+    case M::ExplicitEdges: return 0.75;
+    case M::ImageSpace: return 0.85;
+    case M::SurfaceAngle: return 0.04;
+    default: return 0.18;
+  }
+}
 
 }  // namespace
 
@@ -51,7 +60,7 @@ TEST(SilhouetteGolden, PublicScenesVsFreestyle) {
     ASSERT_TRUE(s->camera.has_value()) << d;
     auto ref = inkwell::gbuffer::read_line_image(d + "/freestyle.png");
     ASSERT_TRUE(ref.ok()) << ref.status().message();
-    for (M m : {M::ExplicitEdges, M::BackfaceBias, M::Shell}) {
+    for (M m : {M::SurfaceAngle, M::BackfaceBias, M::Shell, M::EdgeExpansion, M::ImageSpace, M::ExplicitEdges}) {
       gl::SilhouetteParams p;
       p.method = m;
       gl::SilhouetteResult r;

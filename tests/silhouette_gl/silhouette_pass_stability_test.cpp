@@ -1,5 +1,6 @@
 // render_silhouettes on the hard cases: degenerate triangles, an empty scene, an open mesh
-// (borders), non-manifold T-edges, geometry crossing the near plane. No NaN, no error.
+// (borders), non-manifold T-edges, geometry crossing the near plane, folded and flipped faces.
+// No NaN, no error, every method.
 #include <inkwell/gl/silhouette_pass.h>
 
 #include <gtest/gtest.h>
@@ -12,7 +13,7 @@ using namespace inkwell::test;
 using M = gl::SilhouetteMethod;
 
 namespace {
-const M kAll[] = {M::ExplicitEdges, M::BackfaceBias, M::Shell};
+const M kAll[] = {M::SurfaceAngle, M::BackfaceBias, M::Shell, M::EdgeExpansion, M::ImageSpace, M::ExplicitEdges};
 }
 
 TEST(SilhouetteStability, EmptySceneGivesNoInk) {
@@ -74,5 +75,19 @@ TEST(SilhouetteStability, GeometryThroughNearPlane) {
   for (M mm : kAll) {
     const gl::SilhouetteResult r = render(s, simple_camera(64, 48, 50), method(mm));
     EXPECT_EQ(non_finite(r.lines), 0u);
+  }
+}
+
+TEST(SilhouetteStability, EdgeExpansionFoldedAndFlippedFaces) {
+  // A pair folded flat onto itself (n0 + n1 = 0: no outward side) and a pair with inconsistent
+  // winding: the hull adds no fill for either, draws no NaN, and the outline still shows.
+  scene::TriangleMesh m;
+  m.positions = {-1, -1, -5, 1, -1, -5, 0, 1, -5, 0, 1, -5.0f};
+  m.indices = {0, 1, 2, 1, 0, 2};  // the same triangle twice, opposite windings
+  m.object_id = {1, 1};
+  m.material_id = {1, 1};
+  for (M mm : kAll) {
+    const gl::SilhouetteResult r = render(scene_of({m}), simple_camera(64, 48, 50), method(mm));
+    EXPECT_EQ(non_finite(r.lines) + non_finite(r.creases), 0u) << gl::to_string(mm);
   }
 }

@@ -61,11 +61,13 @@ TEST(SilhouettePass, ExplicitEdgesMarkSphereOutline) {
   EXPECT_EQ(inked(r.creases), 0u) << "64x32 sphere: neighbouring faces differ by < 12 deg";
 }
 
-TEST(SilhouettePass, BackfaceBiasAndShellMarkSphereOutline) {
-  for (M m : {M::BackfaceBias, M::Shell}) {
+TEST(SilhouettePass, EveryOtherMethodMarksSphereOutline) {
+  for (M m : {M::SurfaceAngle, M::BackfaceBias, M::Shell, M::EdgeExpansion, M::ImageSpace}) {
     const gl::SilhouetteResult r = render(sphere_scene(), sphere_camera(), method(m));
-    // The shell's ink lies outside the outline (pushed out by width_px): allow its 2 px.
-    const Ring g = ring(r.lines, sphere_camera(), outline_px(), m == M::Shell ? 2.5 : 1.5, 3);
+    // The shell's and the hull's ink lie outside the outline (pushed out by width_px): allow
+    // their 2 px. The surface-angle band lies inside it: |V.N| < 0.25 is the outer ~1 px.
+    const bool pushed = m == M::Shell || m == M::EdgeExpansion;
+    const Ring g = ring(r.lines, sphere_camera(), outline_px(), pushed ? 2.5 : 1.5, 3);
     // 2a's line is as wide as the back face's slope allows: a few rim points (measured: 4 of
     // 360 at width 2) see it thinner than a pixel and the point falls between pixel centres.
     EXPECT_GE(g.hit_share, 0.97) << gl::to_string(m);
@@ -75,13 +77,16 @@ TEST(SilhouettePass, BackfaceBiasAndShellMarkSphereOutline) {
   }
 }
 
+// Ink area = summed coverage (image_space is anti-aliased: at 1 and 2 px the same pixels pass
+// 0.5, the coverage differs; the geometric methods give 0/1, where it is the pixel count).
 TEST(SilhouettePass, WidthScalesInkedAreaMonotonically) {
-  for (M m : {M::ExplicitEdges, M::Shell, M::BackfaceBias}) {
-    size_t last = 0;
+  for (M m : {M::ExplicitEdges, M::Shell, M::BackfaceBias, M::EdgeExpansion, M::ImageSpace}) {
+    double last = 0;
     for (float w : {1.f, 2.f, 4.f, 8.f}) {
       gl::SilhouetteParams p = method(m, w);
       p.offset_factor = w;  // 2a: the width comes from the slope factor
-      const size_t n = inked(render(sphere_scene(), sphere_camera(), p).lines);
+      double n = 0;
+      for (float c : render(sphere_scene(), sphere_camera(), p).lines.data) n += c;
       EXPECT_GT(n, last) << gl::to_string(m) << " width " << w;
       last = n;
     }
@@ -152,6 +157,42 @@ TEST(SilhouettePass, HiddenCubeEdgesAreNotDrawn) {
   EXPECT_GE(checked, 6);
 }
 
+// Edge expansion keeps a hard-edged cube's shape: the outline is inked (pushed out by up to
+// width_px), the three inner edges between visible faces are not (front faces win there),
+// and neither is the middle of any visible face.
+TEST(SilhouettePass, EdgeExpansionOutlinesCubeNotItsInnerEdges) {
+  CubeView v;
+  const gl::SilhouetteResult r = render(v.s, v.cam, method(M::EdgeExpansion));
+  const int outline[6][2] = {{6, 4}, {4, 5}, {5, 1}, {1, 3}, {3, 2}, {2, 6}};
+  for (const auto& e : outline) {
+    const auto a = v.px(corner(e[0])), b = v.px(corner(e[1]));
+    EXPECT_TRUE(ink_near(r.lines, int((a[0] + b[0]) / 2), int((a[1] + b[1]) / 2), 2))
+        << "outline edge " << e[0] << "-" << e[1];
+  }
+  for (int nb : {6, 5, 3}) {
+    const auto a = v.px(corner(7)), b = v.px(corner(nb));
+    EXPECT_FALSE(ink_near(r.lines, int((a[0] + b[0]) / 2), int((a[1] + b[1]) / 2), 2)) << "inner edge 7-" << nb;
+  }
+  // Face centres of +x, +y, +z.
+  for (const Vec3d& c : {Vec3d{1, 0, 0}, Vec3d{0, 1, 0}, Vec3d{0, 0, 1}}) {
+    const auto p = v.px(c);
+    EXPECT_FALSE(ink_near(r.lines, int(p[0]), int(p[1]), 3)) << "face centre";
+  }
+  EXPECT_EQ(inked(r.creases), 0u);
+}
+
+TEST(SilhouettePass, MethodNamesRoundTrip) {
+  for (M m : {M::SurfaceAngle, M::BackfaceBias, M::Shell, M::EdgeExpansion, M::ImageSpace, M::ExplicitEdges}) {
+    M back = M::SurfaceAngle;
+    ASSERT_TRUE(gl::parse_silhouette_method(gl::to_string(m), back).ok());
+    EXPECT_EQ(back, m);
+  }
+  M out = M::Shell;
+  const inkwell::Status st = gl::parse_silhouette_method("edges", out);
+  EXPECT_NE(st.message().find("explicit_edges"), std::string::npos) << st.message();
+  EXPECT_EQ(out, M::Shell);
+}
+
 TEST(SilhouettePass, BadParamsNameTheField) {
   gl::SilhouetteParams p;
   p.width_px = 0;
@@ -162,4 +203,11 @@ TEST(SilhouettePass, BadParamsNameTheField) {
   p = {};
   p.line_depth_bias = -1;
   EXPECT_FALSE(gl::validate(p).ok());
+  p = {};
+  p.surface_angle = 1;
+  EXPECT_NE(gl::validate(p).message().find("surface_angle"), std::string::npos);
+  p = {};
+  p.method = M::ImageSpace;
+  p.width_px = 0.25f;  // fine for the geometric methods, below the ink's 0.5
+  EXPECT_NE(gl::validate(p).message().find("image_space"), std::string::npos) << gl::validate(p).message();
 }

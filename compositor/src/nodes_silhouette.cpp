@@ -1,0 +1,103 @@
+// render_silhouettes: a mesh scene's lines by any of the lecture's silhouette methods
+// (gl::render_silhouettes; `method` selects), as a graph source. Gives the ink as an image in
+// the Gooch convention (silhouettes and borders in line_color, black; creases in crease_color,
+// white; a pixel that is both is a silhouette) and the coverage masks, so it goes over a
+// render_toon image with `over`. Needs OpenGL: without it, an Input error naming the node.
+#include "ink_backend.h"
+#include "node_helpers.h"
+#include "scene_source.h"
+
+#ifdef INKWELL_HAVE_GL
+#include <inkwell/gl/silhouette_pass.h>
+#endif
+
+#include <algorithm>
+
+namespace inkwell::compositor {
+namespace {
+
+using namespace detail;
+
+#ifdef INKWELL_HAVE_GL
+Status silhouette_params(const ParamSet& p, gl::SilhouetteParams& out) {
+  gl::SilhouetteParams s;
+  INKWELL_TRY(gl::parse_silhouette_method(p.text("method"), s.method));
+  s.width_px = static_cast<float>(p.number("width_px"));
+  s.crease_deg = static_cast<float>(p.number("crease_deg"));
+  s.creases = p.flag("creases");
+  s.surface_angle = static_cast<float>(p.number("surface_angle"));
+  INKWELL_TRY(gl::validate(s));
+  out = s;
+  return {};
+}
+#endif
+
+Status run_render_silhouettes(NodeContext& ctx) {
+#ifdef INKWELL_HAVE_GL
+  const ParamSet& p = *ctx.params;
+  gl::SilhouetteParams sp;
+  INKWELL_TRY(silhouette_params(p, sp));
+  auto context = thread_gl_context("render_silhouettes");
+  if (!context) return context.status();
+  const std::string& file = p.text("file");
+  scene::Scene loaded;
+  scene::RenderCamera camera;
+  INKWELL_TRY(load_scene_source(ctx, loaded, camera));
+  gl::SilhouetteResult res;
+  INKWELL_TRY(gl::render_silhouettes(**context, loaded, camera, sp, res).with_context(file));
+  const std::vector<double> line = p.color("line_color"), crease = p.color("crease_color");
+  PlaneF image(camera.width, camera.height, 4), coverage(camera.width, camera.height, 1);
+  for (size_t i = 0; i < res.lines.data.size(); ++i) {
+    const float l = res.lines.data[i], c = std::min(res.creases.data[i], 1.f - l);  // disjoint by contract
+    for (int k = 0; k < 3; ++k) image.data[i * 4 + k] = static_cast<float>(l * line[k] + c * crease[k]);
+    image.data[i * 4 + 3] = coverage.data[i] = l + c;
+  }
+  ctx.notes.push_back("render_silhouettes: " + file + " (" + std::to_string(camera.width) + "x" +
+                      std::to_string(camera.height) + ", camera " + camera.source + ", " + (*context)->renderer() + ")");
+  for (const auto& n : res.notes) ctx.notes.push_back(n);
+  ctx.outputs["image"] = Value::of_image(std::move(image));
+  ctx.outputs["coverage"] = Value::of_mask(std::move(coverage));
+  ctx.outputs["lines"] = Value::of_mask(std::move(res.lines));
+  ctx.outputs["creases"] = Value::of_mask(std::move(res.creases));
+  return {};
+#else
+  (void)ctx;
+  return Status::input_error(
+      "render_silhouettes: this inkwell was built without OpenGL (INKWELL_WITH_GL=OFF or no OSMesa)");
+#endif
+}
+
+}  // namespace
+
+void add_silhouette_nodes(std::map<std::string, NodeType>& types) {
+  NodeType t;
+  t.name = "render_silhouettes";
+  t.doc = "Draws a mesh scene's silhouettes, borders and creases on the GPU by one of the lecture's methods "
+          "(surface_angle, backface_bias, shell, edge_expansion, image_space, explicit_edges).";
+  t.outputs = {{"image", ValueType::Image, "the ink, premultiplied: lines in line_color, creases in crease_color"},
+               {"coverage", ValueType::Mask, "lines + creases"},
+               {"lines", ValueType::Mask, "silhouettes and borders"},
+               {"creases", ValueType::Mask, "creases that are not silhouettes (explicit_edges, image_space)"}};
+  t.params = scene_source_params();
+  t.params.insert(t.params.end(), {
+      string_param("method", "explicit_edges", "which silhouette method draws the lines",
+                   {"surface_angle", "backface_bias", "shell", "edge_expansion", "image_space", "explicit_edges"}),
+      number_param("width_px", 2, 0, 64, "line width in pixels (image_space: >= 0.5; surface_angle: unused)", true),
+      number_param("crease_deg", 60, 0, 180, "angle between normals that counts as a crease, degrees", true, true),
+      bool_param("creases", true, "draw creases (explicit_edges, image_space)"),
+      number_param("surface_angle", 0.25, 0, 1, "surface_angle: |V.N| below this is silhouette", true, true),
+      color_param("line_color", {0, 0, 0}, "silhouettes and borders, scene-linear RGB (Gooch: black)"),
+      color_param("crease_color", {1, 1, 1}, "creases, scene-linear RGB (Gooch: white)"),
+  });
+#ifdef INKWELL_HAVE_GL
+  t.validate = [](const ParamSet& p) {
+    INKWELL_TRY(check_scene_size(p));
+    gl::SilhouetteParams s;
+    return silhouette_params(p, s);
+  };
+#endif
+  t.run = run_render_silhouettes;
+  types[t.name] = t;
+}
+
+}  // namespace inkwell::compositor
