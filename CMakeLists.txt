@@ -19,6 +19,7 @@ add_subdirectory(gbuffer)
 add_subdirectory(filters)
 add_subdirectory(scene)
 add_subdirectory(toon)
+add_subdirectory(fur)
 
 # The GL module (offscreen OSMesa context, GLSL filters). Optional: without OSMesa the
 # CPU paths build and test exactly as before.

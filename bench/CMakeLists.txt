@@ -26,3 +26,16 @@ if(TARGET inkwell_gl)
   target_compile_definitions(inkwell_bench_silhouette PRIVATE INKWELL_BENCH_SHARED_DATA="${INKWELL_BENCH_SHARED}")
   inkwell_target_defaults(inkwell_bench_silhouette)
 endif()
+# gl::render_fur: image error vs 128 shells + fins, and time, per shell count and fins, with the
+# fill-rate floor in the same run (samples/scenes/bunny.json; no ../shared needed).
+if(TARGET inkwell_gl)
+  add_executable(inkwell_bench_fur fur_bench.cpp)
+  target_link_libraries(inkwell_bench_fur PRIVATE inkwell::gl inkwell::scene ${OpenCV_LIBS})
+  target_include_directories(inkwell_bench_fur SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_compile_definitions(inkwell_bench_fur PRIVATE INKWELL_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  inkwell_target_defaults(inkwell_bench_fur)
+endif()
+# The ink pass in memory vs the memory floor (memcpy of the bytes it reads and writes), one EXR.
+add_executable(inkwell_bench_ink_floor ink_floor_bench.cpp)
+target_link_libraries(inkwell_bench_ink_floor PRIVATE inkwell::compositor inkwell::filters inkwell::gbuffer)
+inkwell_target_defaults(inkwell_bench_ink_floor)

@@ -2,8 +2,8 @@
 # own project can `find_package(inkwell)` and link `inkwell::compositor`.
 include(CMakePackageConfigHelpers)
 
-set(INKWELL_INSTALLED_LIBS inkwell_gbuffer inkwell_filters inkwell_scene inkwell_toon inkwell_compositor)
-set(INKWELL_INSTALLED_MODULES gbuffer filters scene toon compositor)
+set(INKWELL_INSTALLED_LIBS inkwell_gbuffer inkwell_filters inkwell_scene inkwell_toon inkwell_fur inkwell_compositor)
+set(INKWELL_INSTALLED_MODULES gbuffer filters scene toon fur compositor)
 if(TARGET inkwell_gl)
   list(APPEND INKWELL_INSTALLED_LIBS inkwell_gl)
   list(APPEND INKWELL_INSTALLED_MODULES gl)

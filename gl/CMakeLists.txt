@@ -1,9 +1,7 @@
 # inkwell::gl — offscreen OpenGL 4.5 core context (OSMesa) and GLSL filters with CPU parity.
 # OSMesa/GL are PRIVATE: no GL type in the public headers. Shaders are embedded at configure
 # time (a change to gl/shaders/* re-runs CMake), so nothing is read from the tree at run time.
-# Every gl/shaders/*.vert|*.frag is embedded at configure time under its file name
-# (detail::shader_source("separable.frag")); a change there re-runs CMake, and nothing
-# is read from the tree at run time.
+# Each file is embedded under its name: detail::shader_source("separable.frag").
 file(GLOB INKWELL_GL_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.vert
      ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl
      ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.geom)  # *.geom: silhouette_pass.cpp's line expansion
@@ -30,3 +28,4 @@ target_include_directories(inkwell_gl SYSTEM PRIVATE ${INKWELL_OSMESA_INCLUDE_DI
 target_link_libraries(inkwell_gl PUBLIC inkwell_gbuffer inkwell_filters inkwell_scene PRIVATE $<BUILD_INTERFACE:${INKWELL_OSMESA_LIBRARY}>)
 inkwell_target_defaults(inkwell_gl)
 target_link_libraries(inkwell_gl PUBLIC inkwell_toon)  # toon_pass.cpp: the shared cel/Gooch GLSL
+target_link_libraries(inkwell_gl PUBLIC inkwell_fur)   # fur_pass.cpp: textures and the shared fur GLSL

@@ -3,6 +3,7 @@
 
 #include <inkwell/compositor/composite.h>
 #include <inkwell/compositor/evaluate.h>
+#include <inkwell/compositor/graph.h>
 #include <inkwell/compositor/render.h>
 
 #include <CLI/CLI.hpp>
@@ -50,7 +51,18 @@ int run_graph(RenderFlags& f) {
   return kExitOk;
 }
 
+// `render GRAPH.json -o out.png`: a graph whose scene nodes name their own files (e.g.
+// samples/fur_bunny.json: fur, toon shading and inks in one image); -o gets its "image".
+int run_graph_file(RenderFlags& f) {
+  if (!f.graph.empty())
+    return fail(Status::usage_error("render: " + f.req.scene + " is a graph already; drop --graph " + f.graph));
+  f.graph = f.req.scene;
+  f.req.scene.clear();
+  return run_graph(f);
+}
+
 int run(RenderFlags& f) {
+  if (compositor::is_graph_file(f.req.scene)) return run_graph_file(f);
   if (!f.graph.empty()) return run_graph(f);
   compositor::RenderRequest& r = f.req;
   if (!f.size.empty()) {
@@ -80,7 +92,8 @@ std::function<int()> add_render_command(CLI::App& app, CLI::App*& sub) {
   compositor::RenderRequest& r = f->req;
   sub = app.add_subcommand("render", "rasterise a scene or mesh into a G-buffer EXR (Blender's layout) and a "
                                      "camera.json, on the GPU (OpenGL)");
-  sub->add_option("scene", r.scene, "scene JSON (inkwell or Blender export) or mesh: .obj .ply .off .stl")->required();
+  sub->add_option("scene", r.scene, "scene JSON (inkwell or Blender export), mesh (.obj .ply .off .stl), or a graph "
+                                    "JSON whose scene nodes name their files (then -o gets its image)")->required();
   sub->add_option("-o,--out", r.output, "G-buffer EXR; the camera goes to the same path with .camera.json")->required();
   sub->add_option("--camera", r.camera, "camera.json (Blender's keys) overriding the scene's camera; a mesh without "
                                         "one gets a default look-at framing it");

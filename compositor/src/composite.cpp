@@ -48,11 +48,11 @@ Expected<Graph> request_graph(const CompositeRequest& r) {
     g = std::move(*loaded);
   }
   // Sources that take the input file: one read_exr (a G-buffer EXR), or every scene renderer
-  // (render_toon, render_silhouettes: they draw the same scene, e.g. toon colour + its lines).
+  // (render_toon, render_silhouettes, render_fur: they draw the same scene, e.g. toon colour + its lines).
   std::vector<NodeDecl*> readers, scenes;
   for (auto& n : g.nodes) {
     if (n.type == "read_exr") readers.push_back(&n);
-    if (n.type == "render_toon" || n.type == "render_silhouettes") scenes.push_back(&n);
+    if (n.type == "render_toon" || n.type == "render_silhouettes" || n.type == "render_fur") scenes.push_back(&n);
   }
   if (!r.input.empty()) {
     if (readers.size() == 1 && scenes.empty()) {

@@ -118,9 +118,11 @@ Expected<Graph> parse_graph_json(const std::string& text, const std::string& sou
         if (!s) return s.status();
         g.outputs[o.key()] = *s;
       }
+    } else if (it.key() == "description") {
+      if (!it->is_string()) return Status::usage_error(source_name + ": key \"description\" expects a string");
     } else {
       return Status::usage_error(source_name + ": unknown top-level key \"" + it.key() +
-                                 "\" (expected nodes, outputs)");
+                                 "\" (expected nodes, outputs, description)");
     }
   }
   if (g.nodes.empty()) return Status::usage_error(source_name + ": the graph has no nodes");
@@ -154,6 +156,14 @@ std::string graph_to_json(const Graph& graph) {
   root["outputs"] = json::object();
   for (const auto& [k, v] : graph.outputs) root["outputs"][k] = v.str();
   return root.dump(2);
+}
+
+bool is_graph_file(const std::string& path) {
+  if (path.size() < 5 || path.compare(path.size() - 5, 5, ".json") != 0) return false;
+  std::ifstream in(path);
+  if (!in) return false;
+  const json j = json::parse(in, nullptr, false);
+  return !j.is_discarded() && j.is_object() && j.contains("nodes");
 }
 
 }  // namespace inkwell::compositor

@@ -12,6 +12,7 @@ void add_blend_nodes(std::map<std::string, NodeType>& types);
 void add_toon_nodes(std::map<std::string, NodeType>& types);
 void add_render_nodes(std::map<std::string, NodeType>& types);
 void add_silhouette_nodes(std::map<std::string, NodeType>& types);
+void add_fur_nodes(std::map<std::string, NodeType>& types);
 
 namespace {
 
@@ -25,12 +26,17 @@ std::map<std::string, NodeType>& registry() {
     add_toon_nodes(t);
     add_render_nodes(t);
     add_silhouette_nodes(t);
+    add_fur_nodes(t);
     return t;
   }();
   return types;
 }
 
 }  // namespace
+
+bool NodeContext::uses(const std::string& port) const {
+  return std::find(used_outputs.begin(), used_outputs.end(), port) != used_outputs.end();
+}
 
 const PortSpec* NodeType::input(const std::string& port) const {
   for (const auto& p : inputs)

@@ -29,6 +29,10 @@ Expected<Results> run(const Plan& plan, const RunInputs& inputs, Trace* trace) {
     ctx.semantics = step.semantics;
     ctx.optional_semantics = step.optional_semantics;
     ctx.run_inputs = &inputs;
+    for (const auto& out : step.type->outputs) {
+      auto c = plan.consumers.find(Source{step.node, out.name});
+      if (c != plan.consumers.end() && c->second > 0) ctx.used_outputs.push_back(out.name);
+    }
     for (const auto& [port, src] : step.inputs) {
       auto it = alive.find(src);
       INKWELL_CHECK(it != alive.end(), "result " + src.str() + " freed before its consumer " + step.node);

@@ -5,6 +5,7 @@
 #include "gl_api.h"
 #include "gl_objects.h"
 #include "pass_cache.h"
+#include "pass_checks.h"
 #include "shaders.h"
 
 #include <inkwell/gl/gbuffer_pass.h>
@@ -316,13 +317,7 @@ Status render_gbuffer(Context& ctx, const scene::Scene& scene, const scene::Rend
   INKWELL_TRY(validate(p).with_context(kName));
   // The GL limit first: it is the environment's (Input), and on llvmpipe it equals
   // RenderCamera's own 16384 bound, which scene::validate would report as a Usage error.
-  const SizeLimit lim = ctx.max_size();
-  if (camera.width > lim.width || camera.height > lim.height) {
-    return Status::input_error(std::string(kName) + ": a " + std::to_string(camera.width) + "x" +
-                               std::to_string(camera.height) + " image exceeds the GL limit " +
-                               std::to_string(lim.width) + "x" + std::to_string(lim.height) + " of " +
-                               ctx.renderer());
-  }
+  INKWELL_TRY(detail::check_target_size(ctx, camera, kName));
   INKWELL_TRY(scene::validate(camera).with_context(kName));  // rigid view, clip range, intrinsics
   GBufferPassTimings t;
   try {
@@ -358,9 +353,7 @@ Status render_gbuffer(Context& ctx, const scene::Scene& scene, const scene::Rend
     t.triangles = sv.vertices.size() / 3;
     out = std::move(gb);
   } catch (const std::bad_alloc&) {
-    return Status::input_error(std::string(kName) + ": out of memory for a " + std::to_string(camera.width) + "x" +
-                               std::to_string(camera.height) + " G-buffer of " + std::to_string(scene.triangle_count()) +
-                               " triangles");
+    return detail::out_of_memory(kName, camera, "G-buffer", scene.triangle_count());
   }
   if (timings) *timings = t;
   return {};

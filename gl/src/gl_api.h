@@ -85,7 +85,10 @@
   /* silhouette_pass.cpp: depth bias of the triangles, additive line coverage */ \
   X(PFNGLPOLYGONOFFSETPROC, PolygonOffset)                                       \
   X(PFNGLBLENDFUNCPROC, BlendFunc)                                               \
-  X(PFNGLUNIFORM2FVPROC, Uniform2fv)
+  X(PFNGLUNIFORM2FVPROC, Uniform2fv)                                             \
+  /* fur_pass.cpp: the shell stack (2D array texture, mipmapped) */              \
+  X(PFNGLTEXIMAGE3DPROC, TexImage3D)                                             \
+  X(PFNGLGENERATEMIPMAPPROC, GenerateMipmap)
 
 namespace inkwell::gl::detail {
 

@@ -47,6 +47,18 @@ struct SilhouettePassCache {
   int width = 0, height = 0;  ///< what tex[] holds (0 = nothing yet)
 };
 
+/// fur_pass.cpp: base and fin vertex buffers, the shell array and fin textures, the colour
+/// target (RGBA32F + float depth) and the G-buffer targets (normal+depth, 2 ids, float depth).
+struct FurPassCache {
+  GLuint base_vao = 0, base_vbo = 0, fin_vao = 0, fin_vbo = 0;
+  GLuint shells = 0, fin_texture = 0, probe_vao = 0;
+  GLuint fbo = 0, gbuffer_fbo = 0;
+  GLuint tex[2] = {0, 0};           ///< colour, depth
+  GLuint gbuffer_tex[4] = {0, 0, 0, 0};  ///< surface, object id, material id, depth
+  int width = 0, height = 0;        ///< what tex[] holds (0 = nothing yet)
+  int gbuffer_width = 0, gbuffer_height = 0;
+};
+
 struct PassCache {
   GLuint separable = 0;  ///< fullscreen.vert + separable.frag, 0 until first use
   GLint u_src = -1, u_count = -1, u_taps = -1, u_dir = -1, u_divisor = -1;
@@ -66,6 +78,7 @@ struct PassCache {
   InkPassCache ink;          ///< ink_gl_passes.cpp (programs["ink.<pass>"])
   ToonPassCache toon;        ///< toon_pass.cpp (programs["toon.cel"], ["toon.gooch"])
   SilhouettePassCache silhouette;  ///< silhouette_pass.cpp (programs["sil.*"])
+  FurPassCache fur;                ///< fur_pass.cpp (programs["fur.*"])
 };
 
 }  // namespace inkwell::gl::detail

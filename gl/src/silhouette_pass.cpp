@@ -7,6 +7,8 @@
 #include "gl_objects.h"
 #include "gbuffer_pass_internal.h"
 #include "pass_cache.h"
+#include "pass_checks.h"
+#include "reversed_depth.h"
 #include "silhouette_pass_internal.h"
 
 #include <inkwell/gl/silhouette_pass.h>
@@ -32,22 +34,8 @@ constexpr const char* kName = "render_silhouettes";
 
 Status gl_check(const GlApi& gl, const char* step) { return detail::gl_check(gl, kName, step); }
 
-// The projection's near plane: the camera's, or half the nearest corner's depth when every
-// corner is farther than twice that. Window depth is n / d, and GL computes it as
-// (z_ndc + 1) / 2 with an absolute float error ~3e-8: a larger n keeps far scenes (the `far`
-// scene sits 2000-60000 units out with near 0.1) well above that error. Nothing is clipped
-// that the camera would draw, since no corner lies in front of 2 n.
-double depth_near(const scene::RenderCamera& cam, double min_depth) {
-  return min_depth > 2 * cam.near_clip && min_depth < 1e300 ? 0.5 * min_depth : cam.near_clip;
-}
-
-// detail::projection's x and y (row 0 on top) with a reversed depth row: z_clip = 2n - d, so
-// window depth = n / d (1 at the near plane, toward 0 far away) and no far plane.
-void reversed_projection(const scene::RenderCamera& cam, double n, GLfloat out[16]) {
-  detail::Mat4 p = detail::projection(cam);
-  p[2] = {0, 0, 1, 2 * n};
-  for (int i = 0; i < 16; ++i) out[i] = static_cast<GLfloat>(p[i / 4][i % 4]);
-}
+using detail::depth_near;
+using detail::reversed_projection;
 
 class Pass {
  public:
@@ -230,13 +218,7 @@ Status render_silhouettes(Context& ctx, const scene::Scene& scene, const scene::
                           const SilhouetteParams& p, SilhouetteResult& out, SilhouetteTimings* timings) {
   INKWELL_TRY(validate(p).with_context(kName));
   INKWELL_TRY(scene::validate(camera).with_context(kName));
-  const SizeLimit lim = ctx.max_size();
-  if (camera.width > lim.width || camera.height > lim.height) {
-    return Status::input_error(std::string(kName) + ": a " + std::to_string(camera.width) + "x" +
-                               std::to_string(camera.height) + " image exceeds the GL limit " +
-                               std::to_string(lim.width) + "x" + std::to_string(lim.height) + " of " +
-                               ctx.renderer());
-  }
+  INKWELL_TRY(detail::check_target_size(ctx, camera, kName));
   SilhouetteTimings t;
   try {
     auto t0 = Clock::now();
@@ -290,9 +272,7 @@ Status render_silhouettes(Context& ctx, const scene::Scene& scene, const scene::
     t.edges = g.edges.size() / 2;
     out = std::move(res);
   } catch (const std::bad_alloc&) {
-    return Status::input_error(std::string(kName) + ": out of memory for a " + std::to_string(camera.width) + "x" +
-                               std::to_string(camera.height) + " silhouette image of " +
-                               std::to_string(scene.triangle_count()) + " triangles");
+    return detail::out_of_memory(kName, camera, "silhouette image", scene.triangle_count());
   }
   if (timings) *timings = t;
   return {};

@@ -6,6 +6,8 @@
 #include "gl_api.h"
 #include "gl_objects.h"
 #include "pass_cache.h"
+#include "pass_checks.h"
+#include "scene_light.h"
 #include "shaders.h"
 
 #include <inkwell/filters/packed_format.h>
@@ -28,7 +30,8 @@ namespace {
 
 using detail::GlApi;
 using Clock = std::chrono::steady_clock;
-using Vec3 = std::array<double, 3>;
+using Vec3 = detail::Dir3;
+using detail::world_to_view;
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 constexpr const char* kName = "render_toon";
@@ -43,43 +46,6 @@ std::string num(double v) {
 }
 
 Status gl_check(const GlApi& gl, const char* step) { return detail::gl_check(gl, kName, step); }
-
-Vec3 unit(const Vec3& v) {
-  const double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  return {v[0] / l, v[1] / l, v[2] / l};
-}
-
-// R^T v for the camera's rotation R (view is rigid, checked by scene::validate).
-Vec3 view_to_world(const scene::Mat4& view, const Vec3& v) {
-  Vec3 r{};
-  for (int i = 0; i < 3; ++i) r[i] = view[0][i] * v[0] + view[1][i] * v[1] + view[2][i] * v[2];
-  return r;
-}
-
-Vec3 world_to_view(const scene::Mat4& view, const Vec3& v) {
-  Vec3 r{};
-  for (int i = 0; i < 3; ++i) r[i] = view[i][0] * v[0] + view[i][1] * v[1] + view[i][2] * v[2];
-  return r;
-}
-
-// Direction toward the light, world space, and where it came from.
-Vec3 resolve_light(const scene::Scene& s, const scene::RenderCamera& cam, const ToonPassParams& p,
-                   std::string& note) {
-  if (p.light) {
-    note = "light from ToonPassParams.light";
-    return unit(*p.light);
-  }
-  for (size_t i = 0; i < s.lights.size(); ++i) {
-    const scene::Light& l = s.lights[i];
-    const double len2 = l.direction[0] * l.direction[0] + l.direction[1] * l.direction[1] + l.direction[2] * l.direction[2];
-    if (l.type == scene::Light::Type::Sun && len2 > 0 && std::isfinite(len2)) {
-      note = "light = minus the direction of the scene's sun light " + std::to_string(i);
-      return unit({-l.direction[0], -l.direction[1], -l.direction[2]});
-    }
-  }
-  note = "the scene has no sun light: lit from the upper left behind the camera, view (-1, 1, 1)/sqrt(3)";
-  return unit(view_to_world(cam.view, {-1, 1, 1}));
-}
 
 // RGBA texel i = base colour of material id i (unlisted ids: the default colour).
 std::vector<float> material_table(const scene::Scene& s, const ToonPassParams& p) {
@@ -361,13 +327,7 @@ void add_notes(const scene::Scene& s, const scene::RenderCamera& cam, const Toon
 Status render_toon(Context& ctx, const scene::Scene& scene, const scene::RenderCamera& camera,
                    const ToonPassParams& p, ToonResult& out, ToonPassTimings* timings) {
   INKWELL_TRY(validate(p).with_context(kName));
-  const SizeLimit lim = ctx.max_size();
-  if (camera.width > lim.width || camera.height > lim.height) {
-    return Status::input_error(std::string(kName) + ": a " + std::to_string(camera.width) + "x" +
-                               std::to_string(camera.height) + " image exceeds the GL limit " +
-                               std::to_string(lim.width) + "x" + std::to_string(lim.height) + " of " +
-                               ctx.renderer());
-  }
+  INKWELL_TRY(detail::check_target_size(ctx, camera, kName));
   INKWELL_TRY(scene::validate(camera).with_context(kName));
   ToonPassTimings t;
   try {
@@ -380,7 +340,7 @@ Status render_toon(Context& ctx, const scene::Scene& scene, const scene::RenderC
     }
     std::string light_note;
     ToonResult res;
-    res.light_world = resolve_light(scene, camera, p, light_note);
+    res.light_world = detail::resolve_light(scene, camera, p.light, light_note);
     const std::vector<float> ramp = toon::gooch_ramp_texels(p.gooch);
     const std::vector<float> materials = material_table(scene, p);
     const int material_count = static_cast<int>(materials.size() / 4);
@@ -409,9 +369,7 @@ Status render_toon(Context& ctx, const scene::Scene& scene, const scene::RenderC
     t.triangles = sv.vertices.size() / 3;
     out = std::move(res);
   } catch (const std::bad_alloc&) {
-    return Status::input_error(std::string(kName) + ": out of memory for a " + std::to_string(camera.width) + "x" +
-                               std::to_string(camera.height) + " toon image of " +
-                               std::to_string(scene.triangle_count()) + " triangles");
+    return detail::out_of_memory(kName, camera, "toon image", scene.triangle_count());
   }
   if (timings) *timings = t;
   return {};

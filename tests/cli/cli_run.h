@@ -25,9 +25,12 @@ inline std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-/// Runs `$INKWELL_CLI args` through the shell, in `dir` (a temp folder).
-inline CliResult run_cli(const std::string& args, const std::filesystem::path& dir) {
-  const std::filesystem::path out = dir / "cli.stdout", err = dir / "cli.stderr";
+/// Runs `$INKWELL_CLI args` through the shell, in `dir` (a temp folder), its stdout and stderr
+/// kept in `logs` (default: `dir`; give another when `dir` is not yours, e.g. the source tree).
+inline CliResult run_cli(const std::string& args, const std::filesystem::path& dir,
+                         const std::filesystem::path& logs = {}) {
+  const std::filesystem::path log_dir = logs.empty() ? dir : logs;
+  const std::filesystem::path out = log_dir / "cli.stdout", err = log_dir / "cli.stderr";
   const std::string cmd = "cd '" + dir.string() + "' && '" + cli_path() + "' " + args +
                           " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
   const int status = std::system(cmd.c_str());

@@ -117,7 +117,7 @@ TEST(GraphJsonErrors, MalformedDocumentsNameTheKey) {
   EXPECT_NE(bad_json.status().message().find("g.json: not valid JSON"), std::string::npos);
 
   auto bad_top = parse_graph_json(R"({"nodes": {"a": {"type": "over"}}, "output": {}})", "g.json");
-  EXPECT_EQ(bad_top.status().message(), "g.json: unknown top-level key \"output\" (expected nodes, outputs)");
+  EXPECT_EQ(bad_top.status().message(), "g.json: unknown top-level key \"output\" (expected nodes, outputs, description)");
 
   auto no_type = parse_graph_json(R"({"nodes": {"a": {"params": {}}}})", "g.json");
   EXPECT_EQ(no_type.status().message(), "g.json: node \"a\": missing key \"type\"");

@@ -49,6 +49,9 @@ struct Graph {
 Expected<Graph> parse_graph_json(const std::string& text, const std::string& source_name);
 /// Read and parse a graph file.
 Expected<Graph> load_graph_file(const std::string& path);
+/// True when `path` is a .json file whose top level is an object with a "nodes" key (a graph,
+/// not a scene). Unreadable or invalid files are not graphs (their loader reports why).
+bool is_graph_file(const std::string& path);
 /// Serialise (for --print-graph and round-trip tests).
 std::string graph_to_json(const Graph& graph);
 

@@ -38,6 +38,10 @@ struct NodeContext {
   std::vector<std::string> optional_semantics;
   const RunInputs* run_inputs = nullptr;
   std::vector<std::string> notes;  ///< facts for the trace (channels read, NaN counts, assumptions)
+  /// The node's output ports that a later step or a requested output reads; a node may skip
+  /// the work of the others (it must still fill every port, e.g. with an empty value).
+  std::vector<std::string> used_outputs;
+  bool uses(const std::string& port) const;
 };
 
 struct NodeType {

@@ -1,0 +1,169 @@
+// gl::render_fur accuracy against time: the sample bunny (samples/scenes/bunny.json, in the
+// repository) at 960x540 and 1920x1080, shells 4..64 with fins off and on, against a reference
+// of 128 shells with fins. Per row: image error of the colour composited over white (RMSE and
+// SSIM of luminance, 11x11 Gaussian window, sigma 1.5, over the reference's bounding box),
+// coverage error (mean |alpha - alpha_ref| over pixels either covers), and time (median of 3
+// after a warm-up; draws only, then with texture generation). RMSE_same: against 128 shells
+// with the row's own fins setting (how far the shell count alone is from converged). In the same run: the fill-rate
+// floor (blend_fill_floor: shells full-screen blended layers of a constant colour) and the
+// ratio of the shell loop's draw time to it. --csv FILE also writes the rows for the plot
+// (bench/plot_fur.py). Prints figures only; nothing is asserted (STYLE.md §7).
+#include <inkwell/gl/context.h>
+#include <inkwell/gl/fur_pass.h>
+#include <inkwell/scene/scene.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#ifndef INKWELL_BENCH_SOURCE_DIR
+#define INKWELL_BENCH_SOURCE_DIR "."
+#endif
+
+namespace {
+
+namespace gl = inkwell::gl;
+namespace scene = inkwell::scene;
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// Luminance of the colour composited over white, and alpha.
+void composite(const inkwell::PlaneF& c, cv::Mat& lum, cv::Mat& alpha) {
+  lum.create(c.height, c.width, CV_64F);
+  alpha.create(c.height, c.width, CV_64F);
+  for (int y = 0; y < c.height; ++y)
+    for (int x = 0; x < c.width; ++x) {
+      const float* p = &c.data[(static_cast<size_t>(y) * c.width + x) * 4];
+      const double a = p[3], r = p[0] + (1 - a), g = p[1] + (1 - a), b = p[2] + (1 - a);
+      lum.at<double>(y, x) = 0.2126 * r + 0.7152 * g + 0.0722 * b;
+      alpha.at<double>(y, x) = a;
+    }
+}
+
+double ssim(const cv::Mat& a, const cv::Mat& b, const cv::Rect& roi) {
+  const double c1 = 0.01 * 0.01, c2 = 0.03 * 0.03;
+  cv::Mat mu_a, mu_b, aa, bb, ab;
+  const cv::Size k(11, 11);
+  cv::GaussianBlur(a, mu_a, k, 1.5);
+  cv::GaussianBlur(b, mu_b, k, 1.5);
+  cv::GaussianBlur(a.mul(a), aa, k, 1.5);
+  cv::GaussianBlur(b.mul(b), bb, k, 1.5);
+  cv::GaussianBlur(a.mul(b), ab, k, 1.5);
+  cv::Mat va = aa - mu_a.mul(mu_a), vb = bb - mu_b.mul(mu_b), cov = ab - mu_a.mul(mu_b);
+  cv::Mat num = (2 * mu_a.mul(mu_b) + c1).mul(2 * cov + c2);
+  cv::Mat den = (mu_a.mul(mu_a) + mu_b.mul(mu_b) + c1).mul(va + vb + c2);
+  cv::Mat map = num / den;
+  return cv::mean(map(roi))[0];
+}
+
+struct Errors {
+  double rmse = 0, ssim = 0, coverage = 0;
+};
+
+Errors compare(const inkwell::PlaneF& test, const inkwell::PlaneF& ref) {
+  cv::Mat lt, at, lr, ar;
+  composite(test, lt, at);
+  composite(ref, lr, ar);
+  int x0 = ref.width, y0 = ref.height, x1 = -1, y1 = -1;
+  double se = 0, ce = 0;
+  size_t n = 0;
+  for (int y = 0; y < ref.height; ++y)
+    for (int x = 0; x < ref.width; ++x) {
+      const double a = ar.at<double>(y, x), b = at.at<double>(y, x);
+      if (a > 0) x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+      if (a <= 0 && b <= 0) continue;
+      const double d = lt.at<double>(y, x) - lr.at<double>(y, x);
+      se += d * d;
+      ce += std::abs(a - b);
+      ++n;
+    }
+  Errors e;
+  if (n == 0 || x1 < 0) return e;
+  e.rmse = std::sqrt(se / n);
+  e.coverage = ce / n;
+  e.ssim = ssim(lt, lr, cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1));
+  return e;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const char* csv_path = nullptr;
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::strcmp(argv[i], "--csv") == 0) csv_path = argv[i + 1];
+  const std::string file = std::string(INKWELL_BENCH_SOURCE_DIR) + "/samples/scenes/bunny.json";
+  auto s = scene::load_scene(file);
+  if (!s || !s->camera) {
+    std::fprintf(stderr, "cannot load %s: %s\n", file.c_str(), s ? "no camera" : s.status().message().c_str());
+    return 1;
+  }
+  auto ctx = gl::create_offscreen_context();
+  if (!ctx) {
+    std::fprintf(stderr, "%s\n", ctx.status().message().c_str());
+    return 1;
+  }
+  FILE* csv = csv_path ? std::fopen(csv_path, "w") : nullptr;
+  if (csv) std::fprintf(csv, "width,height,shells,fins,rmse,ssim,coverage_error,rmse_same_fins,draw_ms,total_ms,floor_ms\n");
+  std::printf("renderer: %s | %s; scene %s (%zu triangles); reference: 128 shells + fins\n",
+              (*ctx)->renderer().c_str(), (*ctx)->version().c_str(), file.c_str(), s->triangle_count());
+  std::printf("%-10s %6s %4s %8s %7s %9s %10s %9s %9s %9s %8s\n", "size", "shells", "fins", "RMSE", "SSIM",
+              "cov_err", "RMSE_same", "draw_ms", "total_ms", "floor_ms", "draw/fl");
+  const int sizes[2][2] = {{960, 540}, {1920, 1080}};
+  for (const auto& wh : sizes) {
+    const scene::RenderCamera cam = scene::resized(*s->camera, wh[0], wh[1]);
+    gl::FurPassParams base;
+    base.gbuffer = false;
+    gl::FurPassParams refp = base;
+    refp.shells = 128;
+    refp.fins = true;
+    gl::FurResult ref, ref_no_fins;
+    if (!gl::render_fur(**ctx, *s, cam, refp, ref).ok()) return 1;
+    refp.fins = false;
+    if (!gl::render_fur(**ctx, *s, cam, refp, ref_no_fins).ok()) return 1;
+    for (int shells : {4, 8, 16, 32, 64}) {
+      double floor_ms = 0;
+      std::vector<double> floors;
+      for (int k = 0; k < 3; ++k) {
+        if (!gl::blend_fill_floor(**ctx, wh[0], wh[1], shells, floor_ms).ok()) return 1;
+        floors.push_back(floor_ms);
+      }
+      floor_ms = median(floors);
+      for (bool fins : {false, true}) {
+        gl::FurPassParams p = base;
+        p.shells = shells;
+        p.fins = fins;
+        gl::FurResult r;
+        std::vector<double> draw, total;
+        for (int k = 0; k < 4; ++k) {
+          gl::FurTimings t;
+          const auto t0 = std::chrono::steady_clock::now();
+          if (!gl::render_fur(**ctx, *s, cam, p, r, &t).ok()) return 1;
+          const double all = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+          if (k == 0) continue;
+          draw.push_back(t.draw_ms);
+          total.push_back(all);
+        }
+        const Errors e = compare(r.color, ref.color);
+        const Errors same = compare(r.color, fins ? ref.color : ref_no_fins.color);
+        std::printf("%4dx%-5d %6d %4s %8.4f %7.4f %9.4f %10.4f %9.1f %9.1f %9.1f %8.1f\n", wh[0], wh[1], shells,
+                    fins ? "on" : "off", e.rmse, e.ssim, e.coverage, same.rmse, median(draw), median(total),
+                    floor_ms, median(draw) / floor_ms);
+        if (csv) {
+          std::fprintf(csv, "%d,%d,%d,%d,%.6f,%.6f,%.6f,%.6f,%.3f,%.3f,%.3f\n", wh[0], wh[1], shells, fins ? 1 : 0,
+                       e.rmse, e.ssim, e.coverage, same.rmse, median(draw), median(total), floor_ms);
+        }
+      }
+    }
+  }
+  if (csv) std::fclose(csv);
+  return 0;
+}

@@ -1,0 +1,91 @@
+// The ink pass in memory against the memory floor, on one G-buffer EXR (the report uses the
+// 1080p scene): read once (not timed), then
+//  - ink: filters::detect_ink (Sobel on normal and depth, classify, width) + colour + "over"
+//    the beauty: what the default graph does between reading and writing, median of 5;
+//  - floor: streaming the planes the ink reads once and writing the output once: memcpy of
+//    the same bytes into fresh buffers, median of 5.
+// Prints one line of key=value pairs for bench/report.py, and a readable line. Nothing is
+// asserted (STYLE.md §7). Usage: inkwell_bench_ink_floor GBUFFER.exr [camera.json]
+#include <inkwell/compositor/blend.h>
+#include <inkwell/filters/ink.h>
+#include <inkwell/gbuffer/camera.h>
+#include <inkwell/gbuffer/exr_io.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s GBUFFER.exr [camera.json]\n", argv[0]);
+    return 2;
+  }
+  namespace gb = inkwell::gbuffer;
+  namespace filters = inkwell::filters;
+  const filters::InkParams ip;
+  gb::ReadParams rp;
+  rp.semantics = filters::ink_semantics(ip, {gb::kDepth, gb::kNormal});
+  rp.semantics.push_back(gb::kColor);
+  rp.optional_semantics = {gb::kObjectId, gb::kMaterialId};
+  auto g = gb::read_gbuffer(argv[1], rp);
+  if (!g) {
+    std::fprintf(stderr, "%s\n", g.status().message().c_str());
+    return 3;
+  }
+  if (argc > 2) {
+    auto cam = gb::load_camera_json(argv[2]);
+    if (!cam || !gb::normals_to_view(*g, *cam).ok()) {
+      std::fprintf(stderr, "%s: cannot bring normals to view space\n", argv[2]);
+      return 3;
+    }
+  }
+  size_t read_bytes = 0;
+  for (const auto& [name, plane] : g->planes)
+    if (name != gb::kColor) read_bytes += plane.data.size() * sizeof(float);
+  const inkwell::PlaneF& beauty = g->planes.at(gb::kColor);
+  read_bytes += beauty.data.size() * sizeof(float);
+  const size_t out_bytes = static_cast<size_t>(g->width) * g->height * 4 * sizeof(float);
+
+  std::vector<double> ink_ms, floor_ms;
+  inkwell::PlaneF out;
+  for (int i = 0; i < 6; ++i) {
+    auto t0 = Clock::now();
+    filters::InkMasks m;
+    if (!filters::detect_ink(*g, m, ip).ok()) return 4;
+    const float black[3] = {0, 0, 0};
+    inkwell::PlaneF ink;
+    if (!inkwell::compositor::colorize(m.coverage, black, ink).ok()) return 4;
+    if (!inkwell::compositor::over(ink, beauty, out).ok()) return 4;
+    if (i) ink_ms.push_back(ms_since(t0));
+  }
+  for (int i = 0; i < 6; ++i) {
+    std::vector<float> dst(read_bytes / sizeof(float)), img(out_bytes / sizeof(float));
+    auto t0 = Clock::now();
+    size_t at = 0;
+    for (const auto& [name, plane] : g->planes) {
+      std::memcpy(dst.data() + at, plane.data.data(), plane.data.size() * sizeof(float));
+      at += plane.data.size();
+    }
+    std::memcpy(img.data(), beauty.data.data(), std::min(out_bytes, beauty.data.size() * sizeof(float)));
+    const double ms = ms_since(t0);
+    if (dst[at / 2] == -12345.f || img[0] == -12345.f) std::puts("");  // keep the copies observable
+    if (i) floor_ms.push_back(ms);
+  }
+  std::printf("ink_floor %dx%d read_bytes=%zu out_bytes=%zu ink_ms=%.2f floor_ms=%.2f ratio=%.2f\n", g->width,
+              g->height, read_bytes, out_bytes, median(ink_ms), median(floor_ms), median(ink_ms) / median(floor_ms));
+  return 0;
+}

@@ -1,0 +1,110 @@
+// build_fur_geometry (fur_pass_internal.h). Normals are the welded area-weighted means of the
+// view-space face normals (view_mesh.h), for the shells and the fins alike, so a fin leaves
+// the skin exactly where the shells do. Texture coordinates: the world position projected
+// along the face's dominant world axis (meshes carry no UVs).
+#include "fur_pass_internal.h"
+#include "view_mesh.h"
+
+#include <inkwell/toon/mesh_edges.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace inkwell::gl::detail {
+
+namespace {
+
+using namespace sil;
+
+// The two axes a face with world normal n is projected onto (the other two than its largest).
+void planar_axes(const Vec3& n, int& a, int& b) {
+  const double x = std::abs(n[0]), y = std::abs(n[1]), z = std::abs(n[2]);
+  if (x >= y && x >= z) a = 1, b = 2;
+  else if (y >= z) a = 0, b = 2;
+  else a = 0, b = 1;
+}
+
+std::uint32_t id_of(const std::vector<std::int32_t>& ids, size_t t) {
+  return t < ids.size() && ids[t] >= 1 ? static_cast<std::uint32_t>(ids[t]) : 1u;
+}
+
+FurVertex vertex(const Vec3& p, const Vec3& n, double u, double v, std::uint32_t object, std::uint32_t material) {
+  FurVertex fv{};
+  put(fv.position, p);
+  put(fv.normal, n);
+  fv.uv[0] = static_cast<float>(u);
+  fv.uv[1] = static_cast<float>(v);
+  fv.ids[0] = object;
+  fv.ids[1] = material;
+  return fv;
+}
+
+Status flatten(const scene::MeshInstance& inst, size_t index, const scene::RenderCamera& cam, bool fins,
+               double scale, FurGeometry& out) {
+  const scene::TriangleMesh& mesh = inst.mesh;
+  ViewMesh vm;
+  INKWELL_TRY(make_view_mesh(inst, index, cam, vm));
+  std::vector<size_t> slot;
+  std::vector<Vec3> normal;
+  welded_normals(mesh, vm, slot, normal);
+  const size_t nt = mesh.triangle_count();
+  for (size_t t = 0; t < nt; ++t) {
+    const std::uint32_t* tri = &mesh.indices[t * 3];
+    if (!vm.usable[tri[0]] || !vm.usable[tri[1]] || !vm.usable[tri[2]]) {
+      ++out.dropped_triangles;
+      continue;
+    }
+    Vec3 world[3];
+    for (int k = 0; k < 3; ++k) world[k] = transform_point(inst.model, &mesh.positions[tri[k] * 3]);
+    int a = 0, b = 1;
+    planar_axes(cross(sub(world[1], world[0]), sub(world[2], world[0])), a, b);
+    for (int k = 0; k < 3; ++k) {
+      out.base.push_back(vertex(vm.view[tri[k]], normal[slot[tri[k]]], world[k][a] * scale, world[k][b] * scale,
+                                id_of(mesh.object_id, t), id_of(mesh.material_id, t)));
+      out.min_depth = std::min(out.min_depth, -vm.view[tri[k]][2]);
+    }
+  }
+  if (!fins || nt == 0) return {};
+  toon::MeshEdges me;
+  INKWELL_TRY(toon::classify_edges(mesh, me).with_context(vm.where));
+  // Mean normal per welded vertex of the census: every face at a vertex has two edges there,
+  // so summing each edge's faces counts each face twice: the same mean as welded_normals.
+  std::vector<Vec3> mean(me.positions.size() / 3, Vec3{0, 0, 0});
+  for (const toon::MeshEdge& e : me.edges) {
+    for (std::int32_t f : {e.face0, e.face1}) {
+      if (f < 0) continue;
+      mean[e.v0] = add(mean[e.v0], vm.face[static_cast<size_t>(f)]);
+      mean[e.v1] = add(mean[e.v1], vm.face[static_cast<size_t>(f)]);
+    }
+  }
+  for (const toon::MeshEdge& e : me.edges) {
+    if (e.face0 < 0) continue;
+    const Vec3 p0 = transform_point(vm.model_view, &me.positions[e.v0 * 3]);
+    const Vec3 p1 = transform_point(vm.model_view, &me.positions[e.v1 * 3]);
+    if (!usable(p0) || !usable(p1)) continue;
+    const Vec3 n0 = unit_or_zero(mean[e.v0]), n1 = unit_or_zero(mean[e.v1]);
+    const Vec3 w0 = transform_point(inst.model, &me.positions[e.v0 * 3]);
+    const Vec3 w1 = transform_point(inst.model, &me.positions[e.v1 * 3]);
+    const double u1 = std::sqrt(dot(sub(w1, w0), sub(w1, w0))) * scale;
+    const size_t f = static_cast<size_t>(e.face0);
+    const std::uint32_t obj = id_of(mesh.object_id, f), mat = id_of(mesh.material_id, f);
+    const FurVertex a = vertex(p0, n0, 0, 0, obj, mat), b = vertex(p1, n1, u1, 0, obj, mat);
+    const FurVertex c = vertex(p0, n0, 0, 1, obj, mat), d = vertex(p1, n1, u1, 1, obj, mat);
+    for (const FurVertex* v : {&a, &c, &d, &d, &b, &a}) out.fins.push_back(*v);  // w = (0, 1, 1), (1, 0, 0)
+    ++out.fin_edges;
+  }
+  return {};
+}
+
+}  // namespace
+
+Status build_fur_geometry(const scene::Scene& s, const scene::RenderCamera& cam, bool fins, double texture_scale,
+                          FurGeometry& out) {
+  out = FurGeometry{};
+  for (size_t i = 0; i < s.meshes.size(); ++i) INKWELL_TRY(flatten(s.meshes[i], i, cam, fins, texture_scale, out));
+  if (out.dropped_triangles)
+    out.notes.push_back(std::to_string(out.dropped_triangles) + " triangles dropped: a corner not finite or beyond 1e18");
+  return {};
+}
+
+}  // namespace inkwell::gl::detail

@@ -1,0 +1,195 @@
+// gl::render_fur on a sphere and the sample bunny: the lecture's draw loop as GL reports its
+// state, monotone coverage in the shell count, fins only where there are edges, G-buffer of
+// the furry silhouette, no NaN on hard meshes.
+#include <inkwell/gl/fur_pass.h>
+#include <inkwell/gl/gbuffer_pass.h>
+#include <inkwell/scene/scene.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "../gl/gl_test_context.h"
+#include "../render/render_test_util.h"
+
+namespace gl = inkwell::gl;
+namespace scene = inkwell::scene;
+using namespace inkwell::test;
+
+namespace {
+
+scene::Scene sphere() { return scene_of({uv_sphere({0, 0, -5}, 1.2, 48, 24, true)}); }
+scene::RenderCamera camera() { return simple_camera(160, 120, 110); }
+
+gl::FurPassParams params(int shells, bool fins) {
+  gl::FurPassParams p;
+  p.shells = shells;
+  p.fins = fins;
+  p.length = 0.15f;
+  p.texture_scale = 1.5f;
+  return p;
+}
+
+gl::FurResult fur(const scene::Scene& s, const scene::RenderCamera& cam, const gl::FurPassParams& p) {
+  gl::FurResult r;
+  gl::Context* ctx = test_context();
+  EXPECT_NE(ctx, nullptr);
+  if (!ctx) return r;
+  const inkwell::Status st = gl::render_fur(*ctx, s, cam, p, r);
+  EXPECT_TRUE(st.ok()) << st.message();
+  return r;
+}
+
+size_t non_finite(const inkwell::PlaneF& p) {
+  size_t n = 0;
+  for (float v : p.data) n += !std::isfinite(v);
+  return n;
+}
+
+double sum(const inkwell::PlaneF& p) {
+  double s = 0;
+  for (float v : p.data) s += v;
+  return s;
+}
+
+}  // namespace
+
+// The lecture's loop, checked on the state GL itself reported before each draw call.
+TEST(FurPass, DrawLoopStateIsTheLectures) {
+  const gl::FurResult r = fur(sphere(), camera(), params(6, true));
+  // skin, 6 shells, fins; then the same 8 layers for the G-buffer.
+  ASSERT_EQ(r.draws.size(), 16u);
+  EXPECT_EQ(r.draws[0].what, "skin");
+  EXPECT_EQ(r.draws[0].level, 0);
+  EXPECT_FALSE(r.draws[0].blend);
+  EXPECT_TRUE(r.draws[0].depth_test);
+  EXPECT_TRUE(r.draws[0].depth_write);
+  for (int i = 1; i <= 6; ++i) {
+    EXPECT_EQ(r.draws[i].what, "shell");
+    EXPECT_EQ(r.draws[i].level, i);
+    EXPECT_TRUE(r.draws[i].blend) << i;
+    EXPECT_TRUE(r.draws[i].depth_test) << i;
+    EXPECT_FALSE(r.draws[i].depth_write) << i;
+  }
+  EXPECT_EQ(r.draws[7].what, "fin");
+  EXPECT_TRUE(r.draws[7].blend);
+  EXPECT_TRUE(r.draws[7].depth_test);
+  EXPECT_FALSE(r.draws[7].depth_write);
+  EXPECT_GT(r.draws[7].vertices, 0);
+  EXPECT_EQ(r.draws[7].vertices % 6, 0) << "two triangles per fin";
+  for (size_t i = 8; i < r.draws.size(); ++i) {
+    EXPECT_EQ(r.draws[i].what, "gbuffer");
+    EXPECT_FALSE(r.draws[i].blend);
+    EXPECT_TRUE(r.draws[i].depth_write) << "the G-buffer keeps the nearest alpha-tested texel";
+  }
+}
+
+TEST(FurPass, NoGBufferWhenNotAskedFor) {
+  gl::FurPassParams p = params(4, false);
+  p.gbuffer = false;
+  const gl::FurResult r = fur(sphere(), camera(), p);
+  EXPECT_EQ(r.draws.size(), 5u);  // skin + 4 shells, no fins, no G-buffer layers
+  EXPECT_TRUE(r.gbuffer.planes.empty());
+}
+
+// Shell heights are i / N, so N shells' layers are among 2N's: per pixel, blending more layers
+// "over" can only raise alpha (a + d (1 - a) >= d).
+TEST(FurPass, MoreShellsNeverLowerCoverage) {
+  std::vector<float> last;
+  double last_sum = -1;
+  for (int n : {4, 8, 16, 32, 64}) {
+    gl::FurPassParams p = params(n, false);
+    p.gbuffer = false;
+    p.skin = false;  // the skin's alpha 1 would hide the shells' own coverage
+    const gl::FurResult r = fur(sphere(), camera(), p);
+    const double s = sum(r.coverage);
+    EXPECT_GE(s, last_sum) << n << " shells";
+    if (!last.empty()) {
+      size_t lower = 0;
+      for (size_t i = 0; i < last.size(); ++i) lower += r.coverage.data[i] < last[i] - 1e-6f;
+      EXPECT_EQ(lower, 0u) << n << " shells: pixels whose coverage dropped";
+    }
+    last = r.coverage.data;
+    last_sum = s;
+  }
+}
+
+TEST(FurPass, FurReachesBeyondTheSkinsSilhouette) {
+  gl::Context* ctx = test_context();
+  ASSERT_NE(ctx, nullptr);
+  inkwell::gbuffer::GBuffer base;
+  ASSERT_TRUE(gl::render_gbuffer(*ctx, sphere(), camera(), {}, base).ok());
+  const gl::FurResult r = fur(sphere(), camera(), params(16, true));
+  size_t skin = 0, fur_px = 0, outside = 0, gb_outside = 0;
+  for (size_t i = 0; i < r.coverage.data.size(); ++i) {
+    const bool on_skin = base.valid.data[i] > 0;
+    skin += on_skin;
+    fur_px += r.coverage.data[i] > 0.05f;
+    outside += !on_skin && r.coverage.data[i] > 0.05f;
+    gb_outside += !on_skin && r.gbuffer.valid.data[i] > 0;
+    if (on_skin) {
+      EXPECT_EQ(r.coverage.data[i], 1.f) << "the skin is opaque";
+    }
+  }
+  EXPECT_GT(outside, 100u) << "fur past the outline (length 0.15 ~ 3 px at this distance)";
+  EXPECT_GT(gb_outside, 20u) << "the G-buffer holds the furry silhouette";
+  EXPECT_EQ(non_finite(r.color) + non_finite(r.coverage), 0u);
+  EXPECT_EQ(non_finite(r.gbuffer.planes.at(inkwell::gbuffer::kNormal)), 0u);
+}
+
+TEST(FurPass, FinsFadeAwayFromTheSilhouette) {
+  // Fins alone (shells 1, skin depth-only, no shell texture at h = 1): the fin coverage
+  // sits near the outline; the sphere's middle, where V || N, gets none.
+  gl::FurPassParams p = params(1, true);
+  p.skin = false;
+  p.gbuffer = false;
+  const gl::FurResult r = fur(sphere(), camera(), p);
+  const scene::RenderCamera cam = camera();
+  const double outline = 110 * 1.2 / std::sqrt(25 - 1.44);
+  double near_rim = 0, centre = 0;
+  for (int y = 0; y < cam.height; ++y)
+    for (int x = 0; x < cam.width; ++x) {
+      const double d = std::hypot(x + 0.5 - cam.cx, y + 0.5 - cam.cy);
+      const float a = r.coverage.at(x, y);
+      if (d < 0.4 * outline) centre += a;  // |sin(V, N)| < ~0.4 there: 2|sin| - 1 < 0
+      if (d > 0.85 * outline && d < 1.2 * outline) near_rim += a;
+    }
+  EXPECT_EQ(centre, 0.0);
+  EXPECT_GT(near_rim, 10.0);
+}
+
+TEST(FurPass, MeshWithoutEdgesGetsNoFinsWithoutError) {
+  scene::TriangleMesh empty;
+  const gl::FurResult r = fur(scene_of({empty}), camera(), params(4, true));
+  EXPECT_EQ(r.fin_edges, 0u);
+  for (const auto& d : r.draws) EXPECT_NE(d.what, "fin");
+  EXPECT_EQ(sum(r.coverage), 0.0);
+  bool noted = false;
+  for (const auto& n : r.notes) noted = noted || n.find("no edges") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
+
+TEST(FurPass, DegenerateAndZeroNormalMeshesStayFinite) {
+  scene::TriangleMesh m = quad(-1, 1, -1, 1, -5);
+  const float extra[] = {0, 0, -5, 0.5f, 0, -5, 1, 0, -5, 0.3f, 0.3f, -5};
+  for (float v : extra) m.positions.push_back(v);
+  for (std::uint32_t i : {4u, 5u, 6u, 7u, 7u, 7u}) m.indices.push_back(i);
+  for (int k = 0; k < 2; ++k) m.object_id.push_back(1), m.material_id.push_back(1);
+  const gl::FurResult r = fur(scene_of({m}), simple_camera(64, 48, 50), params(8, true));
+  EXPECT_EQ(non_finite(r.color) + non_finite(r.coverage), 0u);
+  EXPECT_GT(sum(r.coverage), 0.0);
+}
+
+TEST(FurPass, BadParamsNameTheField) {
+  gl::FurPassParams p;
+  p.shells = 0;
+  EXPECT_NE(gl::validate(p).message().find("FurPassParams.shells = 0"), std::string::npos);
+  p = {};
+  p.length = -1;
+  EXPECT_NE(gl::validate(p).message().find("length"), std::string::npos);
+  p = {};
+  p.strands.density = 0;
+  EXPECT_NE(gl::validate(p).message().find("density"), std::string::npos) << gl::validate(p).message();
+}
