@@ -5,7 +5,8 @@
 //  - floor: streaming the planes the ink reads once and writing the output once: memcpy of
 //    the same bytes into fresh buffers, median of 5.
 // Prints one line of key=value pairs for bench/report.py, and a readable line. Nothing is
-// asserted (STYLE.md §7). Usage: inkwell_bench_ink_floor GBUFFER.exr [camera.json]
+// asserted (STYLE.md §7). Usage: inkwell_bench_ink_floor GBUFFER.exr [camera.json [--default-allocator]]
+#include <inkwell/compositor/allocator.h>
 #include <inkwell/compositor/blend.h>
 #include <inkwell/filters/ink.h>
 #include <inkwell/gbuffer/camera.h>
@@ -36,6 +37,9 @@ int main(int argc, char** argv) {
   }
   namespace gb = inkwell::gbuffer;
   namespace filters = inkwell::filters;
+  // As the CLI does (allocator.h); --default-allocator measures without it.
+  const bool default_allocator = argc > 3 && std::strcmp(argv[3], "--default-allocator") == 0;
+  const bool heap = !default_allocator && inkwell::compositor::keep_large_buffers_in_heap();
   const filters::InkParams ip;
   gb::ReadParams rp;
   rp.semantics = filters::ink_semantics(ip, {gb::kDepth, gb::kNormal});
@@ -85,7 +89,7 @@ int main(int argc, char** argv) {
     if (dst[at / 2] == -12345.f || img[0] == -12345.f) std::puts("");  // keep the copies observable
     if (i) floor_ms.push_back(ms);
   }
-  std::printf("ink_floor %dx%d read_bytes=%zu out_bytes=%zu ink_ms=%.2f floor_ms=%.2f ratio=%.2f\n", g->width,
-              g->height, read_bytes, out_bytes, median(ink_ms), median(floor_ms), median(ink_ms) / median(floor_ms));
+  std::printf("ink_floor %dx%d allocator=%s read_bytes=%zu out_bytes=%zu ink_ms=%.2f floor_ms=%.2f ratio=%.2f\n", g->width,
+              g->height, heap ? "heap" : "default", read_bytes, out_bytes, median(ink_ms), median(floor_ms), median(ink_ms) / median(floor_ms));
   return 0;
 }

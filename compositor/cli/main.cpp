@@ -5,6 +5,7 @@
 #include "frame_runner.h"
 
 #include <inkwell/compositor/composite.h>
+#include <inkwell/compositor/allocator.h>
 #include <inkwell/compositor/frames.h>
 #include <inkwell/compositor/node_type.h>
 #include <inkwell/gbuffer/exr_io.h>
@@ -155,6 +156,7 @@ int real_main(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  inkwell::compositor::keep_large_buffers_in_heap();  // 1440p+ planes: no fresh pages per plane
   try {
     return real_main(argc, argv);
   } catch (const std::bad_alloc&) {

@@ -3,14 +3,54 @@
 // approximated by the box-filtered edge clamp(w/2 + 1/2 - d, 0, 1) (d = distance
 // between pixel centres, exact Euclidean for constant widths). A hard mask is never
 // blurred: a 1 px line stays 1 px.
+// Constant widths: coverage is 0 beyond reach = w/2 + 1/2 of every line pixel, and the clamp
+// is decreasing in d, so max over line pixels of clamp(reach - d) equals clamp(reach - min d).
+// Lines are thin and sparse: stamping that disc around each line pixel costs
+// O(line pixels x (2 reach + 1)^2), far below a full-image distance transform (which had a
+// cliff: 148 ms at 1080p, 1.7 s at 1440p for the five types on 2 cores). The transform stays
+// for wide strokes on dense lines, where stamping would cost more.
 #include "ink_internal.h"
 
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <new>
 
 namespace inkwell::filters::detail {
+
+namespace {
+
+int reach_px(float width_px) { return static_cast<int>(std::ceil(width_px * 0.5f + 0.5f)); }
+
+bool stamp_is_cheaper(const PlaneF& lines, float width_px) {
+  const size_t n = static_cast<size_t>(std::count_if(lines.data.begin(), lines.data.end(), [](float v) { return v > 0; }));
+  const size_t side = 2 * static_cast<size_t>(reach_px(width_px)) + 1;
+  return n * side * side < lines.data.size();
+}
+
+// The same distances as the precise transform: sqrt of the integer squared offset, in float.
+void stamp_discs(const PlaneF& lines, float width_px, PlaneF& out) {
+  const int w = lines.width, h = lines.height, r = reach_px(width_px);
+  const float reach = width_px * 0.5f + 0.5f;
+  std::vector<float> disc(static_cast<size_t>(2 * r + 1) * (2 * r + 1));
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx)
+      disc[static_cast<size_t>(dy + r) * (2 * r + 1) + (dx + r)] =
+          std::clamp(reach - std::sqrt(static_cast<float>(dx * dx + dy * dy)), 0.f, 1.f);
+  out = PlaneF(w, h, 1, 0.f);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (!(lines.at(x, y) > 0)) continue;
+      for (int yy = std::max(0, y - r); yy <= std::min(h - 1, y + r); ++yy) {
+        const float* row = &disc[static_cast<size_t>(yy - y + r) * (2 * r + 1) + r];
+        float* o = &out.data[static_cast<size_t>(yy) * w];
+        for (int xx = std::max(0, x - r); xx <= std::min(w - 1, x + r); ++xx) o[xx] = std::max(o[xx], row[xx - x]);
+      }
+    }
+}
+
+}  // namespace
 
 Status stroke(const PlaneF& lines, const PlaneF* depth, float width_px, float width_ref_depth, PlaneF& out) {
   const int w = lines.width, h = lines.height;
@@ -25,6 +65,10 @@ Status stroke(const PlaneF& lines, const PlaneF* depth, float width_px, float wi
     cv::Mat dist, labels;
     std::vector<float> width_of_label;
     const bool scaled = width_ref_depth > 0 && depth;
+    if (!scaled && stamp_is_cheaper(lines, width_px)) {
+      stamp_discs(lines, width_px, out);
+      return {};
+    }
     if (!scaled) {
       // Exact Euclidean distances (Felzenszwalb's algorithm in OpenCV's precise mode).
       cv::distanceTransform(not_line, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);

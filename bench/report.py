@@ -1,0 +1,440 @@
+#!/usr/bin/python3
+"""What accuracy costs in time: one run that measures every accuracy/time knob of inkwell side
+by side with the physical floors and the peer tools, and writes report/README.md plus PNG plots.
+
+Usage (from the repository root, after a Release build; bench/report.sh does both):
+    /usr/bin/python3 bench/report.py [--build build/release] [--data ../shared/data] [--out report]
+        [--frames 100]
+
+Every number comes from this run on this machine: nothing is copied in. Times are wall clock
+on a shared machine: each is the median of several runs, and ratios are taken between runs made
+back to back. No figure here is asserted anywhere (STYLE.md section 7). Needs Debian's
+python3-opencv, python3-numpy, python3-openimageio and python3-matplotlib.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import platform
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:
+    sys.exit("report.py: needs matplotlib (apt-get install python3-matplotlib)")
+import numpy as np
+import OpenImageIO as oiio
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def run(cmd, **kw):
+    """Runs cmd (a list), returns (seconds, stdout+stderr). Raises with the output on failure."""
+    t0 = time.perf_counter()
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, **kw)
+    dt = time.perf_counter() - t0
+    if p.returncode != 0:
+        raise RuntimeError("command failed (%d): %s\n%s" % (p.returncode, " ".join(cmd), p.stdout[-3000:]))
+    return dt, p.stdout
+
+
+def timed(cmd, repeat=3, **kw):
+    """Median wall time in ms of `repeat` runs of cmd."""
+    return statistics.median(run(cmd, **kw)[0] for _ in range(repeat)) * 1000.0
+
+
+def read_csv(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def md_table(header, rows):
+    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    return "\n".join(out)
+
+
+class Report:
+    def __init__(self, args):
+        self.a = args
+        self.cli = os.path.join(args.build, "compositor", "inkwell")
+        self.bench = os.path.join(args.build, "bench")
+        self.tmp = tempfile.mkdtemp(prefix="inkwell_report_")
+        self.md = []
+        self.pareto = {}  # knob -> [(label, ms, error)]
+        os.makedirs(args.out, exist_ok=True)
+
+    def scenes(self, size=(960, 540)):
+        root = os.path.join(self.a.data, "scenes")
+        out = []
+        for name in sorted(os.listdir(root)):
+            d = os.path.join(root, name)
+            if not os.path.exists(os.path.join(d, "freestyle.png")):
+                continue
+            spec = oiio.ImageInput.open(os.path.join(d, "freestyle.png"))
+            w, h = spec.spec().width, spec.spec().height
+            spec.close()
+            if (w, h) == size:
+                out.append((name, d))
+        return out
+
+    def section(self, title, text=""):
+        self.md.append("\n## " + title + "\n")
+        if text:
+            self.md.append(text.strip() + "\n")
+
+    # --- knobs through `inkwell sweep`: F1 and in-memory ink time per value, per scene -----
+    def sweep_knob(self, key, values, title, note):
+        rows, per_value = [], {v: [] for v in values}
+        for name, d in self.scenes():
+            metrics = os.path.join(self.tmp, "sweep_%s_%s.csv" % (key.replace(".", "_"), name))
+            # The first combination of a sweep pays one-time costs (thread pools, first-touch
+            # pages): a warm-up copy of the first value goes first and is dropped.
+            run([self.cli, "sweep", os.path.join(d, "gbuffer.exr"), "--camera", os.path.join(d, "camera.json"),
+                 "--vary", "%s=%s" % (key, ",".join([values[0]] + values)), "-o", os.path.join(self.tmp, "sheet.png"),
+                 "--ref", os.path.join(d, "freestyle.png"), "--output", "ink", "--metrics", metrics])
+            for r in read_csv(metrics)[1:]:
+                per_value[r[key]].append((float(r["f1"]), float(r["ms"])))
+                rows.append((name, r[key], "%.3f" % float(r["f1"]), "%.1f" % float(r["ms"])))
+        summary = []
+        for v in values:
+            f1 = statistics.mean(x[0] for x in per_value[v])
+            ms = statistics.mean(x[1] for x in per_value[v])
+            summary.append((v, "%.3f" % f1, "%.1f" % ms))
+            self.pareto.setdefault(title, []).append((v, ms, 1 - f1))
+        self.section(title, note)
+        self.md.append("Mean over the public scenes at 960×540 (F1 against Freestyle, ink time in memory "
+                       "as `inkwell sweep` measures it):\n")
+        self.md.append(md_table([key, "mean F1", "mean ink ms"], summary))
+        self.md.append("\n<details><summary>per scene</summary>\n\n" +
+                       md_table(["scene", key, "F1", "ink ms"], rows) + "\n\n</details>\n")
+        return per_value
+
+    def backend_difference(self):
+        """Max |coverage difference| between the CPU and GLSL ink, per scene (32-bit EXR outputs)."""
+        rows = []
+        for name, d in self.scenes():
+            planes = []
+            for backend in ("cpu", "gl"):
+                out = os.path.join(self.tmp, "ink_%s_%s.exr" % (name, backend))
+                run([self.cli, "composite", os.path.join(d, "gbuffer.exr"), "--camera",
+                     os.path.join(d, "camera.json"), "-o", out, "--output", "ink", "--bits", "32",
+                     "--backend", backend])
+                planes.append(oiio.ImageBuf(out).get_pixels(oiio.FLOAT))
+            diff = np.abs(planes[0] - planes[1])
+            rows.append((name, "%.2e" % diff.max(), int((diff > 0.5).sum())))
+        self.md.append("\nCPU vs GLSL ink coverage on the same inputs (32-bit EXR):\n")
+        self.md.append(md_table(["scene", "max abs difference", "pixels differing by > 0.5"], rows))
+
+    # --- G-buffer format: depth error and render time of our own G-buffer pass ---------------
+    def format_depth_error(self):
+        rows = []
+        for name, d in self.scenes():
+            depth = {}
+            for fmt in ("float32", "rgba16", "rgba8"):
+                out = os.path.join(self.tmp, "render_%s_%s.exr" % (name, fmt))
+                ms = timed([self.cli, "render", os.path.join(d, "scene.json"), "-o", out, "--format", fmt], 3)
+                buf = oiio.ImageBuf(out)
+                names = list(buf.spec().channelnames)
+                z = [i for i, c in enumerate(names) if c.endswith("Depth.Z") or c in ("Z", "depth.Z")]
+                px = buf.get_pixels(oiio.FLOAT)
+                depth[fmt] = (px[:, :, z[0]], ms)
+            ref = depth["float32"][0]
+            valid = ref < 1e9
+            for fmt in ("float32", "rgba16", "rgba8"):
+                z, ms = depth[fmt]
+                both = valid & (z < 1e9)
+                rel = np.abs(z[both] - ref[both]) / ref[both]
+                rows.append((name, fmt, "%.2e" % np.median(rel), "%.2e" % np.percentile(rel, 99), "%.0f" % ms))
+        self.md.append("\nDepth decoded from each G-buffer pass target against the float32 target "
+                       "(our own render of scene.json; relative error where both hit), and the "
+                       "whole `inkwell render` process time (median of 3):\n")
+        self.md.append(md_table(["scene", "format", "median rel. depth error", "p99", "render ms"], rows))
+
+    # --- supersampling: render k x, ink at k x width, area-downsample, score ------------------
+    def supersampling(self):
+        score = os.path.join(os.path.dirname(self.a.data), "tools", "ink_score.py")
+        rows, agg = [], {}
+        for name, d in self.scenes():
+            for k in (1, 2, 3):
+                g = os.path.join(self.tmp, "ss_%s_%d.exr" % (name, k))
+                cam = g.replace(".exr", ".camera.json")
+                ink = os.path.join(self.tmp, "ss_%s_%d.png" % (name, k))
+                t_render, _ = run([self.cli, "render", os.path.join(d, "scene.json"), "-o", g, "--size",
+                                   "%dx%d" % (960 * k, 540 * k)])
+                t_ink, _ = run([self.cli, "composite", g, "--camera", cam, "-o", ink, "--output", "ink",
+                                "--set", "ink.width_px=%g" % (2 * k)])
+                import cv2
+                img = cv2.imread(ink, cv2.IMREAD_GRAYSCALE)
+                small = cv2.resize(img, (960, 540), interpolation=cv2.INTER_AREA)
+                down = os.path.join(self.tmp, "ss_%s_%d_down.png" % (name, k))
+                cv2.imwrite(down, small)
+                _, out = run(["/usr/bin/python3", score, down, os.path.join(d, "freestyle.png")])
+                m = re.search(r"f1=([0-9.]+)", out)
+                f1 = float(m.group(1)) if m else float("nan")
+                ms = (t_render + t_ink) * 1000
+                rows.append((name, "%d×" % k, "%.3f" % f1, "%.0f" % ms))
+                agg.setdefault(k, []).append((f1, ms))
+        summary = [("%d×" % k, "%.3f" % statistics.mean(x[0] for x in v), "%.0f" % statistics.mean(x[1] for x in v))
+                   for k, v in sorted(agg.items())]
+        for k, v in sorted(agg.items()):
+            self.pareto.setdefault("supersampling", []).append(
+                ("%dx" % k, statistics.mean(x[1] for x in v), 1 - statistics.mean(x[0] for x in v)))
+        self.section("Supersampling",
+                     "The scene rendered by our G-buffer pass at k × 960×540, inked at k × the line width, "
+                     "area-averaged back to 960×540 and scored by `ink_score.py` against Freestyle. Time = the "
+                     "`render` and `composite` processes, whole.")
+        self.md.append(md_table(["supersampling", "mean F1", "mean ms"], summary))
+        self.md.append("\n<details><summary>per scene</summary>\n\n" +
+                       md_table(["scene", "k", "F1", "ms"], rows) + "\n\n</details>\n")
+
+    def silhouettes(self):
+        _, out = run([os.path.join(self.bench, "inkwell_bench_silhouette"), self.a.data])
+        table = "\n".join(l for l in out.splitlines() if l.startswith("|"))
+        cols = {}
+        for line in out.splitlines():
+            p = line.split()
+            if len(p) >= 11 and p[1] in ("surface_angle", "backface_bias", "shell", "edge_expansion",
+                                         "image_space", "explicit_edges"):
+                cols.setdefault(p[1], []).append((float(p[3]), float(p[6])))
+        for m, v in cols.items():
+            self.pareto.setdefault("silhouette method", []).append(
+                (m, statistics.mean(x[1] for x in v), 1 - statistics.mean(x[0] for x in v)))
+        self.section("Silhouette methods",
+                     "`gl::render_silhouettes` per method on each public scene's scene.json at 960×540: "
+                     "F1 against Freestyle / time of the whole call (`inkwell_bench_silhouette`).")
+        self.md.append(table + "\n")
+
+    def fur(self):
+        csv_path = os.path.join(self.tmp, "fur.csv")
+        _, out = run([os.path.join(self.bench, "inkwell_bench_fur"), "--csv", csv_path])
+        rows = read_csv(csv_path)
+        plot = os.path.join(self.a.out, "fur_error_time.png")
+        run(["/usr/bin/python3", os.path.join(ROOT, "bench", "plot_fur.py"), csv_path, plot])
+        table = [("%sx%s" % (r["width"], r["height"]), r["shells"], "on" if r["fins"] == "1" else "off",
+                  "%.4f" % float(r["rmse"]), "%.4f" % float(r["ssim"]), "%.4f" % float(r["coverage_error"]),
+                  "%.1f" % float(r["total_ms"]), "%.1f" % float(r["floor_ms"]),
+                  "%.1f" % (float(r["draw_ms"]) / float(r["floor_ms"]))) for r in rows]
+        for r in rows:
+            if r["width"] == "960":
+                self.pareto.setdefault("fur shells", []).append(
+                    ("%s%s" % (r["shells"], "+f" if r["fins"] == "1" else ""), float(r["total_ms"]), float(r["rmse"])))
+        fins = [r for r in rows if r["fins"] == "1"]
+        self.fur_rows = rows
+        self.section("Fur: shells and fins",
+                     "The sample bunny, against 128 shells with fins. Error of the colour over white; time "
+                     "of the whole call; floor = one full-screen blended layer per shell, same run.")
+        self.md.append(md_table(["size", "shells", "fins", "RMSE", "SSIM", "coverage error", "total ms", "floor ms",
+                                 "draws / floor"], table))
+        self.md.append("\n![fur error against time](fur_error_time.png)\n")
+        return fins
+
+    # --- floors and peers, on the 1080p scene ----------------------------------------------------
+    def floors(self):
+        d = os.path.join(self.a.data, "scenes", "suzanne_trio_1080p")
+        exr, cam = os.path.join(d, "gbuffer.exr"), os.path.join(d, "camera.json")
+        _, out = run([os.path.join(self.bench, "inkwell_bench_ink_floor"), exr, cam])
+        kv = dict(re.findall(r"(\w+)=([0-9.]+)", out))
+        ink_ms, floor_ms, read_bytes = float(kv["ink_ms"]), float(kv["floor_ms"]), int(kv["read_bytes"])
+        # I/O floor: oiiotool reading the beauty channels and writing the PNG, vs our whole process.
+        spec = oiio.ImageInput.open(exr)
+        names = list(spec.spec().channelnames)
+        spec.close()
+        beauty = [c for c in names if "Combined" in c] or names[:4]
+        png = os.path.join(self.tmp, "io_floor.png")
+        t_oiio = timed(["oiiotool", exr, "--ch", ",".join(beauty), "-o", png], 5)
+        ours = os.path.join(self.tmp, "ours.png")
+        t_ours = timed([self.cli, "composite", exr, "--camera", cam, "-o", ours], 5)
+        # GLSL vs OpenCV: in-memory ink of the same frame by the two backends (sweep, one read).
+        metrics = os.path.join(self.tmp, "backend_1080p.csv")
+        run([self.cli, "sweep", exr, "--camera", cam, "--vary", "ink.backend=cpu,cpu,gl,cpu,gl", "-o",
+             os.path.join(self.tmp, "s.png"), "--output", "ink", "--metrics", metrics])
+        ms = {}
+        for r in read_csv(metrics)[1:]:  # the first is the warm-up
+            ms.setdefault(r["ink.backend"], []).append(float(r["ms"]))
+        gl_ratio = statistics.median(ms["gl"]) / statistics.median(ms["cpu"])
+        # Threads: a frame sequence of the same file, on one core vs both.
+        seq = os.path.join(self.tmp, "seq")
+        os.makedirs(seq, exist_ok=True)
+        for i in range(1, self.a.frames + 1):
+            link = os.path.join(seq, "f.%04d.exr" % i)
+            if not os.path.exists(link):
+                os.symlink(exr, link)
+        outd = os.path.join(self.tmp, "seq_out")
+        os.makedirs(outd, exist_ok=True)
+        frames_cmd = [self.cli, "composite", os.path.join(seq, "f.####.exr"), "--frames", "1-%d" % self.a.frames,
+                      "--camera", cam, "-o", os.path.join(outd, "o.####.png")]
+        t1, _ = run(["taskset", "-c", "0"] + frames_cmd)
+        t2, _ = run(frames_cmd)
+        # Peak memory of one 1080p composite against the bytes of the channels it reads.
+        _, tv = run(["/usr/bin/time", "-v", self.cli, "composite", exr, "--camera", cam, "-o", ours])
+        rss_kb = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", tv).group(1))
+        _, tv0 = run(["/usr/bin/time", "-v", self.cli, "nodes"])
+        base_kb = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", tv0).group(1))
+        peers = []
+        blender = shutil.which("blender")
+        peers.append(("Blender compositor Sobel", "installed: " + blender if blender else
+                      "not installed on this machine (not measured)"))
+        for tool, probe in (("gmic", ["gmic", "-version"]), ("ImageMagick", ["convert", "-version"])):
+            exe = shutil.which(probe[0])
+            real = False
+            if exe:
+                p = subprocess.run(probe, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                real = "Version: ImageMagick" in p.stdout or (tool == "gmic" and p.returncode == 0)
+            peers.append((tool + " gradient magnitude", "installed" if real else
+                          "not installed on this machine (not measured)"))
+        self.targets = [
+            ("ink pass in memory vs memory floor", "≤ 3×", "%.1f ms / %.1f ms = %.1f×" % (ink_ms, floor_ms, ink_ms / floor_ms),
+             "no" if ink_ms / floor_ms > 3 else "yes"),
+            ("`inkwell composite` whole process vs oiiotool I/O floor", "≤ 1.0×",
+             "%.0f ms / %.0f ms = %.2f×" % (t_ours, t_oiio, t_ours / t_oiio), "no" if t_ours / t_oiio > 1 else "yes"),
+            ("GLSL ink (llvmpipe) vs OpenCV ink, in memory", "≤ 2×",
+             "%.0f ms / %.0f ms = %.2f×" % (statistics.median(ms["gl"]), statistics.median(ms["cpu"]), gl_ratio),
+             "no" if gl_ratio > 2 else "yes"),
+            ("%d-frame sequence, 2 cores vs 1 (throughput)" % self.a.frames, "≥ 1.8×",
+             "%.1f s / %.1f s = %.2f×" % (t1, t2, t1 / t2), "no" if t1 / t2 < 1.8 else "yes"),
+            ("peak RSS of the 1080p composite vs bytes of the channels read", "≤ 4×",
+             "%.0f MiB / %.0f MiB = %.2f× (process baseline %.0f MiB)" % (rss_kb / 1024, read_bytes / 2**20,
+                                                                          rss_kb * 1024 / read_bytes, base_kb / 1024),
+             "no" if rss_kb * 1024 / read_bytes > 4 else "yes"),
+        ]
+        self.section("Targets (1080p scene suzanne_trio_1080p)",
+                     "Each ratio from runs made back to back in this report's run. The memory floor streams "
+                     "the planes the ink reads once and writes the output once (memcpy of the same bytes).")
+        self.md.append(md_table(["target", "goal", "measured", "met"], self.targets))
+        self.section("Peers")
+        self.md.append(md_table(["peer", "status"], peers + [
+            ("oiiotool (I/O floor)", "%.0f ms: read the beauty channels, write the PNG" % t_oiio)]))
+
+    # --- scaling ------------------------------------------------------------------------------
+    def scaling(self):
+        d = os.path.join(self.a.data, "scenes", "suzanne_trio")
+        sizes = [(854, 480), (1280, 720), (1920, 1080), (2560, 1440), (3840, 2160)]
+        px, ink, whole = [], [], []
+        for w, h in sizes:
+            g = os.path.join(self.tmp, "scale_%d.exr" % w)
+            run([self.cli, "render", os.path.join(d, "scene.json"), "-o", g, "--size", "%dx%d" % (w, h)])
+            cam = g.replace(".exr", ".camera.json")
+            _, out = run([os.path.join(self.bench, "inkwell_bench_ink_floor"), g, cam])
+            ink.append(float(re.search(r"ink_ms=([0-9.]+)", out).group(1)))
+            whole.append(timed([self.cli, "composite", g, "--camera", cam, "-o",
+                                os.path.join(self.tmp, "scale.png")], 2))
+            px.append(w * h)
+        slope_ink = np.polyfit(np.log(px), np.log(ink), 1)[0]
+        slope_whole = np.polyfit(np.log(px), np.log(whole), 1)[0]
+        fins = [r for r in self.fur_rows if r["fins"] == "1" and r["width"] == "960"]
+        shells = [int(r["shells"]) for r in fins]
+        fur_ms = [float(r["draw_ms"]) for r in fins]
+        slope_fur = np.polyfit(np.log(shells), np.log(fur_ms), 1)[0]
+        fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
+        a.loglog(px, ink, "o-", label="ink in memory (slope %.2f)" % slope_ink)
+        a.loglog(px, whole, "s-", label="composite, whole process (slope %.2f)" % slope_whole)
+        a.set_xlabel("pixels")
+        a.set_ylabel("ms")
+        a.set_title("time against resolution (480p ... 4K)")
+        a.grid(True, which="both", alpha=0.3)
+        a.legend(fontsize=8)
+        b.loglog(shells, fur_ms, "o-", base=2, label="fur draws, 960x540, fins on (slope %.2f)" % slope_fur)
+        b.set_xlabel("shells")
+        b.set_ylabel("ms")
+        b.set_title("time against shell count")
+        b.grid(True, which="both", alpha=0.3)
+        b.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(self.a.out, "scaling.png"), dpi=110)
+        self.section("Scaling",
+                     "Fitted slopes of log time against log pixels (1 = linear in pixels) and log shells.")
+        self.md.append(md_table(["size", "pixels", "ink in memory ms", "composite whole ms"],
+                                [("%dx%d" % s, p, "%.1f" % i, "%.0f" % wt) for s, p, i, wt in
+                                 zip(sizes, px, ink, whole)]))
+        self.md.append("\nSlopes: ink %.2f, whole composite %.2f per log pixel; fur draws %.2f per log shell.\n"
+                       % (slope_ink, slope_whole, slope_fur))
+        self.md.append("![scaling](scaling.png)\n")
+
+    def pareto_plot(self):
+        knobs = list(self.pareto.items())
+        cols = 3
+        rows = math.ceil(len(knobs) / cols)
+        fig, axes = plt.subplots(rows, cols, figsize=(5 * cols, 3.8 * rows), squeeze=False)
+        for ax, (knob, pts) in zip(axes.flat, knobs):
+            for label, ms, err in pts:
+                ax.scatter(ms, err)
+                ax.annotate(label, (ms, err), textcoords="offset points", xytext=(4, 3), fontsize=7)
+            ax.set_xscale("log")
+            ax.set_xlabel("ms")
+            ax.set_ylabel("1 - F1" if "fur" not in knob else "RMSE")
+            ax.set_title(knob)
+            ax.grid(True, which="both", alpha=0.3)
+        for ax in list(axes.flat)[len(knobs):]:
+            ax.axis("off")
+        fig.tight_layout()
+        fig.savefig(os.path.join(self.a.out, "pareto.png"), dpi=110)
+        self.md.insert(0, "\n![error against time per knob](pareto.png)\n")
+
+    def machine(self):
+        cpu = "unknown"
+        try:
+            cpu = next(l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name"))
+        except (OSError, StopIteration):
+            pass
+        _, info = run([self.cli, "render", os.path.join(self.a.data, "scenes", "bunny", "scene.json"), "-o",
+                       os.path.join(self.tmp, "probe.exr"), "--trace"])
+        gl = re.search(r"renderer\s+([^\n]*)", info)
+        return ("%s; %d cores; %s; Mesa renderer: %s; load average %s" %
+                (cpu, os.cpu_count(), platform.platform(), gl.group(1).strip() if gl else "unknown",
+                 open("/proc/loadavg").read().split()[0]))
+
+    def write(self):
+        head = ["# inkwell: what accuracy costs in time",
+                "\nGenerated by `bash bench/report.sh` on %s (UTC). Machine: %s.\n" %
+                (time.strftime("%Y-%m-%d %H:%M", time.gmtime()), self.machine_text)]
+        with open(os.path.join(self.a.out, "README.md"), "w") as f:
+            f.write("\n".join(head + self.md) + "\n")
+        print("wrote %s" % os.path.join(self.a.out, "README.md"))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--build", default=os.path.join(ROOT, "build", "release"))
+    ap.add_argument("--data", default=os.environ.get("INKWELL_SHARED_DATA", os.path.join(ROOT, "..", "shared", "data")))
+    ap.add_argument("--out", default=os.path.join(ROOT, "report"))
+    ap.add_argument("--frames", type=int, default=100)
+    args = ap.parse_args()
+    args.data = os.path.abspath(args.data)
+    r = Report(args)
+    r.machine_text = r.machine()
+    steps = [
+        ("G-buffer format", lambda: (r.sweep_knob("ink.format", ["float32", "rgba16", "rgba8"], "G-buffer format",
+                                                   "The ink on the EXR G-buffer as the filter would see the "
+                                                   "lecture's packed targets (quantize_through)."),
+                                      r.format_depth_error())),
+        ("kernel", lambda: r.sweep_knob("ink.kernel", ["sobel3", "sobel5", "scharr3", "prewitt3"], "Edge kernel", "")),
+        ("backend", lambda: (r.sweep_knob("ink.backend", ["cpu", "gl"], "Backend: OpenCV vs GLSL (llvmpipe)", ""),
+                             r.backend_difference())),
+        ("supersampling", r.supersampling),
+        ("silhouettes", r.silhouettes),
+        ("fur", r.fur),
+        ("floors", r.floors),
+        ("scaling", r.scaling),
+    ]
+    for name, step in steps:
+        t0 = time.perf_counter()
+        print("report: %s ..." % name, flush=True)
+        step()
+        print("report: %s done in %.0f s" % (name, time.perf_counter() - t0), flush=True)
+    r.pareto_plot()
+    r.write()
+    shutil.rmtree(r.tmp, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
