@@ -16,4 +16,7 @@ camera=samples/gbuffers/suzanne_trio_480x270.camera.json
 # A mesh scene drawn by the toon pass on the CPU's OpenGL (OSMesa) with the same inks on top.
 ./build/release/compositor/inkwell render samples/scenes/trio.json --graph samples/graphs/toon_scene.json \
   -o build/quickstart/toon.png
-echo "quickstart: inked image at $(pwd)/build/quickstart/inked.png (ink alone: lines.png; toon render: toon.png)"
+# The bunny with shells-and-fins fur over cel shading, inked on the fur's own G-buffer.
+./build/release/compositor/inkwell render samples/fur_bunny.json -o build/quickstart/fur.png
+echo "quickstart: inked image at $(pwd)/build/quickstart/inked.png (ink alone: lines.png; toon render: toon.png;" \
+     "fur: fur.png)"
