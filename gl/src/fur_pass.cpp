@@ -16,7 +16,6 @@
 #include <climits>
 #include <cmath>
 #include <new>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,6 +24,7 @@ namespace inkwell::gl {
 
 namespace {
 
+using detail::define_target_texture;
 using detail::GlApi;
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
@@ -132,9 +132,9 @@ class Pass {
         m_gl.GenFramebuffers(1, &m_c.fbo);
         m_gl.GenTextures(2, m_c.tex);
       }
-      define_2d(m_c.tex[0], w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT);
-      define_2d(m_c.tex[1], w, h, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT);
-      INKWELL_TRY(attach(m_c.fbo, m_c.tex, 1));
+      define_target_texture(m_gl, m_c.tex[0], w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT);
+      define_target_texture(m_gl, m_c.tex[1], w, h, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT);
+      INKWELL_TRY(detail::attach_render_targets(m_gl, m_c.fbo, m_c.tex, 1, m_c.tex[1], kName));
       m_c.width = w, m_c.height = h;
     }
     if (gbuffer && (m_c.gbuffer_width != w || m_c.gbuffer_height != h)) {
@@ -143,11 +143,11 @@ class Pass {
         m_gl.GenFramebuffers(1, &m_c.gbuffer_fbo);
         m_gl.GenTextures(4, m_c.gbuffer_tex);
       }
-      define_2d(m_c.gbuffer_tex[0], w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT);
-      define_2d(m_c.gbuffer_tex[1], w, h, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT);
-      define_2d(m_c.gbuffer_tex[2], w, h, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT);
-      define_2d(m_c.gbuffer_tex[3], w, h, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT);
-      INKWELL_TRY(attach(m_c.gbuffer_fbo, m_c.gbuffer_tex, 3));
+      define_target_texture(m_gl, m_c.gbuffer_tex[0], w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT);
+      define_target_texture(m_gl, m_c.gbuffer_tex[1], w, h, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT);
+      define_target_texture(m_gl, m_c.gbuffer_tex[2], w, h, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT);
+      define_target_texture(m_gl, m_c.gbuffer_tex[3], w, h, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT);
+      INKWELL_TRY(detail::attach_render_targets(m_gl, m_c.gbuffer_fbo, m_c.gbuffer_tex, 3, m_c.gbuffer_tex[3], kName));
       m_c.gbuffer_width = w, m_c.gbuffer_height = h;
     }
     return {};
@@ -300,33 +300,6 @@ class Pass {
     m_gl.VertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, s, reinterpret_cast<const void*>(offsetof(V, uv)));
     m_gl.VertexAttribIPointer(3, 2, GL_UNSIGNED_INT, s, reinterpret_cast<const void*>(offsetof(V, ids)));
     for (GLuint a = 0; a < 4; ++a) m_gl.EnableVertexAttribArray(a);
-  }
-
-  void define_2d(GLuint tex, int w, int h, GLint internal, GLenum format, GLenum type) {
-    m_gl.BindTexture(GL_TEXTURE_2D, tex);
-    m_gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    m_gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    m_gl.TexImage2D(GL_TEXTURE_2D, 0, internal, w, h, 0, format, type, nullptr);
-  }
-
-  // tex[0..colours-1] colour attachments, tex[colours] the depth attachment.
-  Status attach(GLuint fbo, const GLuint* tex, int colours) {
-    m_gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-    GLenum buffers[3];
-    for (int i = 0; i < colours; ++i) {
-      m_gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + i, GL_TEXTURE_2D, tex[i], 0);
-      buffers[i] = GL_COLOR_ATTACHMENT0 + i;
-    }
-    m_gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, tex[colours], 0);
-    m_gl.DrawBuffers(colours, buffers);
-    INKWELL_TRY(gl_check(m_gl, "render target allocation"));
-    const GLenum s = m_gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
-    if (s != GL_FRAMEBUFFER_COMPLETE) {
-      std::ostringstream msg;
-      msg << kName << ": framebuffer incomplete (status 0x" << std::hex << s << ")";
-      return Status::internal_error(msg.str());
-    }
-    return {};
   }
 
   const GlApi& m_gl;

@@ -24,6 +24,7 @@ namespace inkwell::gl {
 
 namespace {
 
+using detail::define_target_texture;
 using detail::GlApi;
 using filters::GBufferFormat;
 using Clock = std::chrono::steady_clock;
@@ -91,14 +92,14 @@ class Pass {
       m_gl.GenTextures(4, m_c.tex);
     }
     const SurfaceFormat sf = surface_format(f);
-    define(m_c.tex[0], w, h, sf.internal, GL_RGBA, sf.type);
+    define_target_texture(m_gl, m_c.tex[0], w, h, sf.internal, GL_RGBA, sf.type);
     if (ids) {
-      define(m_c.tex[1], w, h, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT);
-      define(m_c.tex[2], w, h, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT);
+      define_target_texture(m_gl, m_c.tex[1], w, h, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT);
+      define_target_texture(m_gl, m_c.tex[2], w, h, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT);
     } else {
-      define(m_c.tex[1], w, h, GL_R8, GL_RED, GL_UNSIGNED_BYTE);
+      define_target_texture(m_gl, m_c.tex[1], w, h, GL_R8, GL_RED, GL_UNSIGNED_BYTE);
     }
-    define(m_c.tex[3], w, h, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT);
+    define_target_texture(m_gl, m_c.tex[3], w, h, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT);
     m_gl.BindFramebuffer(GL_FRAMEBUFFER, m_c.fbo);
     m_gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_c.tex[0], 0);
     m_gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, m_c.tex[1], 0);
@@ -199,13 +200,6 @@ class Pass {
   }
 
  private:
-  void define(GLuint tex, int w, int h, GLint internal, GLenum format, GLenum type) {
-    m_gl.BindTexture(GL_TEXTURE_2D, tex);
-    m_gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);  // integer textures need NEAREST
-    m_gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    m_gl.TexImage2D(GL_TEXTURE_2D, 0, internal, w, h, 0, format, type, nullptr);
-  }
-
   const GlApi& m_gl;
   detail::GBufferPassCache& m_c;
 };

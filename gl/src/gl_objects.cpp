@@ -2,6 +2,8 @@
 
 #include "shaders.h"
 
+#include <algorithm>
+#include <sstream>
 #include <vector>
 
 namespace inkwell::gl::detail {
@@ -103,6 +105,33 @@ GLenum pixel_format(int channels) {
     case 3: return GL_RGB;
     default: return GL_RGBA;
   }
+}
+
+void define_target_texture(const GlApi& gl, GLuint tex, int w, int h, GLint internal, GLenum format, GLenum type) {
+  gl.BindTexture(GL_TEXTURE_2D, tex);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, internal, w, h, 0, format, type, nullptr);
+}
+
+Status attach_render_targets(const GlApi& gl, GLuint fbo, const GLuint* colours, int count, GLuint depth,
+                             const char* who) {
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+  GLenum buffers[4];
+  for (int i = 0; i < count && i < 4; ++i) {
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + i, GL_TEXTURE_2D, colours[i], 0);
+    buffers[i] = GL_COLOR_ATTACHMENT0 + i;
+  }
+  gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth, 0);
+  gl.DrawBuffers(std::min(count, 4), buffers);
+  INKWELL_TRY(gl_check(gl, who, "render target allocation"));
+  const GLenum s = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (s != GL_FRAMEBUFFER_COMPLETE) {
+    std::ostringstream msg;
+    msg << who << ": framebuffer incomplete (status 0x" << std::hex << s << ")";
+    return Status::internal_error(msg.str());
+  }
+  return {};
 }
 
 void define_float_texture(const GlApi& gl, GLuint tex, int w, int h, int channels, const float* data) {

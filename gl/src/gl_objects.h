@@ -42,6 +42,16 @@ class Program {
 /// filled from `data` (rows bottom-up in GL terms = Plane row 0 first) or left undefined.
 void define_float_texture(const GlApi& gl, GLuint tex, int w, int h, int channels, const float* data);
 
+/// A w x h render-target texture of `internal` format (format/type describe the undefined
+/// upload), NEAREST: integer targets need it and the passes read targets texel for texel.
+void define_target_texture(const GlApi& gl, GLuint tex, int w, int h, GLint internal, GLenum format, GLenum type);
+
+/// Binds `fbo` and attaches colours[0..count) as colour attachments 0..count-1 (the draw
+/// buffers, in that order, count <= 4) and `depth` as the depth attachment. Errors (Internal):
+/// a GL error, or "<who>: framebuffer incomplete (status 0x...)".
+Status attach_render_targets(const GlApi& gl, GLuint fbo, const GLuint* colours, int count, GLuint depth,
+                             const char* who);
+
 /// The program `key` of this context's cache, built on first use from the embedded shaders
 /// `vertex` and `fragment` (gl/shaders/ file names) with `prelude` (defines, shared GLSL
 /// functions) inserted right after the fragment shader's #version line.

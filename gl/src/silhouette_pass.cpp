@@ -17,7 +17,6 @@
 #include <climits>
 #include <cstddef>
 #include <new>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,6 +25,7 @@ namespace inkwell::gl {
 
 namespace {
 
+using detail::define_target_texture;
 using detail::GlApi;
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
@@ -70,20 +70,9 @@ class Pass {
       m_gl.GenFramebuffers(1, &m_c.fbo);
       m_gl.GenTextures(2, m_c.tex);
     }
-    define_2d(m_c.tex[0], w, h, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE);
-    define_2d(m_c.tex[1], w, h, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT);
-    m_gl.BindFramebuffer(GL_FRAMEBUFFER, m_c.fbo);
-    m_gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_c.tex[0], 0);
-    m_gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, m_c.tex[1], 0);
-    const GLenum buffers[] = {GL_COLOR_ATTACHMENT0};
-    m_gl.DrawBuffers(1, buffers);
-    INKWELL_TRY(gl_check(m_gl, "render target allocation"));
-    const GLenum s = m_gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
-    if (s != GL_FRAMEBUFFER_COMPLETE) {
-      std::ostringstream msg;
-      msg << kName << ": framebuffer incomplete (status 0x" << std::hex << s << ")";
-      return Status::internal_error(msg.str());
-    }
+    define_target_texture(m_gl, m_c.tex[0], w, h, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE);
+    define_target_texture(m_gl, m_c.tex[1], w, h, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT);
+    INKWELL_TRY(detail::attach_render_targets(m_gl, m_c.fbo, m_c.tex, 1, m_c.tex[1], kName));
     m_c.width = w, m_c.height = h;
     return {};
   }
@@ -198,13 +187,6 @@ class Pass {
     m_gl.VertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, es, reinterpret_cast<const void*>(offsetof(detail::SilEdgeVertex, n1)));
     m_gl.VertexAttribIPointer(3, 1, GL_UNSIGNED_INT, es, reinterpret_cast<const void*>(offsetof(detail::SilEdgeVertex, flags)));
     for (GLuint a = 0; a < 4; ++a) m_gl.EnableVertexAttribArray(a);
-  }
-
-  void define_2d(GLuint tex, int w, int h, GLint internal, GLenum format, GLenum type) {
-    m_gl.BindTexture(GL_TEXTURE_2D, tex);
-    m_gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    m_gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    m_gl.TexImage2D(GL_TEXTURE_2D, 0, internal, w, h, 0, format, type, nullptr);
   }
 
   const GlApi& m_gl;

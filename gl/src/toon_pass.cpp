@@ -28,6 +28,7 @@ namespace inkwell::gl {
 
 namespace {
 
+using detail::define_target_texture;
 using detail::GlApi;
 using Clock = std::chrono::steady_clock;
 using Vec3 = detail::Dir3;
@@ -109,24 +110,12 @@ class Pass {
       m_gl.GenFramebuffers(1, &m_c.fbo);
       m_gl.GenTextures(5, m_c.tex);
     }
-    define_2d(m_c.tex[0], w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT);
-    define_2d(m_c.tex[1], w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT);
-    define_2d(m_c.tex[2], w, h, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT);
-    define_2d(m_c.tex[3], w, h, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT);
-    define_2d(m_c.tex[4], w, h, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT);
-    m_gl.BindFramebuffer(GL_FRAMEBUFFER, m_c.fbo);
-    for (int i = 0; i < 4; ++i)
-      m_gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + i, GL_TEXTURE_2D, m_c.tex[i], 0);
-    m_gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, m_c.tex[4], 0);
-    const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2, GL_COLOR_ATTACHMENT3};
-    m_gl.DrawBuffers(4, buffers);
-    INKWELL_TRY(gl_check(m_gl, "render target allocation"));
-    const GLenum s = m_gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
-    if (s != GL_FRAMEBUFFER_COMPLETE) {
-      std::ostringstream msg;
-      msg << kName << ": framebuffer incomplete (status 0x" << std::hex << s << ")";
-      return Status::internal_error(msg.str());
-    }
+    define_target_texture(m_gl, m_c.tex[0], w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT);
+    define_target_texture(m_gl, m_c.tex[1], w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT);
+    define_target_texture(m_gl, m_c.tex[2], w, h, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT);
+    define_target_texture(m_gl, m_c.tex[3], w, h, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT);
+    define_target_texture(m_gl, m_c.tex[4], w, h, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT);
+    INKWELL_TRY(detail::attach_render_targets(m_gl, m_c.fbo, m_c.tex, 4, m_c.tex[4], kName));
     m_c.width = w, m_c.height = h;
     return {};
   }
@@ -219,13 +208,6 @@ class Pass {
   }
 
  private:
-  void define_2d(GLuint tex, int w, int h, GLint internal, GLenum format, GLenum type) {
-    m_gl.BindTexture(GL_TEXTURE_2D, tex);
-    m_gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    m_gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    m_gl.TexImage2D(GL_TEXTURE_2D, 0, internal, w, h, 0, format, type, nullptr);
-  }
-
   void define_1d(GLuint tex, const std::vector<float>& rgba, GLint filter) {
     m_gl.BindTexture(GL_TEXTURE_1D, tex);
     m_gl.TexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, filter);
