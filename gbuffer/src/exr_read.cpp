@@ -2,7 +2,11 @@
 // data windows of all parts into display-window-sized planes.
 #include "exr_common.h"
 
+#include <Imath/half.h>
+
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <set>
 
 namespace inkwell::gbuffer {
@@ -47,38 +51,83 @@ void mark_coverage(const OIIO::ImageSpec& s, int ox, int oy, Mask& covered) {
   }
 }
 
-// Reads channels [cb, ce) of one part (as UINT when `as_uint`, because OIIO
-// normalises uint to [0,1] when asked for float, which would destroy ids) and
-// scatters them into the targets, clipping the data window to the display window.
-Status read_run(const std::string& path, OIIO::ImageInput& in, int part, const OIIO::ImageSpec& s, int cb, int ce,
-                bool as_uint, const std::map<int, std::vector<Target>>& targets, int ox, int oy, int w, int h) {
-  const int n = ce - cb;
-  const size_t count = static_cast<size_t>(s.width) * s.height * n;
-  std::vector<float> values(as_uint ? 0 : count);
-  std::vector<std::uint32_t> uints(as_uint ? count : 0);
-  void* data = as_uint ? static_cast<void*>(uints.data()) : static_cast<void*>(values.data());
-  const bool ok = in.read_image(part, 0, cb, ce, as_uint ? OIIO::TypeDesc::UINT : OIIO::TypeDesc::FLOAT, data);
-  if (!ok || in.has_error()) {
+// File channel value -> float. UINT stays a count (ids): OIIO would normalise it to [0,1]
+// if asked for float. HALF and FLOAT convert exactly; EXR has no other channel type, but
+// anything else goes through OIIO's conversion as before.
+float native_to_float(const unsigned char* p, OIIO::TypeDesc type) {
+  switch (type.basetype) {
+    case OIIO::TypeDesc::HALF: {
+      Imath::half v;
+      std::memcpy(&v, p, sizeof v);
+      return static_cast<float>(v);
+    }
+    case OIIO::TypeDesc::FLOAT: {
+      float v;
+      std::memcpy(&v, p, sizeof v);
+      return v;
+    }
+    case OIIO::TypeDesc::UINT: {
+      std::uint32_t v;
+      std::memcpy(&v, p, sizeof v);
+      return static_cast<float>(v);
+    }
+    default: {
+      float v = 0.0f;
+      OIIO::convert_pixel_values(type, p, OIIO::TypeDesc::FLOAT, &v, 1);
+      return v;
+    }
+  }
+}
+
+// Rows per read of a scanline part: a multiple of every EXR compression's chunk height
+// (1, 16 or 32 lines; DWAB 256), so that no chunk is decompressed twice, and small enough
+// that the strip buffer stays a few MiB instead of a copy of the whole part.
+int strip_rows(const OIIO::ImageSpec& s) {
+  return s.get_string_attribute("compression") == "dwab" ? 256 : 64;
+}
+
+// Reads channels [cb, ce) of one part in their file types (one decompression of each chunk
+// for all of them) and scatters the display-window rows into the targets. Scanline parts go
+// strip by strip; tiled parts in one read.
+Status read_channels(const std::string& path, OIIO::ImageInput& in, int part, const OIIO::ImageSpec& s, int cb,
+                     int ce, const std::map<int, std::vector<Target>>& targets, int ox, int oy, int w, int h) {
+  const int x0 = std::max(s.x, ox), x1 = std::min(s.x + s.width, ox + w);
+  const int y0 = std::max(s.y, oy), y1 = std::min(s.y + s.height, oy + h);
+  if (x0 >= x1 || y0 >= y1) return {};
+  std::vector<size_t> offset(ce - cb + 1, 0);  // byte offset of each channel inside a native pixel
+  for (int c = cb; c < ce; ++c) offset[c - cb + 1] = offset[c - cb] + s.channelformat(c).size();
+  const size_t pixel_bytes = offset.back(), row_bytes = pixel_bytes * s.width;
+  const bool tiled = s.tile_width > 0;
+  const int rows = tiled ? s.height : strip_rows(s);
+  std::vector<unsigned char> buffer(row_bytes * rows);
+
+  auto fail = [&] {
     std::string names;
     for (int c = cb; c < ce; ++c) {
       if (targets.count(c)) names += (names.empty() ? "" : ",") + std::string(s.channel_name(c));
     }
     return Status::input_error(path + ": channel" + (names.find(',') == std::string::npos ? " " : "s ") + names +
                                ": read failed: " + detail::one_line(in.geterror()));
-  }
-  const int x0 = std::max(s.x, ox), x1 = std::min(s.x + s.width, ox + w);
-  const int y0 = std::max(s.y, oy), y1 = std::min(s.y + s.height, oy + h);
-  for (const auto& [c, list] : targets) {
-    if (c < cb || c >= ce) continue;
-    const int k = c - cb;
-    for (const Target& t : list) {
-      for (int y = y0; y < y1; ++y) {
-        const size_t src_row = static_cast<size_t>(y - s.y) * s.width;
-        float* dst = t.plane->row(y - oy);
-        for (int x = x0; x < x1; ++x) {
-          const size_t i = (src_row + (x - s.x)) * n + k;
-          dst[static_cast<size_t>(x - ox) * t.plane->channels + t.channel] =
-              as_uint ? static_cast<float>(uints[i]) : values[i];
+  };
+  // Strips start on chunk boundaries, which count from the data window's top row.
+  const int first = tiled ? s.y : s.y + (y0 - s.y) / rows * rows;
+  for (int strip = first; strip < y1; strip += rows) {
+    const int strip_end = std::min(strip + rows, s.y + s.height);
+    const bool ok = tiled ? in.read_image(part, 0, cb, ce, OIIO::TypeDesc::UNKNOWN, buffer.data())
+                          : in.read_scanlines(part, 0, strip, strip_end, 0, cb, ce, OIIO::TypeDesc::UNKNOWN,
+                                              buffer.data());
+    if (!ok || in.has_error()) return fail();
+    for (const auto& [c, list] : targets) {
+      if (c < cb || c >= ce) continue;
+      const OIIO::TypeDesc type = s.channelformat(c);
+      for (const Target& t : list) {
+        for (int y = std::max(strip, y0); y < std::min(strip_end, y1); ++y) {
+          const unsigned char* src = buffer.data() + (y - strip) * row_bytes + offset[c - cb];
+          float* dst = t.plane->row(y - oy) + t.channel;
+          for (int x = x0; x < x1; ++x) {
+            dst[static_cast<size_t>(x - ox) * t.plane->channels] =
+                native_to_float(src + static_cast<size_t>(x - s.x) * pixel_bytes, type);
+          }
         }
       }
     }
@@ -168,18 +217,12 @@ Status read_impl(const std::string& path, const ReadParams& p, GBuffer& gb) {
     }
   }
 
-  // One read per contiguous run of needed channels of the same kind (uint or not) per part.
+  // One pass per part over the span of its needed channels: each chunk is decompressed once.
   for (const auto& [part, chans] : targets) {
     const OIIO::ImageSpec& s = exr.parts[part].spec;
     if (s.width == 0 || s.height == 0) continue;
-    auto is_uint = [&](int c) { return s.channelformat(c) == OIIO::TypeDesc::UINT; };
-    auto it = chans.begin();
-    while (it != chans.end()) {
-      const int cb = it->first;
-      int ce = cb + 1;
-      for (++it; it != chans.end() && it->first == ce && is_uint(ce) == is_uint(cb); ++it) ++ce;
-      INKWELL_TRY(read_run(path, *exr.input, part, s, cb, ce, is_uint(cb), chans, ox, oy, w, h));
-    }
+    INKWELL_TRY(read_channels(path, *exr.input, part, s, chans.begin()->first, chans.rbegin()->first + 1, chans, ox,
+                              oy, w, h));
   }
 
   // Coverage of the part that decides validity (depth, else normal, else color, else all parts read).
