@@ -302,10 +302,16 @@ class Report:
              "no" if gl_ratio > 2 else "yes"),
             ("%d-frame sequence, 2 cores vs 1 (throughput)" % self.a.frames, "≥ 1.8×",
              "%.1f s / %.1f s = %.2f×" % (t1, t2, t1 / t2), "no" if t1 / t2 < 1.8 else "yes"),
+            # Two readings: the whole process, and above the RSS of `inkwell nodes` (the same binary with
+            # its ~280 shared libraries loaded: OIIO's plugins, OpenCV, LLVM through OSMesa), which no
+            # image size changes. The "bytes of the channels it reads" is about data, so the
+            # second is the one that scales; both are reported.
             ("peak RSS of the 1080p composite vs bytes of the channels read", "≤ 4×",
-             "%.0f MiB / %.0f MiB = %.2f× (process baseline %.0f MiB)" % (rss_kb / 1024, read_bytes / 2**20,
-                                                                          rss_kb * 1024 / read_bytes, base_kb / 1024),
-             "no" if rss_kb * 1024 / read_bytes > 4 else "yes"),
+             "%.0f MiB / %.0f MiB = %.2f× whole process; %.0f MiB above the process baseline (%.0f MiB) = %.2f×"
+             % (rss_kb / 1024, read_bytes / 2**20, rss_kb * 1024 / read_bytes, (rss_kb - base_kb) / 1024,
+                base_kb / 1024, (rss_kb - base_kb) * 1024 / read_bytes),
+             "%s whole; %s above baseline" % ("no" if rss_kb * 1024 / read_bytes > 4 else "yes",
+                                              "no" if (rss_kb - base_kb) * 1024 / read_bytes > 4 else "yes")),
         ]
         self.section("Targets (1080p scene suzanne_trio_1080p)",
                      "Each ratio from runs made back to back in this report's run. The memory floor streams "

@@ -75,4 +75,20 @@ Status colorize(const PlaneF& coverage, const float rgb[3], PlaneF& out) {
   return {};
 }
 
+Status colorize_over(const PlaneF& coverage, const float rgb[3], PlaneF& image) {
+  if (coverage.channels != 1) return Status::internal_error("colorize_over: coverage must have 1 channel");
+  if (image.channels != 4 || image.width != coverage.width || image.height != coverage.height) {
+    return Status::internal_error("colorize_over: image must be RGBA of the coverage's size");
+  }
+  const size_t n = coverage.pixel_count();
+  for (size_t i = 0; i < n; ++i) {
+    const float a = std::clamp(coverage.data[i], 0.0f, 1.0f);
+    const float f[4] = {rgb[0] * a, rgb[1] * a, rgb[2] * a, a};
+    const float k = 1.0f - f[3];
+    float* o = &image.data[i * 4];
+    for (int c = 0; c < 4; ++c) o[c] = f[c] + o[c] * k;
+  }
+  return {};
+}
+
 }  // namespace inkwell::compositor

@@ -49,16 +49,15 @@ Status run_ink(NodeContext& ctx) {
   INKWELL_TRY(detect_ink_on(ctx.params->text("backend"), gb, masks, ink_params(*ctx.params), ctx.notes));
   for (const auto& n : masks.notes) ctx.notes.push_back(n);
 
+  // The centre lines are not outputs: free them before the image is made (5 planes at peak).
+  for (PlaneF& l : masks.lines) l = PlaneF();
   // Stack the coloured types, lowest priority first, so a silhouette is drawn on top.
   PlaneF image(gb.width, gb.height, 4, 0.0f);
   for (int t = filters::kEdgeTypeCount - 1; t >= 0; --t) {
     if (masks.styled[t].empty()) continue;
     const auto c = type_color(*ctx.params, kTypes[t]);
     const float rgb[3] = {static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])};
-    PlaneF layer, stacked;
-    INKWELL_TRY(colorize(masks.styled[t], rgb, layer));
-    INKWELL_TRY(over(layer, image, stacked));
-    image = std::move(stacked);
+    INKWELL_TRY(colorize_over(masks.styled[t], rgb, image));
   }
   ctx.outputs["image"] = Value::of_image(std::move(image));
   ctx.outputs["coverage"] = Value::of_mask(std::move(masks.coverage));

@@ -204,12 +204,12 @@ Status detect_ink(const gbuffer::GBuffer& source, InkMasks& out, const InkParams
     else if (p.object) m.notes.push_back("object: off (no object id plane)");
 
     // 2. One type per pixel, in priority order (silhouette > border > crease > material > object).
-    PlaneF taken(w, h, 1, 0.f);
+    Mask taken(w, h, 1, 0);
     for (PlaneF& l : m.lines) {
       if (l.empty()) continue;
       for (size_t i = 0; i < l.data.size(); ++i) {
-        if (taken.data[i] > 0) l.data[i] = 0.f;
-        if (l.data[i] > 0) taken.data[i] = 1.f;
+        if (taken.data[i]) l.data[i] = 0.f;
+        if (l.data[i] > 0) taken.data[i] = 1;
       }
     }
 

@@ -24,4 +24,8 @@ Status mix(const PlaneF& a, const PlaneF& b, float factor, PlaneF& out);
 /// A premultiplied RGBA image of colour `rgb` (linear) with alpha = coverage (1 channel, [0,1]).
 Status colorize(const PlaneF& coverage, const float rgb[3], PlaneF& out);
 
+/// image = colorize(coverage, rgb) over image, in place: the same arithmetic (bit for bit)
+/// without the two temporary RGBA planes (2 x 33 MB at 1080p), for stacking many layers.
+Status colorize_over(const PlaneF& coverage, const float rgb[3], PlaneF& image);
+
 }  // namespace inkwell::compositor
