@@ -22,11 +22,40 @@ function(inkwell_target_defaults target)
   if(INKWELL_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
+  # A sanitized library references the sanitizer runtimes (__asan_*, __ubsan_*,
+  # __sanitizer_cov_*), which only an executable links in: say so in the exported
+  # targets, so that a find_package(inkwell) consumer of such an install links them
+  # too (with the same compiler: the runtimes are the compiler's).
+  get_target_property(type ${target} TYPE)
+  if(INKWELL_SANITIZE AND type MATCHES "LIBRARY")
+    target_link_options(${target} INTERFACE -fsanitize=address,undefined)
+  endif()
 endfunction()
 
 if(INKWELL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+# libFuzzer (tests/fuzz/). Why in the same build as the sanitizers: one extra build
+# (the asan preset, clang) serves both the sanitizer suite and the fuzzers. Every
+# target gets libFuzzer's coverage counters (-fsanitize=fuzzer-no-link, resolved by
+# the ASan runtime in ordinary executables, a few % slower); only the fuzz targets
+# link libFuzzer's main (-fsanitize=fuzzer). Without INKWELL_FUZZ the fuzz targets
+# are replay drivers with their own main (tests/fuzz/replay_main.cpp), so any
+# compiler replays the seeds and regressions as ordinary CTest tests.
+option(INKWELL_FUZZ "Build tests/fuzz/ as libFuzzer targets (clang, needs INKWELL_SANITIZE)" OFF)
+if(INKWELL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "INKWELL_FUZZ needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
+                        "use the asan preset or -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  if(NOT INKWELL_SANITIZE)
+    # The coverage hooks' fallbacks live in the sanitizer runtime; a fuzzer without
+    # ASan would also miss the memory errors it is there to find.
+    message(FATAL_ERROR "INKWELL_FUZZ needs INKWELL_SANITIZE=ON")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # Shared libraries keep OpenCV/OIIO PRIVATE for real: a consumer links only

@@ -11,6 +11,7 @@ PACKAGES=(
   libcli11-dev nlohmann-json3-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-opencv python3-numpy
+  clang libclang-rt-14-dev  # the asan preset: ASan + UBSan + libFuzzer (scripts/asan.sh, scripts/fuzz.sh)
 )
 
 missing=()

@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Install dependencies, build (Release; warnings are errors under CI) and run the
-# whole test suite. Tests that need ../shared skip without it, and fail under CI=true.
+# whole test suite (fault injection, the stability suite and the fuzz-regression replays
+# included). Tests that need ../shared skip without it, and fail under CI=true.
+# The sanitizer suite and the libFuzzer runs are separate commands (README, Robustness):
+# bash scripts/asan.sh, bash scripts/fuzz.sh SECONDS.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 

@@ -14,9 +14,11 @@ set(INKWELL_TEST_ENV "INKWELL_SHARED_DATA=${INKWELL_SHARED_DATA}"
 
 set(INKWELL_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
-# inkwell_add_gtest(<name> LABELS <module> <kind>... SOURCES <files>... LIBS <targets>...)
+# inkwell_add_gtest(<name> [NO_DISCOVER] LABELS <module> <kind>... SOURCES <files>... LIBS <targets>...)
+# NO_DISCOVER: build the binary only; the caller adds whole-binary tests (one process, e.g. per
+# GL driver) instead of one ctest entry per test case.
 function(inkwell_add_gtest name)
-  cmake_parse_arguments(T "" "" "LABELS;SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "NO_DISCOVER" "" "LABELS;SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_include_directories(${name} PRIVATE ${INKWELL_TESTS_DIR}/common)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
@@ -27,6 +29,9 @@ function(inkwell_add_gtest name)
     INKWELL_SHARED_DATA_DEFAULT="${INKWELL_SHARED_DATA}"
     INKWELL_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}"
     INKWELL_CLI_DEFAULT="$<TARGET_FILE:inkwell>")
+  if(T_NO_DISCOVER)
+    return()
+  endif()
   # Lists (several labels) do not survive gtest_discover_tests' PROPERTIES; set them
   # from a generated include that runs after discovery instead.
   gtest_discover_tests(${name} TEST_LIST ${name}_TESTS DISCOVERY_TIMEOUT 60)

@@ -58,17 +58,20 @@ Status run_frames(const compositor::CompositeRequest& pattern, const std::vector
     if (progress) draw_progress(++done, frames.size());
   });
 
+  // The summary names each failed frame and its input, so the list can be acted on even
+  // when the per-frame lines above have scrolled away.
   Status worst;
-  std::vector<int> failed;
+  size_t failed = 0;
+  std::string list;
   for (size_t i = 0; i < frames.size(); ++i) {
     if (statuses[i].ok()) continue;
-    failed.push_back(frames[i]);
+    ++failed;
+    list += (list.empty() ? "" : ", ") + std::to_string(frames[i]) + " (" +
+            compositor::expand_frame(pattern.input, frames[i]) + ")";
     if (severity(statuses[i].kind()) > severity(worst.kind())) worst = statuses[i];
   }
-  if (failed.empty()) return {};
-  std::string list;
-  for (int f : failed) list += (list.empty() ? "" : ", ") + std::to_string(f);
-  const std::string msg = std::to_string(failed.size()) + " of " + std::to_string(frames.size()) +
+  if (failed == 0) return {};
+  const std::string msg = std::to_string(failed) + " of " + std::to_string(frames.size()) +
                           " frames failed: " + list;
   switch (worst.kind()) {
     case ErrorKind::Internal: return Status::internal_error(msg);

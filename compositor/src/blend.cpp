@@ -1,6 +1,7 @@
 #include <inkwell/compositor/blend.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <string>
 
 namespace inkwell::compositor {
@@ -20,6 +21,10 @@ Status check_rgba_pair(const char* op, const PlaneF& a, const PlaneF& b) {
   return {};
 }
 
+// Finite inputs can still overflow (a chain of multiplies, over of two huge values); a result
+// saturates at +-FLT_MAX instead of becoming Inf, and so never NaN further down the graph.
+float saturate(float v) { return std::clamp(v, -FLT_MAX, FLT_MAX); }
+
 }  // namespace
 
 Status over(const PlaneF& fg, const PlaneF& bg, PlaneF& out) {
@@ -31,7 +36,7 @@ Status over(const PlaneF& fg, const PlaneF& bg, PlaneF& out) {
     const float* b = &bg.data[i * 4];
     float* o = &out.data[i * 4];
     const float k = 1.0f - f[3];
-    for (int c = 0; c < 4; ++c) o[c] = f[c] + b[c] * k;
+    for (int c = 0; c < 4; ++c) o[c] = saturate(f[c] + b[c] * k);
   }
   return {};
 }
@@ -44,8 +49,8 @@ Status multiply(const PlaneF& a, const PlaneF& b, PlaneF& out) {
     const float* p = &a.data[i * 4];
     const float* q = &b.data[i * 4];
     float* o = &out.data[i * 4];
-    for (int c = 0; c < 3; ++c) o[c] = p[c] * q[c] + p[c] * (1.0f - q[3]) + q[c] * (1.0f - p[3]);
-    o[3] = p[3] + q[3] - p[3] * q[3];
+    for (int c = 0; c < 3; ++c) o[c] = saturate(p[c] * q[c] + p[c] * (1.0f - q[3]) + q[c] * (1.0f - p[3]));
+    o[3] = saturate(p[3] + q[3] - p[3] * q[3]);
   }
   return {};
 }
@@ -56,7 +61,7 @@ Status mix(const PlaneF& a, const PlaneF& b, float factor, PlaneF& out) {
     return Status::usage_error("mix: factor = " + std::to_string(factor) + " is outside [0, 1]");
   }
   out = PlaneF(a.width, a.height, 4);
-  for (size_t i = 0; i < a.data.size(); ++i) out.data[i] = a.data[i] * (1.0f - factor) + b.data[i] * factor;
+  for (size_t i = 0; i < a.data.size(); ++i) out.data[i] = saturate(a.data[i] * (1.0f - factor) + b.data[i] * factor);
   return {};
 }
 
@@ -86,7 +91,7 @@ Status colorize_over(const PlaneF& coverage, const float rgb[3], PlaneF& image) 
     const float f[4] = {rgb[0] * a, rgb[1] * a, rgb[2] * a, a};
     const float k = 1.0f - f[3];
     float* o = &image.data[i * 4];
-    for (int c = 0; c < 4; ++c) o[c] = f[c] + o[c] * k;
+    for (int c = 0; c < 4; ++c) o[c] = saturate(f[c] + o[c] * k);
   }
   return {};
 }

@@ -94,7 +94,9 @@ Expected<Graph> parse_graph_json(const std::string& text, const std::string& sou
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // Not only parse_error: a number beyond double's range ("1e999") throws
+    // out_of_range (found by tests/fuzz, regressions/graph_json/number_overflow_*).
     return Status::usage_error(source_name + ": not valid JSON: " + e.what());
   }
   if (!root.is_object()) return Status::usage_error(source_name + ": expects a JSON object at the top");

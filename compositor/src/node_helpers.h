@@ -47,7 +47,10 @@ inline ParamSpec color_param(std::string key, std::vector<double> def, std::stri
   s.key = std::move(key);
   s.type = ParamType::Color;
   s.default_value = std::move(def);
+  // Bounded, not just finite: a colour above a float's range becomes Inf when cast, and
+  // Inf x coverage 0 is NaN (found by the graph fuzz). 65504 = toon::kMaxColor.
   s.min = 0;
+  s.max = 65504;
   s.doc = std::move(doc);
   return s;
 }

@@ -135,6 +135,10 @@ Status read_channels(const std::string& path, OIIO::ImageInput& in, int part, co
   return {};
 }
 
+Status decode_planes(const std::string& path, const ReadParams& p, detail::OpenExr& exr, PassMapping& mapping,
+                     std::map<std::string, ChannelRef>& where, const std::vector<std::string>& wanted,
+                     const std::set<int>& used_parts, int frame_part, GBuffer& gb);
+
 Status read_impl(const std::string& path, const ReadParams& p, GBuffer& gb) {
   Expected<detail::OpenExr> opened = detail::open_exr(path, p.limits);
   if (!opened) return opened.status();
@@ -189,7 +193,7 @@ Status read_impl(const std::string& path, const ReadParams& p, GBuffer& gb) {
                                  " vs " + display_text(s) + ")");
     }
   }
-  const int w = frame.full_width, h = frame.full_height, ox = frame.full_x, oy = frame.full_y;
+  const int w = frame.full_width, h = frame.full_height;
 
   // Bytes before allocating: the planes plus the largest single read buffer.
   std::uint64_t bytes = static_cast<std::uint64_t>(w) * h;  // valid mask
@@ -205,6 +209,22 @@ Status read_impl(const std::string& path, const ReadParams& p, GBuffer& gb) {
                                " (ReadLimits.max_bytes)");
   }
 
+  try {
+    return decode_planes(path, p, exr, mapping, where, wanted, used_parts, frame_part, gb);
+  } catch (const std::bad_alloc&) {
+    // Within ReadLimits but more than this process may allocate (ulimit -v, a small container).
+    return Status::input_error(path + ": out of memory for a " + std::to_string(w) + "x" + std::to_string(h) +
+                               " G-buffer (" + std::to_string(bytes + largest_read) + " bytes to decode " +
+                               std::to_string(wanted.size()) + " planes)");
+  }
+}
+
+// The planes of `wanted`, decoded and scattered into gb; the checks above have passed.
+Status decode_planes(const std::string& path, const ReadParams& p, detail::OpenExr& exr, PassMapping& mapping,
+                     std::map<std::string, ChannelRef>& where, const std::vector<std::string>& wanted,
+                     const std::set<int>& used_parts, int frame_part, GBuffer& gb) {
+  const OIIO::ImageSpec& frame = exr.parts[frame_part].spec;
+  const int w = frame.full_width, h = frame.full_height, ox = frame.full_x, oy = frame.full_y;
   gb.width = w;
   gb.height = h;
   std::map<int, std::map<int, std::vector<Target>>> targets;  // part -> channel index -> plane channel

@@ -1,6 +1,9 @@
 // write_image / write_exr_layers: encode, write to a temporary file in the
-// target folder, rename on success. A failure removes the temporary file and
-// leaves whatever was at the target untouched.
+// target folder (anonymous where the file system allows: output_file.h), put it
+// at the target on success. A failure, or a kill mid-write, leaves whatever was
+// at the target untouched and no temporary file behind.
+#include "output_file.h"
+
 #include <inkwell/gbuffer/exr_io.h>
 
 #include <OpenImageIO/imageio.h>
@@ -8,7 +11,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -28,14 +30,19 @@ enum class Format { Exr, Png, Tiff };
 struct Target {
   Format format;
   const char* oiio_name;  ///< OIIO plugin; passed explicitly because the temp name has no useful extension
+  /// Written through OutputFile's IOProxy (every write checked by us). Not TIFF: OIIO 2.4's TIFF
+  /// writer never reads through a proxy, and the TIFFSetDirectory(0) it does after adding the
+  /// Exif directory (our sRGB tag) then leaves a file whose first IFD offset is 0 (unreadable,
+  /// "missing required ImageLength"). So libtiff writes by name and the result is read back.
+  bool through_proxy;
 };
 
 Expected<Target> target_for(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext == ".exr") return Target{Format::Exr, "openexr"};
-  if (ext == ".png") return Target{Format::Png, "png"};
-  if (ext == ".tif" || ext == ".tiff") return Target{Format::Tiff, "tiff"};
+  if (ext == ".exr") return Target{Format::Exr, "openexr", true};
+  if (ext == ".png") return Target{Format::Png, "png", true};
+  if (ext == ".tif" || ext == ".tiff") return Target{Format::Tiff, "tiff", false};
   return Status::usage_error(path + ": unknown image extension \"" + ext + "\" (use .exr, .png, .tif or .tiff)");
 }
 
@@ -59,15 +66,11 @@ Status check_folder(const std::string& path) {
     return Status::input_error(path + ": output folder " + folder.string() + " does not exist");
   }
   if (::access(folder.c_str(), W_OK) != 0) {
-    return Status::input_error(path + ": output folder " + folder.string() + " is not writable");
+    return Status::input_error(path + ": output folder " + folder.string() + " is not writable (" +
+                               std::strerror(errno) + ")");  // EACCES vs EROFS: different fixes
   }
   if (fs::is_directory(path, ec)) return Status::input_error(path + ": is a directory");
   return {};
-}
-
-std::string temp_path(const std::string& path) {
-  static std::atomic<unsigned> counter{0};
-  return path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
 }
 
 std::string one_line(std::string s) {
@@ -76,35 +79,67 @@ std::string one_line(std::string s) {
   return s.empty() ? "unknown error" : s;
 }
 
+// "PATH: WHAT: CAUSE (OIIO's words)". The errno behind the failure is the cause where one is
+// known: OIIO's own message rarely says why ("TIFFWriteScanline failed writing line y=96").
+Status write_error(const std::string& path, const char* what, int err, const std::string& oiio) {
+  std::string msg = path + ": " + what + ": ";
+  if (err == 0) return Status::input_error(msg + one_line(oiio));
+  msg += std::strerror(err);
+  if (!oiio.empty()) msg += " (" + one_line(oiio) + ")";
+  return Status::input_error(msg);
+}
+
+// libtiff ignores a failed write inside TIFFClose (the directory and tag data go last) and
+// OIIO's close() cannot fail, so a TIFF written by name counts only once it reads back whole:
+// its size, channels and every scanline, 64 rows at a time. Cost: one decode of the file.
+bool reads_back(const std::string& name, const OIIO::ImageSpec& spec) {
+  auto in = OIIO::ImageInput::open(name);
+  if (!in) return false;
+  const OIIO::ImageSpec& got = in->spec();
+  if (got.width != spec.width || got.height != spec.height || got.nchannels != spec.nchannels) return false;
+  constexpr int kRows = 64;
+  std::vector<unsigned char> rows(spec.scanline_bytes() * kRows);
+  for (int y = 0; y < spec.height; y += kRows) {
+    const int end = std::min(y + kRows, spec.height);
+    if (!in->read_scanlines(0, 0, y, end, 0, 0, spec.nchannels, spec.format, rows.data())) return false;
+  }
+  return true;
+}
+
 Status write_file(const std::string& path, const Target& target, const OIIO::ImageSpec& spec, OIIO::TypeDesc type,
                   const void* data) {
   INKWELL_TRY(check_folder(path));
-  const std::string tmp = temp_path(path);
-  auto fail = [&](const std::string& what) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    return Status::input_error(path + ": " + what);
-  };
+  Expected<std::unique_ptr<detail::OutputFile>> opened = detail::OutputFile::create(path);
+  if (!opened) return opened.status();
+  detail::OutputFile& file = **opened;  // not committed on any early return: the temporary goes away
+  // The name OIIO is told: the real path where it only labels messages (proxy), else the
+  // name of our temporary file.
+  const std::string& name = target.through_proxy ? path : file.oiio_name();
   try {
     std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(target.oiio_name);
     if (!out) return Status::internal_error(path + ": OIIO has no " + target.oiio_name + " writer: " + one_line(OIIO::geterror()));
-    if (!out->open(tmp, spec)) return fail("cannot write: " + one_line(out->geterror()));
-    if (!out->write_image(type, data)) {
-      const std::string msg = one_line(out->geterror());
-      out->close();
-      return fail("write failed: " + msg);
+    if (target.through_proxy && !out->set_ioproxy(file.proxy())) {
+      return Status::internal_error(path + ": OIIO's " + target.oiio_name + " writer takes no IOProxy");
     }
-    if (!out->close()) return fail("write failed on close: " + one_line(out->geterror()));
+    if (!out->open(name, spec)) return write_error(path, "cannot write", file.failure_errno(), out->geterror());
+    if (!out->write_image(type, data)) {
+      const std::string msg = out->geterror();
+      out->close();
+      return write_error(path, "write failed", file.failure_errno(), msg);
+    }
+    if (!out->close()) return write_error(path, "write failed on close", file.failure_errno(), out->geterror());
     out.reset();
+    if (!target.through_proxy && !reads_back(name, spec)) {
+      return write_error(path, "write failed on close", file.failure_errno(), "the file does not read back whole");
+    }
   } catch (const std::bad_alloc&) {
-    return fail("out of memory while writing");
+    return Status::input_error(path + ": out of memory while writing");
   } catch (const std::exception& e) {
-    return fail(std::string("write failed: ") + one_line(e.what()));
+    return write_error(path, "write failed", file.failure_errno(), e.what());
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    return fail(std::string("cannot rename the temporary file into place: ") + std::strerror(errno));
-  }
-  return {};
+  // A short write OIIO did not notice (its PNG writer ignores them).
+  if (file.write_errno() != 0) return write_error(path, "write failed", file.write_errno(), "");
+  return file.commit();
 }
 
 Status check_plane(const std::string& path, const std::string& what, const PlaneF& plane) {

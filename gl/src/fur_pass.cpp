@@ -134,7 +134,7 @@ class Pass {
       }
       define_target_texture(m_gl, m_c.tex[0], w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT);
       define_target_texture(m_gl, m_c.tex[1], w, h, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT);
-      INKWELL_TRY(detail::attach_render_targets(m_gl, m_c.fbo, m_c.tex, 1, m_c.tex[1], kName));
+      INKWELL_TRY(detail::attach_render_targets(m_gl, m_c.fbo, m_c.tex, 1, m_c.tex[1], w, h, kName));
       m_c.width = w, m_c.height = h;
     }
     if (gbuffer && (m_c.gbuffer_width != w || m_c.gbuffer_height != h)) {
@@ -147,7 +147,8 @@ class Pass {
       define_target_texture(m_gl, m_c.gbuffer_tex[1], w, h, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT);
       define_target_texture(m_gl, m_c.gbuffer_tex[2], w, h, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT);
       define_target_texture(m_gl, m_c.gbuffer_tex[3], w, h, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT);
-      INKWELL_TRY(detail::attach_render_targets(m_gl, m_c.gbuffer_fbo, m_c.gbuffer_tex, 3, m_c.gbuffer_tex[3], kName));
+      INKWELL_TRY(detail::attach_render_targets(m_gl, m_c.gbuffer_fbo, m_c.gbuffer_tex, 3, m_c.gbuffer_tex[3], w, h,
+                                                kName));
       m_c.gbuffer_width = w, m_c.gbuffer_height = h;
     }
     return {};

@@ -107,7 +107,7 @@ class Pass {
     m_gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, m_c.tex[3], 0);
     const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
     m_gl.DrawBuffers(ids ? 3 : 2, buffers);
-    INKWELL_TRY(gl_check(m_gl, "render target allocation"));
+    INKWELL_TRY(detail::check_target_allocation(m_gl, kName, w, h));
     const GLenum s = m_gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
     if (s != GL_FRAMEBUFFER_COMPLETE) {
       std::ostringstream msg;

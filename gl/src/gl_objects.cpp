@@ -114,8 +114,19 @@ void define_target_texture(const GlApi& gl, GLuint tex, int w, int h, GLint inte
   gl.TexImage2D(GL_TEXTURE_2D, 0, internal, w, h, 0, format, type, nullptr);
 }
 
-Status attach_render_targets(const GlApi& gl, GLuint fbo, const GLuint* colours, int count, GLuint depth,
-                             const char* who) {
+Status check_target_allocation(const GlApi& gl, const char* who, int w, int h) {
+  const std::string e = gl_error_text(gl);
+  if (e.empty()) return {};
+  if (e.find("GL_OUT_OF_MEMORY") != std::string::npos) {
+    return Status::input_error(std::string(who) + ": out of memory for the " + std::to_string(w) + "x" +
+                               std::to_string(h) + " render targets (the GL driver could not allocate them: " + e +
+                               ")");
+  }
+  return Status::internal_error(std::string(who) + ": OpenGL failed at render target allocation: " + e);
+}
+
+Status attach_render_targets(const GlApi& gl, GLuint fbo, const GLuint* colours, int count, GLuint depth, int w,
+                             int h, const char* who) {
   gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
   GLenum buffers[4];
   for (int i = 0; i < count && i < 4; ++i) {
@@ -124,7 +135,7 @@ Status attach_render_targets(const GlApi& gl, GLuint fbo, const GLuint* colours,
   }
   gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth, 0);
   gl.DrawBuffers(std::min(count, 4), buffers);
-  INKWELL_TRY(gl_check(gl, who, "render target allocation"));
+  INKWELL_TRY(check_target_allocation(gl, who, w, h));
   const GLenum s = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
   if (s != GL_FRAMEBUFFER_COMPLETE) {
     std::ostringstream msg;

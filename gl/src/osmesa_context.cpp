@@ -7,6 +7,7 @@
 #include <GL/osmesa.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <new>
 #include <string>
@@ -23,6 +24,56 @@ const char* driver_hint() {
   return d && *d ? d : "default gallium driver";
 }
 
+// OSMesa draws through Mesa's software winsys, which has llvmpipe and softpipe. Any other
+// GALLIUM_DRIVER (zink, d3d12, swr, "LLVMPIPE": names are case-sensitive) leaves Mesa 22.3
+// without a screen, and OSMesaCreateContextAttribs then crashes (SIGSEGV) instead of
+// failing; so such a name is refused before Mesa sees it.
+Status check_gallium_driver() {
+  const char* d = std::getenv("GALLIUM_DRIVER");
+  if (!d || !*d) return {};
+  const std::string name = d;
+  if (name == "llvmpipe" || name == "softpipe") return {};
+  return Status::input_error("OpenGL: cannot create an OSMesa context with GALLIUM_DRIVER=" + name +
+                             ": OSMesa renders with llvmpipe or softpipe only (unset GALLIUM_DRIVER for the "
+                             "default)");
+}
+
+// Every inkwell shader is GLSL 330. Mesa caps GLSL at MESA_GLSL_VERSION_OVERRIDE (read with
+// sscanf "%u", as here), and under a value below 140 Mesa 22.3 crashes (SIGSEGV) inside
+// OSMesaCreateContextAttribs; a value below 330 could only fail later anyway.
+Status check_glsl_override() {
+  const char* v = std::getenv("MESA_GLSL_VERSION_OVERRIDE");
+  unsigned glsl = 0;
+  if (!v || std::sscanf(v, "%u", &glsl) != 1 || glsl >= 330) return {};
+  return Status::input_error(std::string("OpenGL: cannot create an OSMesa context with MESA_GLSL_VERSION_OVERRIDE=") +
+                             v + ": it caps GLSL below 330, the version inkwell's shaders are written in (unset it)");
+}
+
+// Why a context could not be made, in the user's terms: what a default (compatibility)
+// context on this driver reports, and the Mesa overrides that cap the version. Runs only on
+// the failure path; it leaves no context current (every pass calls make_current() first).
+std::string creation_failure_detail() {
+  std::string detail = driver_hint();
+  if (OSMesaContext probe = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr)) {
+    unsigned char pixel[4] = {0, 0, 0, 0};
+    using GetString = const GLubyte* (*)(GLenum);
+    const auto get = reinterpret_cast<GetString>(OSMesaGetProcAddress("glGetString"));
+    if (get && OSMesaMakeCurrent(probe, pixel, GL_UNSIGNED_BYTE, 1, 1)) {
+      const GLubyte* v = get(GL_VERSION);
+      const GLubyte* r = get(GL_RENDERER);
+      if (v && r) {
+        detail = std::string("the driver offers OpenGL ") + reinterpret_cast<const char*>(v) + " on " +
+                 reinterpret_cast<const char*>(r);
+      }
+    }
+    OSMesaDestroyContext(probe);
+  }
+  for (const char* var : {"MESA_GL_VERSION_OVERRIDE", "MESA_GLSL_VERSION_OVERRIDE"}) {
+    if (const char* v = std::getenv(var); v && *v) detail += std::string("; ") + var + "=" + v + " is set";
+  }
+  return detail;
+}
+
 class OsmesaContext final : public Context {
  public:
   ~OsmesaContext() override {
@@ -37,10 +88,13 @@ class OsmesaContext final : public Context {
     const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
                            OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, p.major,
                            OSMESA_CONTEXT_MINOR_VERSION, p.minor, 0};
+    INKWELL_TRY(check_gallium_driver());
+    INKWELL_TRY(check_glsl_override());
     m_ctx = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!m_ctx) {
       return Status::input_error("OpenGL: cannot create an OSMesa " + want +
-                                 " core context (OSMesaCreateContextAttribs failed; " + driver_hint() + ")");
+                                 " core context (OSMesaCreateContextAttribs failed; " + creation_failure_detail() +
+                                 ")");
     }
     // Bind a 1x1 buffer first: the limits can only be queried with a current context, and the
     // requested buffer must not be allocated before its size has been checked.

@@ -72,7 +72,7 @@ class Pass {
     }
     define_target_texture(m_gl, m_c.tex[0], w, h, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE);
     define_target_texture(m_gl, m_c.tex[1], w, h, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT);
-    INKWELL_TRY(detail::attach_render_targets(m_gl, m_c.fbo, m_c.tex, 1, m_c.tex[1], kName));
+    INKWELL_TRY(detail::attach_render_targets(m_gl, m_c.fbo, m_c.tex, 1, m_c.tex[1], w, h, kName));
     m_c.width = w, m_c.height = h;
     return {};
   }

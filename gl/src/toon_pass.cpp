@@ -115,7 +115,7 @@ class Pass {
     define_target_texture(m_gl, m_c.tex[2], w, h, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT);
     define_target_texture(m_gl, m_c.tex[3], w, h, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT);
     define_target_texture(m_gl, m_c.tex[4], w, h, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT);
-    INKWELL_TRY(detail::attach_render_targets(m_gl, m_c.fbo, m_c.tex, 4, m_c.tex[4], kName));
+    INKWELL_TRY(detail::attach_render_targets(m_gl, m_c.fbo, m_c.tex, 4, m_c.tex[4], w, h, kName));
     m_c.width = w, m_c.height = h;
     return {};
   }

@@ -71,7 +71,8 @@ inline std::string write_exr(const std::string& path, const std::vector<TestPart
         for (int c = 0; c < n; ++c) {
           const size_t i2 = (static_cast<size_t>(y) * p.width + x) * n + c;
           f[i2] = p.value(c, p.x + x, p.y + y);
-          u[i2] = static_cast<std::uint32_t>(f[i2]);
+          // Only uint parts use u (ids >= 0); a float part may hold negative values.
+          if (p.type == OIIO::TypeDesc::UINT) u[i2] = static_cast<std::uint32_t>(f[i2]);
         }
       }
     }

@@ -87,7 +87,7 @@ Status relight(const char* who, const gbuffer::GBuffer& gb, const RelightParams&
 
 Status colour_ok(const std::string& field, const Rgb& c) {
   for (float v : c)
-    if (!(v >= 0 && std::isfinite(v))) return Status::usage_error("relight: " + field + " must be finite and >= 0");
+    if (!(v >= 0 && v <= kMaxColor)) return Status::usage_error("relight: " + field + " must be in [0, 65504]");
   return {};
 }
 

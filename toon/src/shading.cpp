@@ -36,9 +36,9 @@ Status in_range(const char* who, const char* field, double v, double lo, double 
 
 Status colour_ok(const char* who, const char* field, const Rgb& c) {
   for (float v : c)
-    if (!(v >= 0 && std::isfinite(v)))
+    if (!(v >= 0 && v <= kMaxColor))  // written so that NaN fails
       return Status::usage_error(std::string(who) + ": " + field + " = (" + text(c[0]) + ", " + text(c[1]) + ", " +
-                                 text(c[2]) + ") must be finite and >= 0");
+                                 text(c[2]) + ") must be in [0, 65504]");
   return {};
 }
 

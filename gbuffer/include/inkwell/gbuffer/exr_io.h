@@ -12,8 +12,10 @@
 // limits are set once (2^24 px per side, 4096 px tiles) so absurd headers fail
 // before anything is allocated; ReadLimits are checked on top.
 // write: EXR (half or float), PNG/TIFF 8 or 16 bit sRGB-encoded once at the
-// end; always to a temporary file in the target folder, renamed on success, so
-// a failed run never leaves a partial file or replaces an input.
+// end; always to a temporary file in the target folder (anonymous, O_TMPFILE, where
+// the file system has it), put in place on success, so a failed or killed run never
+// leaves a partial file or replaces an input. Every write's result is checked (a full
+// disk is an error naming the file and errno's text, never a truncated "success").
 #pragma once
 
 #include <inkwell/gbuffer/gbuffer.h>
@@ -85,8 +87,9 @@ struct WriteParams {
 /// OETF, alpha linear. PNG/TIFF grey is a coverage/mask value: written linearly (1 -> 255
 /// or 65535), no sRGB. EXR: linear as is, channels R,G,B,A or Y.
 /// Format from the extension (.exr .png .tif .tiff, any case; else a Usage error).
-/// Writes PATH.tmp-<pid>-<n> (format passed to OIIO explicitly) then renames; on failure
-/// the temporary file is removed and PATH is untouched. Missing/unwritable folder: Input error.
+/// Writes an anonymous file in PATH's folder (else PATH.tmp-<pid>-<n>), fsyncs it, then links
+/// or renames it to PATH; on failure nothing is left and PATH is untouched. Missing/unwritable
+/// folder, full disk, write error: Input error naming PATH and the cause.
 Status write_image(const std::string& path, const PlaneF& image, const WriteParams& p = {});
 
 /// Write several named planes into one EXR (a 4-channel layer named "image" becomes R,G,B,A) (e.g. ink.silhouette, ink.crease), same rules.

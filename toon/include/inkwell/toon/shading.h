@@ -16,6 +16,10 @@
 namespace inkwell::toon {
 
 using Rgb = std::array<float, 3>;
+/// Largest colour component accepted anywhere (the largest half float: what a half EXR can
+/// hold). A bound is needed, not only finiteness: products of two accepted colours (light x
+/// k_d) must stay finite, and 65504^2 does.
+constexpr float kMaxColor = 65504.f;
 
 struct CelParams {
   int tones = 2;               // 1 (flat base colour), 2 (light/dark), 3 (light/dark/highlight); [1, 3]
