@@ -125,7 +125,9 @@ void exr_tiny_images() {
   // 1x1, 1x7, 7x1 float files: read back with their size and every value bit for bit; the ink on
   // them gives clean masks (and none at 1x1, where nothing has a neighbour).
   test::ScratchDir dir;
-  for (auto [w, h] : {std::pair{1, 1}, std::pair{1, 7}, std::pair{7, 1}}) {
+  for (const auto& size : {std::pair{1, 1}, std::pair{1, 7}, std::pair{7, 1}}) {
+    // Plain ints, not structured bindings: C++17 lets no lambda capture those (clang refuses).
+    const int w = size.first, h = size.second;
     SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
     PlaneF depth(w, h, 1), normal(w, h, 3);
     for (int i = 0; i < w * h; ++i) {
