@@ -12,15 +12,21 @@ jobs=${JOBS:-$(nproc)}
 
 start=$(date +%s)
 cmake --preset "$preset" >/dev/null
-cmake --build --preset "$preset" -j"$jobs"
+# Keep going past a target that does not build, so the rest of the suite still
+# runs and says what it found; the build failure still fails the script.
+keep_going=-k
+grep -q '^CMAKE_GENERATOR:INTERNAL=Ninja' "build/$preset/CMakeCache.txt" && keep_going="-k0"
+build_rc=0
+cmake --build --preset "$preset" -j"$jobs" -- "$keep_going" || build_rc=$?
 built=$(date +%s)
-echo "asan: build took $((built - start)) s"
+echo "asan: build took $((built - start)) s; exit $build_rc"
 
 rc=0
 ctest --preset "$preset" -j"$jobs" --no-tests=error "$@" || rc=$?
 done_at=$(date +%s)
 log=build/$preset/Testing/Temporary/LastTest.log
 echo "asan: tests took $((done_at - built)) s; ctest exit $rc"
+((build_rc == 0)) || { echo "asan: the build failed (exit $build_rc): targets above did not build"; rc=1; }
 selection="the whole suite"
 (($#)) && selection="ctest $*"
 if [[ -f $log ]]; then

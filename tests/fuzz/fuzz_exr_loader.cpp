@@ -7,10 +7,11 @@
 // no run allocates more than a few hundred MiB (libFuzzer's -rss_limit_mb
 // turns anything beyond into an oom artifact): ReadLimits of 2048 x 2048 px and
 // 256 MiB, and OpenEXR's process-wide ceilings narrowed to match. Why narrow
-// those: inkwell's own (2^24 px per side) let a 400-byte header declaring
-// 16777216 x 1 make OpenEXR build a 128 MiB line-offset table inside OIIO's open,
-// before ReadLimits are looked at; under ASan that costs ~5 s per open and the
-// fuzzer would crawl. That cost is a finding of its own, not something to fuzz.
+// those: inkwell's own (2^24 px per side) let a 419-byte file declaring
+// 16777216 x 1 (openexr-images/Damaged/clusterfuzz-...-4755804284649472) make
+// OpenEXR build a 128 MiB line-offset table inside OIIO's open, before
+// ReadLimits are looked at; under ASan that costs ~5 s per open and the fuzzer
+// would crawl. That cost is a finding of its own, not something to fuzz.
 //
 // Beyond "no crash, no leak, no exception": a failure carries a message, and a
 // G-buffer that reads obeys gbuffer.h's invariants (every plane width x height
