@@ -11,6 +11,8 @@
 # build/asan/fuzz-corpus/<target>/ (kept between runs). libFuzzer stops at the
 # first crash; the target is restarted for the rest of its time (at most 5 times),
 # so K counts distinct crashing inputs. Exit status 1 when any target crashed.
+# FUZZ_SEED=N fixes libFuzzer's random seed (default 0: a new seed each run; CI uses 1,
+# so that its short run mutates the same way each time).
 # To turn a crash into a regression test: minimise it (-minimize_crash=1, see
 # tests/fuzz/README.md) and copy it to tests/fuzz/regressions/<target>/.
 set -euo pipefail
@@ -64,7 +66,7 @@ for t in "${targets[@]}"; do
     ((left > 0)) || break
     found_before=$(new_artifacts | wc -l)
     rc=0
-    "$exe" -max_total_time="$left" -rss_limit_mb=2048 -malloc_limit_mb=2048 -timeout=25 \
+    "$exe" -max_total_time="$left" -seed="${FUZZ_SEED:-0}" -rss_limit_mb=2048 -malloc_limit_mb=2048 -timeout=25 \
       -max_len="${max_len[$t]}" -dict="tests/fuzz/dicts/$t.dict" -print_final_stats=1 \
       -artifact_prefix="$artifacts/" "$corpus" "$build/fuzz-seeds/$t" "tests/fuzz/regressions/$t" \
       >>"$log" 2>&1 || rc=$?

@@ -18,7 +18,7 @@ namespace {
 // keeps them in statics), so they are fixed and generous; the per-call
 // ReadLimits are checked on top. 2^24 px rejects memory_DOS_2.1's
 // 100663297-wide data window inside Imf's header check instead of letting
-// OIIO allocate for it, yet keeps real N x 1 strips (65623 x 1) readable.
+// OIIO allocate for it, yet keeps long N x 1 strips readable.
 constexpr int kMaxImageDimension = 1 << 24;
 // No real renderer writes tiles this large; bigger tiles would be one huge allocation.
 constexpr int kMaxTileDimension = 1 << 12;
@@ -68,12 +68,17 @@ Status check_exr_path(const std::string& path) {
   if (!f) return Status::input_error(path + ": cannot open: " + std::strerror(errno));
   unsigned char magic[4] = {0, 0, 0, 0};
   const size_t got = std::fread(magic, 1, 4, f);
-  std::fclose(f);
   // OpenEXR magic number 20000630, little endian. Checking it here keeps OIIO
   // from trying every other format plugin on a text or PNG file.
   const unsigned char kMagic[4] = {0x76, 0x2f, 0x31, 0x01};
-  if (got != 4 || std::memcmp(magic, kMagic, 4) != 0) return Status::input_error(path + ": not an OpenEXR file");
-  return {};
+  Status header;
+  if (got != 4 || std::memcmp(magic, kMagic, 4) != 0) {
+    header = Status::input_error(path + ": not an OpenEXR file");
+  } else {
+    header = check_exr_header_sizes(path, f, static_cast<std::uint64_t>(fs::file_size(path, ec)));
+  }
+  std::fclose(f);
+  return header;
 }
 
 Status guard_exceptions(const std::string& path, const std::function<Status()>& body) {

@@ -7,6 +7,8 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <cstdint>
+#include <cstdio>
 #include <functional>
 #include <memory>
 #include <string>
@@ -21,6 +23,11 @@ void install_exr_limits();
 
 /// "no such file", "is a directory", "not an OpenEXR file" (magic number), before OIIO sees it.
 Status check_exr_path(const std::string& path);
+
+/// Refuses a header attribute whose declared size is negative, larger than the rest of
+/// the file, or not the fixed size of its type (exr_header_scan.cpp says why). `f` is open
+/// on `path`; its position is left anywhere.
+Status check_exr_header_sizes(const std::string& path, std::FILE* f, std::uint64_t file_size);
 
 /// OIIO error text on one line (newlines -> "; "), "unknown error" if empty.
 std::string one_line(std::string message);

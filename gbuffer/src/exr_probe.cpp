@@ -15,29 +15,35 @@ std::string type_name(OIIO::TypeDesc t) {
 }
 
 // Decodes one part in bands of rows so that memory stays bounded by the band,
-// not by what a (possibly damaged) header declares.
+// not by what a (possibly damaged) header declares. The pixels are read in the
+// file's own channel types (TypeUnknown): OIIO then hands our buffer straight to
+// OpenEXR. Asking for float instead makes OIIO allocate its own conversion buffer
+// sized from the header, which a damaged header can make any size (24 GiB for
+// Damaged/clusterfuzz-...-4755804284649472, a 2^24 x 1 data window).
 Status decode_part(const std::string& path, OIIO::ImageInput& in, int s, const OIIO::ImageSpec& spec,
                    std::uint64_t& values) {
   const int nch = spec.nchannels;
   if (spec.width == 0 || spec.height == 0 || nch == 0) return {};
   const std::uint64_t row_values = static_cast<std::uint64_t>(spec.width) * nch;
-  constexpr std::uint64_t kBandValues = 1u << 24;  // 64 MiB of floats
-  int band = static_cast<int>(std::max<std::uint64_t>(1, kBandValues / row_values));
+  const std::uint64_t row_bytes = static_cast<std::uint64_t>(spec.width) * spec.pixel_bytes(true);
+  constexpr std::uint64_t kBandBytes = 64u << 20;
+  int band = static_cast<int>(std::clamp<std::uint64_t>(kBandBytes / std::max<std::uint64_t>(1, row_bytes), 1,
+                                                        static_cast<std::uint64_t>(spec.height)));
   if (spec.tile_width > 0) {
     // Tiled reads must start on a tile row.
     const int th = std::max(1, spec.tile_height);
     band = std::max(th, band / th * th);
   }
-  band = std::min(band, spec.height);
-  std::vector<float> buffer(static_cast<size_t>(row_values) * band);
+  const int depth = std::max(1, spec.depth);
+  std::vector<unsigned char> buffer(static_cast<size_t>(row_bytes) * std::min(band, spec.height) * depth);
   for (int y = spec.y; y < spec.y + spec.height; y += band) {
     const int yend = std::min(y + band, spec.y + spec.height);
     bool ok = false;
     if (spec.tile_width > 0) {
-      ok = in.read_tiles(s, 0, spec.x, spec.x + spec.width, y, yend, spec.z, spec.z + std::max(1, spec.depth), 0,
-                         nch, OIIO::TypeDesc::FLOAT, buffer.data());
+      ok = in.read_tiles(s, 0, spec.x, spec.x + spec.width, y, yend, spec.z, spec.z + depth, 0, nch,
+                         OIIO::TypeUnknown, buffer.data());
     } else {
-      ok = in.read_scanlines(s, 0, y, yend, spec.z, 0, nch, OIIO::TypeDesc::FLOAT, buffer.data());
+      ok = in.read_scanlines(s, 0, y, yend, spec.z, 0, nch, OIIO::TypeUnknown, buffer.data());
     }
     if (!ok || in.has_error()) {
       return Status::input_error(path + ": part " + std::to_string(s) + ": rows " + std::to_string(y) + ".." +

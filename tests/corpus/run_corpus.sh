@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Corpus test: every regular file under $INKWELL_SHARED_DATA/openexr-images
 # (Damaged/ included, whatever its name) must be read or rejected with a
-# message by inkwell_corpus_probe, under a 2 GB address-space limit and a 30 s
+# message by inkwell_corpus_probe, under a 2 GB memory limit and a 30 s
 # timeout. Any other outcome (signal, timeout, exit 4, empty message) fails.
 # Exit 77 (skip) without shared data, unless CI=true.
 set -u
@@ -16,9 +16,22 @@ if [[ -z ${INKWELL_SHARED_DATA:-} || ! -d $root ]]; then
   exit 77
 fi
 
+# The memory limit: 2 GB of address space. An AddressSanitizer build reserves terabytes of
+# shadow address space at start-up, so there the limit is ASan's own: allocations over 2 GB
+# fail (allocator_may_return_null: a null return, as under ulimit, not an ASan report).
+if nm -D --defined-only "$probe" 2>/dev/null | grep -q ' __asan_init$' ||
+   nm --defined-only "$probe" 2>/dev/null | grep -q ' __asan_init$'; then
+  export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}max_allocation_size_mb=2000:allocator_may_return_null=1"
+  memory_limit=unlimited
+  echo "corpus: AddressSanitizer build: memory limit by ASAN_OPTIONS max_allocation_size_mb=2000"
+else
+  memory_limit=2000000
+fi
+export memory_limit
+
 run_one() {
   local probe=$1 file=$2 out rc
-  out=$(ulimit -v 2000000; timeout 30 "$probe" "$file" 2>/dev/null)
+  out=$(ulimit -v "$memory_limit"; timeout 30 "$probe" "$file" 2>/dev/null)
   rc=$?
   out=${out%%$'\n'*}
   if [[ $rc -eq 0 && $out == "read "* ]]; then

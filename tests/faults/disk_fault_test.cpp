@@ -14,7 +14,9 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
 
 namespace fs = std::filesystem;
 using namespace inkwell::test;
@@ -37,6 +39,31 @@ std::string previous_output() {
   std::string s;
   for (int i = 0; i < 100; ++i) s += "a previous output, which must survive byte for byte " + std::to_string(i) + "\n";
   return s;
+}
+
+/// Under the sanitizers (ASAN_OPTIONS set: scripts/asan.sh), with /proc hidden: the sanitizer
+/// runtime reads its options from /proc/self/environ, not from environ, and LeakSanitizer
+/// needs /proc/PID/task to stop threads, so the child would end in an LSan fatal error.
+/// This puts a file at /proc/self/environ in the empty tmpfs (every process sees the same
+/// file there) holding the sanitizer options with leak checking off; /proc/self/fd still
+/// does not exist, which is what the test is about. Returns "" or what failed.
+/// Nothing is done outside sanitizer runs.
+std::string sanitizer_options_without_proc() {
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  if (!asan) return "";
+  std::string env = std::string("ASAN_OPTIONS=") + asan + ":detect_leaks=0";
+  env.push_back('\0');
+  for (const char* name : {"UBSAN_OPTIONS", "LSAN_OPTIONS"}) {
+    if (const char* v = std::getenv(name)) {
+      env += std::string(name) + "=" + v;
+      env.push_back('\0');
+    }
+  }
+  std::error_code ec;
+  fs::create_directories("/proc/self", ec);
+  if (ec) return "cannot create /proc/self: " + ec.message();
+  std::ofstream("/proc/self/environ", std::ios::binary) << env;
+  return fs::file_size("/proc/self/environ", ec) == env.size() ? "" : "cannot write /proc/self/environ";
 }
 
 class DiskFault : public ::testing::Test {
@@ -199,6 +226,7 @@ TEST_F(DiskFault, WithoutProcTheNamedTemporaryFallbackAlsoLeavesNothing) {
   ASSERT_GT(full, 8192u);
   ScopedMount no_proc = ScopedMount::tmpfs("/proc", 4096);
   ASSERT_EQ(no_proc.error(), "");
+  ASSERT_EQ(sanitizer_options_without_proc(), "");
   ASSERT_FALSE(fs::exists("/proc/self/fd"));
 
   bool saw_named_temp = false;

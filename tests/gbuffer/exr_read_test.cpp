@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 
 #include "exr_fixture.h"
@@ -384,6 +386,52 @@ TEST(ExrReadError, TruncatedFileFailsWithFileName) {
   Expected<std::uint64_t> n = decode_all(f);
   ASSERT_FALSE(n.ok());
   EXPECT_NE(n.status().message().find("read failed"), std::string::npos) << n.status().message();
+}
+
+// exr_header_scan.cpp: attribute sizes no file can hold are refused before OpenEXR parses
+// the header (OpenEXR allocates what a size declares). The file is a valid EXR from
+// write_exr with one attribute's int32 size patched in place; the attribute is named.
+namespace {
+std::string with_attribute_size(const std::string& path, const std::string& name_and_type, std::int32_t size) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string key = name_and_type;  // "name\0type\0"
+  const size_t at = bytes.find(key);
+  if (at == std::string::npos) return "";
+  const auto u = static_cast<std::uint32_t>(size);
+  for (int i = 0; i < 4; ++i) bytes[at + key.size() + i] = static_cast<char>((u >> (8 * i)) & 0xff);
+  const std::string out = path + ".patched.exr";
+  std::ofstream(out, std::ios::binary) << bytes;
+  return out;
+}
+}  // namespace
+
+TEST(ExrReadError, HeaderAttributeSizesThatNoFileCanHoldAreRefused) {
+  ScratchDir dir;
+  const std::string f = dir.file("ok.exr");
+  ASSERT_EQ(write_exr(f, {geometry_part(8, 6)}), "");
+  ASSERT_TRUE(read_gbuffer(f).ok());  // unpatched, the walk lets it through
+  struct Case {
+    std::string attribute;  // name\0type\0 as in the file
+    std::int32_t size;
+    std::string expected;   // the message after "path: "
+  };
+  const std::vector<Case> cases = {
+      {std::string("dataWindow\0box2i\0", 17), 284,
+       "damaged header: attribute \"dataWindow\" (box2i) declares 284 bytes; a box2i is 16"},
+      {std::string("channels\0chlist\0", 16), 0x7fffffff,
+       "damaged header: attribute \"channels\" (chlist) declares 2147483647 bytes, only "},
+      {std::string("lineOrder\0lineOrder\0", 20), -5,
+       "damaged header: attribute \"lineOrder\" (lineOrder) declares a negative size -5"},
+  };
+  for (const Case& c : cases) {
+    const std::string bad = with_attribute_size(f, c.attribute, c.size);
+    ASSERT_FALSE(bad.empty()) << "write_exr's file has no attribute " << c.attribute.c_str();
+    for (const Status& st : {read_gbuffer(bad).status(), probe_exr(bad).status(), decode_all(bad).status()}) {
+      ASSERT_FALSE(st.ok()) << c.attribute.c_str();
+      EXPECT_EQ(st.message().rfind(bad + ": " + c.expected, 0), 0u) << st.message();
+    }
+  }
 }
 
 TEST(ExrReadError, AbsurdDimensionsHitThePixelLimitBeforeAllocating) {
