@@ -24,8 +24,17 @@ target_include_directories(inkwell_gl PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(inkwell_gl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(inkwell_gl SYSTEM PRIVATE ${INKWELL_OSMESA_INCLUDE_DIR} ${INKWELL_GLCOREARB_INCLUDE_DIR})
-# A plain library path (not an imported target) keeps the exported package free of OSMesa.
-target_link_libraries(inkwell_gl PUBLIC inkwell_gbuffer inkwell_filters inkwell_scene PRIVATE $<BUILD_INTERFACE:${INKWELL_OSMESA_LIBRARY}>)
+# libOSMesa is not linked: osmesa_context.cpp opens it with dlopen on the first context (it
+# brings LLVM into the process; a CPU-only run never needs it). Its soname, from the library
+# found above (libOSMesa.so -> libOSMesa.so.8.0.0 -> "libOSMesa.so.8"), is tried first.
+get_filename_component(inkwell_osmesa_real "${INKWELL_OSMESA_LIBRARY}" REALPATH)
+get_filename_component(inkwell_osmesa_file "${inkwell_osmesa_real}" NAME)
+string(REGEX MATCH "^lib[^.]+\\.so(\\.[0-9]+)?" inkwell_osmesa_soname "${inkwell_osmesa_file}")
+if(NOT inkwell_osmesa_soname)
+  set(inkwell_osmesa_soname "libOSMesa.so.8")
+endif()
+target_compile_definitions(inkwell_gl PRIVATE INKWELL_OSMESA_SONAME="${inkwell_osmesa_soname}")
+target_link_libraries(inkwell_gl PUBLIC inkwell_gbuffer inkwell_filters inkwell_scene PRIVATE ${CMAKE_DL_LIBS})
 inkwell_target_defaults(inkwell_gl)
 target_link_libraries(inkwell_gl PUBLIC inkwell_toon)  # toon_pass.cpp: the shared cel/Gooch GLSL
 target_link_libraries(inkwell_gl PUBLIC inkwell_fur)   # fur_pass.cpp: textures and the shared fur GLSL

@@ -38,9 +38,14 @@ bool keep_large_buffers_in_heap() {
 #if defined(__GLIBC__)
   const int mmap_ok = mallopt(M_MMAP_THRESHOLD, 512 << 20);
   const int trim_ok = mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  // One arena for every thread: the frame threads then share the heap reserved below and
+  // kept by the thresholds above. A thread's own arena grows by separate mmap'd heaps
+  // (64 MiB each), so its planes would fault in 4 KiB pages on every frame. The arena
+  // lock is taken per allocation; planes are few and large, so it is not contended.
+  const int arena_ok = mallopt(M_ARENA_MAX, 1);
   // Just under the mmap threshold, so that the block comes from the heap (brk), not mmap.
   reserve_heap_in_huge_pages((512u << 20) - (4u << 20));
-  return mmap_ok == 1 && trim_ok == 1;
+  return mmap_ok == 1 && trim_ok == 1 && arena_ok == 1;
 #else
   return false;
 #endif

@@ -1,10 +1,16 @@
 // The OSMesa backend of Context: a 4.5 core context drawing into a client RGBA8 buffer.
+//
+// libOSMesa is opened with dlopen on the first context, not linked: it brings LLVM (libLLVM-15,
+// 42 MiB resident once relocated) and a dozen other libraries into every process that links
+// inkwell::gl, and most runs (a CPU composite) never draw. Linked, every `inkwell` process paid
+// for it at start-up; now only the ones that create a context do.
 #include "gl_api.h"  // before GL/osmesa.h (glcorearb.h first)
 #include "pass_cache.h"
 
 #include <inkwell/gl/context.h>
 
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -16,6 +22,56 @@
 namespace inkwell::gl {
 
 namespace {
+
+// The six OSMesa entry points inkwell calls, from the library opened at first use.
+struct OsmesaLibrary {
+  decltype(&::OSMesaCreateContextAttribs) create_context_attribs = nullptr;
+  decltype(&::OSMesaCreateContextExt) create_context_ext = nullptr;
+  decltype(&::OSMesaDestroyContext) destroy_context = nullptr;
+  decltype(&::OSMesaMakeCurrent) make_current = nullptr;
+  decltype(&::OSMesaGetIntegerv) get_integerv = nullptr;
+  decltype(&::OSMesaGetProcAddress) get_proc_address = nullptr;
+  std::string error;  ///< "" when every entry point was found
+};
+
+template <typename F>
+bool find_symbol(void* handle, const char* name, F& out, std::string& error) {
+  out = reinterpret_cast<F>(dlsym(handle, name));
+  if (!out && error.empty()) error = std::string("no symbol ") + name;
+  return out != nullptr;
+}
+
+OsmesaLibrary open_osmesa() {
+  OsmesaLibrary lib;
+  // The soname found at configure time first (INKWELL_OSMESA_SONAME), then the usual names.
+  // Never closed: Mesa does not support being unloaded, and it stays for the process anyway.
+  void* handle = nullptr;
+  std::string tried;
+  for (const char* name : {INKWELL_OSMESA_SONAME, "libOSMesa.so.8", "libOSMesa.so"}) {
+    handle = dlopen(name, RTLD_NOW | RTLD_LOCAL);
+    if (handle) break;
+    const char* why = dlerror();
+    tried += std::string(tried.empty() ? "" : "; ") + (why ? why : name);
+  }
+  if (!handle) {
+    lib.error = "cannot load libOSMesa (" + tried + "); on Debian: apt-get install libosmesa6";
+    return lib;
+  }
+  std::string missing;
+  find_symbol(handle, "OSMesaCreateContextAttribs", lib.create_context_attribs, missing);
+  find_symbol(handle, "OSMesaCreateContextExt", lib.create_context_ext, missing);
+  find_symbol(handle, "OSMesaDestroyContext", lib.destroy_context, missing);
+  find_symbol(handle, "OSMesaMakeCurrent", lib.make_current, missing);
+  find_symbol(handle, "OSMesaGetIntegerv", lib.get_integerv, missing);
+  find_symbol(handle, "OSMesaGetProcAddress", lib.get_proc_address, missing);
+  if (!missing.empty()) lib.error = "libOSMesa has " + missing;
+  return lib;
+}
+
+const OsmesaLibrary& osmesa() {
+  static const OsmesaLibrary lib = open_osmesa();  // thread-safe, once
+  return lib;
+}
 
 std::string size_text(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
@@ -54,11 +110,11 @@ Status check_glsl_override() {
 // the failure path; it leaves no context current (every pass calls make_current() first).
 std::string creation_failure_detail() {
   std::string detail = driver_hint();
-  if (OSMesaContext probe = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr)) {
+  if (OSMesaContext probe = osmesa().create_context_ext(OSMESA_RGBA, 0, 0, 0, nullptr)) {
     unsigned char pixel[4] = {0, 0, 0, 0};
     using GetString = const GLubyte* (*)(GLenum);
-    const auto get = reinterpret_cast<GetString>(OSMesaGetProcAddress("glGetString"));
-    if (get && OSMesaMakeCurrent(probe, pixel, GL_UNSIGNED_BYTE, 1, 1)) {
+    const auto get = reinterpret_cast<GetString>(osmesa().get_proc_address("glGetString"));
+    if (get && osmesa().make_current(probe, pixel, GL_UNSIGNED_BYTE, 1, 1)) {
       const GLubyte* v = get(GL_VERSION);
       const GLubyte* r = get(GL_RENDERER);
       if (v && r) {
@@ -66,7 +122,7 @@ std::string creation_failure_detail() {
                  reinterpret_cast<const char*>(r);
       }
     }
-    OSMesaDestroyContext(probe);
+    osmesa().destroy_context(probe);
   }
   for (const char* var : {"MESA_GL_VERSION_OVERRIDE", "MESA_GLSL_VERSION_OVERRIDE"}) {
     if (const char* v = std::getenv(var); v && *v) detail += std::string("; ") + var + "=" + v + " is set";
@@ -77,7 +133,7 @@ std::string creation_failure_detail() {
 class OsmesaContext final : public Context {
  public:
   ~OsmesaContext() override {
-    if (m_ctx) OSMesaDestroyContext(m_ctx);
+    if (m_ctx) osmesa().destroy_context(m_ctx);
   }
 
   Status init(const ContextParams& p) {
@@ -90,7 +146,10 @@ class OsmesaContext final : public Context {
                            OSMESA_CONTEXT_MINOR_VERSION, p.minor, 0};
     INKWELL_TRY(check_gallium_driver());
     INKWELL_TRY(check_glsl_override());
-    m_ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+    if (!osmesa().error.empty()) {
+      return Status::input_error("OpenGL: cannot create an OSMesa " + want + " core context: " + osmesa().error);
+    }
+    m_ctx = osmesa().create_context_attribs(attribs, nullptr);
     if (!m_ctx) {
       return Status::input_error("OpenGL: cannot create an OSMesa " + want +
                                  " core context (OSMesaCreateContextAttribs failed; " + creation_failure_detail() +
@@ -99,7 +158,7 @@ class OsmesaContext final : public Context {
     // Bind a 1x1 buffer first: the limits can only be queried with a current context, and the
     // requested buffer must not be allocated before its size has been checked.
     INKWELL_TRY(bind(1, 1));
-    if (const std::string missing = detail::load_gl_api(m_api, &OSMesaGetProcAddress); !missing.empty()) {
+    if (const std::string missing = detail::load_gl_api(m_api, osmesa().get_proc_address); !missing.empty()) {
       return Status::input_error("OpenGL: cannot create an OSMesa " + want + " core context (no entry point " + missing +
                                  ")");
     }
@@ -115,8 +174,8 @@ class OsmesaContext final : public Context {
                                  " on " + m_renderer + ")");
     }
     GLint os_w = 0, os_h = 0, tex = 0, vp[2] = {0, 0};
-    OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &os_w);
-    OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &os_h);
+    osmesa().get_integerv(OSMESA_MAX_WIDTH, &os_w);
+    osmesa().get_integerv(OSMESA_MAX_HEIGHT, &os_h);
     m_api.GetIntegerv(GL_MAX_TEXTURE_SIZE, &tex);
     m_api.GetIntegerv(GL_MAX_VIEWPORT_DIMS, vp);
     m_limit.width = std::min({os_w, tex, vp[0]});
@@ -147,7 +206,7 @@ class OsmesaContext final : public Context {
     } catch (const std::bad_alloc&) {
       return Status::input_error("OpenGL: out of memory for a " + size_text(w, h) + " RGBA8 default framebuffer");
     }
-    if (!OSMesaMakeCurrent(m_ctx, m_buffer.data(), GL_UNSIGNED_BYTE, w, h)) {
+    if (!osmesa().make_current(m_ctx, m_buffer.data(), GL_UNSIGNED_BYTE, w, h)) {
       return Status::input_error("OpenGL: OSMesaMakeCurrent failed for a " + size_text(w, h) + " buffer (" +
                                  driver_hint() + ")");
     }

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Corpus test: every regular file under $INKWELL_SHARED_DATA/openexr-images
 # (Damaged/ included, whatever its name) must be read or rejected with a
-# message by inkwell_corpus_probe, under a 2 GB memory limit and a 30 s
+# message by inkwell_corpus_probe, under a 2 GB memory limit and a 30 s (ASan: 120 s)
 # timeout. Any other outcome (signal, timeout, exit 4, empty message) fails.
 # Exit 77 (skip) without shared data, unless CI=true.
 set -u
@@ -23,15 +23,20 @@ if nm -D --defined-only "$probe" 2>/dev/null | grep -q ' __asan_init$' ||
    nm --defined-only "$probe" 2>/dev/null | grep -q ' __asan_init$'; then
   export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}max_allocation_size_mb=2000:allocator_may_return_null=1"
   memory_limit=unlimited
-  echo "corpus: AddressSanitizer build: memory limit by ASAN_OPTIONS max_allocation_size_mb=2000"
+  # ASan makes big allocations slow: Damaged/clusterfuzz-...-4755804284649472 (a 2^24 x 1
+  # data window, rejected when its one chunk turns out missing) takes 18 s under ASan on a
+  # quiet 2-core machine against 1 s in Release, and went past 30 s in a loaded CI run.
+  time_limit=120
+  echo "corpus: AddressSanitizer build: memory limit by ASAN_OPTIONS max_allocation_size_mb=2000, timeout $time_limit s"
 else
   memory_limit=2000000
+  time_limit=30
 fi
-export memory_limit
+export memory_limit time_limit
 
 run_one() {
   local probe=$1 file=$2 out rc
-  out=$(ulimit -v "$memory_limit"; timeout 30 "$probe" "$file" 2>/dev/null)
+  out=$(ulimit -v "$memory_limit"; timeout "$time_limit" "$probe" "$file" 2>/dev/null)
   rc=$?
   out=${out%%$'\n'*}
   if [[ $rc -eq 0 && $out == "read "* ]]; then
