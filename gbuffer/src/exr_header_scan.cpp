@@ -63,8 +63,6 @@ Token read_name(std::FILE* f, int max_len, std::string& out) {
   return Token::kUnfollowable;
 }
 
-std::string printable(const std::string& s) { return one_line(s); }
-
 }  // namespace
 
 Status check_exr_header_sizes(const std::string& path, std::FILE* f, std::uint64_t file_size) {
@@ -89,7 +87,7 @@ Status check_exr_header_sizes(const std::string& path, std::FILE* f, std::uint64
       const long here = std::ftell(f);
       if (here < 0) return {};
       const std::uint64_t left = file_size > static_cast<std::uint64_t>(here) ? file_size - here : 0;
-      const std::string what = "damaged header: attribute \"" + printable(name) + "\" (" + printable(type) + ")";
+      const std::string what = "damaged header: attribute \"" + one_line(name) + "\" (" + one_line(type) + ")";
       if (size < 0) return Status::input_error(path + ": " + what + " declares a negative size " + std::to_string(size));
       if (static_cast<std::uint64_t>(size) > left) {
         return Status::input_error(path + ": " + what + " declares " + std::to_string(size) + " bytes, " +
@@ -98,7 +96,7 @@ Status check_exr_header_sizes(const std::string& path, std::FILE* f, std::uint64
       const int fixed = fixed_size(type);
       if (fixed != 0 && size != fixed) {
         return Status::input_error(path + ": " + what + " declares " + std::to_string(size) + " bytes; a " +
-                                   printable(type) + " is " + std::to_string(fixed));
+                                   one_line(type) + " is " + std::to_string(fixed));
       }
       if (std::fseek(f, size, SEEK_CUR) != 0) return {};
       ++attributes;
