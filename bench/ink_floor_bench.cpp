@@ -1,7 +1,8 @@
 // The ink pass in memory against the memory floor, on one G-buffer EXR (the report uses the
 // 1080p scene): read once (not timed), then
 //  - ink: filters::detect_ink (Sobel on normal and depth, classify, width) + colour + "over"
-//    the beauty: what the default graph does between reading and writing, median of 5;
+//    the beauty: what the default graph does between reading and writing (the ink_lines node's
+//    own sequence), median of 5;
 //  - floor: streaming the planes the ink reads once and writing the output once: memcpy of
 //    the same bytes into fresh buffers, median of 5.
 // Prints one line of key=value pairs for bench/report.py, and a readable line. Nothing is
@@ -64,15 +65,23 @@ int main(int argc, char** argv) {
   read_bytes += beauty.data.size() * sizeof(float);
   const size_t out_bytes = static_cast<size_t>(g->width) * g->height * 4 * sizeof(float);
 
-  std::vector<double> ink_ms, floor_ms;
+  std::vector<double> ink_ms, detect_ms, floor_ms;
   inkwell::PlaneF out;
   for (int i = 0; i < 6; ++i) {
     auto t0 = Clock::now();
+    // As the ink_lines node runs it for the default graph (compositor/src/nodes_ink.cpp): the
+    // image first, the styled types only (no centre lines, no union), each coloured over it.
+    inkwell::PlaneF ink(g->width, g->height, 4, 0.f);
+    filters::InkParams node_ip = ip;
+    node_ip.keep_lines = false;
+    node_ip.keep_coverage = false;
     filters::InkMasks m;
-    if (!filters::detect_ink(*g, m, ip).ok()) return 4;
-    const float black[3] = {0, 0, 0};
-    inkwell::PlaneF ink;
-    if (!inkwell::compositor::colorize(m.coverage, black, ink).ok()) return 4;
+    if (!filters::detect_ink(*g, m, node_ip).ok()) return 4;
+    if (i) detect_ms.push_back(ms_since(t0));
+    std::vector<inkwell::compositor::ColorLayer> layers;  // black, lowest priority first
+    for (int t = filters::kEdgeTypeCount - 1; t >= 0; --t)
+      if (!m.styled[t].empty()) layers.push_back({&m.styled[t], {0, 0, 0}});
+    if (!inkwell::compositor::colorize_stack(layers, ink).ok()) return 4;
     if (!inkwell::compositor::over(ink, beauty, out).ok()) return 4;
     if (i) ink_ms.push_back(ms_since(t0));
   }
@@ -89,7 +98,8 @@ int main(int argc, char** argv) {
     if (dst[at / 2] == -12345.f || img[0] == -12345.f) std::puts("");  // keep the copies observable
     if (i) floor_ms.push_back(ms);
   }
-  std::printf("ink_floor %dx%d allocator=%s read_bytes=%zu out_bytes=%zu ink_ms=%.2f floor_ms=%.2f ratio=%.2f\n", g->width,
-              g->height, heap ? "heap" : "default", read_bytes, out_bytes, median(ink_ms), median(floor_ms), median(ink_ms) / median(floor_ms));
+  std::printf("ink_floor %dx%d allocator=%s read_bytes=%zu out_bytes=%zu ink_ms=%.2f detect_ms=%.2f floor_ms=%.2f ratio=%.2f\n",
+              g->width, g->height, heap ? "heap" : "default", read_bytes, out_bytes, median(ink_ms), median(detect_ms),
+              median(floor_ms), median(ink_ms) / median(floor_ms));
   return 0;
 }

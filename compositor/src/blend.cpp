@@ -4,6 +4,9 @@
 #include <cfloat>
 #include <string>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 namespace inkwell::compositor {
 namespace {
 
@@ -25,19 +28,27 @@ Status check_rgba_pair(const char* op, const PlaneF& a, const PlaneF& b) {
 // saturates at +-FLT_MAX instead of becoming Inf, and so never NaN further down the graph.
 float saturate(float v) { return std::clamp(v, -FLT_MAX, FLT_MAX); }
 
+// body(i) for i in [0, n), in parallel chunks (TBB): every op here is per pixel, independent.
+template <class Body>
+void for_each_index(size_t n, const Body& body) {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 16384), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i != r.end(); ++i) body(i);
+  });
+}
+
 }  // namespace
 
 Status over(const PlaneF& fg, const PlaneF& bg, PlaneF& out) {
   INKWELL_TRY(check_rgba_pair("over", fg, bg));
   out = PlaneF(fg.width, fg.height, 4);
   const size_t n = fg.pixel_count();
-  for (size_t i = 0; i < n; ++i) {
+  for_each_index(n, [&](size_t i) {
     const float* f = &fg.data[i * 4];
     const float* b = &bg.data[i * 4];
     float* o = &out.data[i * 4];
     const float k = 1.0f - f[3];
     for (int c = 0; c < 4; ++c) o[c] = saturate(f[c] + b[c] * k);
-  }
+  });
   return {};
 }
 
@@ -45,13 +56,13 @@ Status multiply(const PlaneF& a, const PlaneF& b, PlaneF& out) {
   INKWELL_TRY(check_rgba_pair("multiply", a, b));
   out = PlaneF(a.width, a.height, 4);
   const size_t n = a.pixel_count();
-  for (size_t i = 0; i < n; ++i) {
+  for_each_index(n, [&](size_t i) {
     const float* p = &a.data[i * 4];
     const float* q = &b.data[i * 4];
     float* o = &out.data[i * 4];
     for (int c = 0; c < 3; ++c) o[c] = saturate(p[c] * q[c] + p[c] * (1.0f - q[3]) + q[c] * (1.0f - p[3]));
     o[3] = saturate(p[3] + q[3] - p[3] * q[3]);
-  }
+  });
   return {};
 }
 
@@ -61,7 +72,7 @@ Status mix(const PlaneF& a, const PlaneF& b, float factor, PlaneF& out) {
     return Status::usage_error("mix: factor = " + std::to_string(factor) + " is outside [0, 1]");
   }
   out = PlaneF(a.width, a.height, 4);
-  for (size_t i = 0; i < a.data.size(); ++i) out.data[i] = saturate(a.data[i] * (1.0f - factor) + b.data[i] * factor);
+  for_each_index(a.data.size(), [&](size_t i) { out.data[i] = saturate(a.data[i] * (1.0f - factor) + b.data[i] * factor); });
   return {};
 }
 
@@ -69,14 +80,14 @@ Status colorize(const PlaneF& coverage, const float rgb[3], PlaneF& out) {
   if (coverage.channels != 1) return Status::internal_error("colorize: coverage must have 1 channel");
   out = PlaneF(coverage.width, coverage.height, 4);
   const size_t n = coverage.pixel_count();
-  for (size_t i = 0; i < n; ++i) {
+  for_each_index(n, [&](size_t i) {
     const float a = std::clamp(coverage.data[i], 0.0f, 1.0f);
     float* o = &out.data[i * 4];
     o[0] = rgb[0] * a;
     o[1] = rgb[1] * a;
     o[2] = rgb[2] * a;
     o[3] = a;
-  }
+  });
   return {};
 }
 
@@ -86,13 +97,36 @@ Status colorize_over(const PlaneF& coverage, const float rgb[3], PlaneF& image) 
     return Status::internal_error("colorize_over: image must be RGBA of the coverage's size");
   }
   const size_t n = coverage.pixel_count();
-  for (size_t i = 0; i < n; ++i) {
+  for_each_index(n, [&](size_t i) {
     const float a = std::clamp(coverage.data[i], 0.0f, 1.0f);
     const float f[4] = {rgb[0] * a, rgb[1] * a, rgb[2] * a, a};
     const float k = 1.0f - f[3];
     float* o = &image.data[i * 4];
     for (int c = 0; c < 4; ++c) o[c] = saturate(f[c] + o[c] * k);
+  });
+  return {};
+}
+
+Status colorize_stack(const std::vector<ColorLayer>& layers, PlaneF& image) {
+  if (image.channels != 4) return Status::internal_error("colorize_stack: image must be RGBA");
+  for (const ColorLayer& l : layers) {
+    if (!l.coverage || l.coverage->channels != 1 || l.coverage->width != image.width ||
+        l.coverage->height != image.height) {
+      return Status::internal_error("colorize_stack: each coverage must be 1 channel of the image's size");
+    }
   }
+  for_each_index(image.pixel_count(), [&](size_t i) {
+    float* o = &image.data[i * 4];
+    for (const ColorLayer& l : layers) {
+      const float a = std::clamp(l.coverage->data[i], 0.0f, 1.0f);
+      // Most pixels carry no ink: o = saturate(0 + o * 1) = o for the finite o here, so the
+      // layer is skipped with the same result.
+      if (a == 0.0f) continue;
+      const float f[4] = {l.rgb[0] * a, l.rgb[1] * a, l.rgb[2] * a, a};
+      const float k = 1.0f - f[3];
+      for (int c = 0; c < 4; ++c) o[c] = saturate(f[c] + o[c] * k);
+    }
+  });
   return {};
 }
 

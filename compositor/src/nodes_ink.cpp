@@ -45,26 +45,39 @@ std::vector<double> type_color(const ParamSet& p, EdgeType t) {
 
 Status run_ink(NodeContext& ctx) {
   const gbuffer::GBuffer& gb = input_gbuffer(ctx, "gbuffer");
+  // Only what a consumer reads is kept (NodeContext::used_outputs): the centre lines never are
+  // outputs, the union only when "coverage" is read; the default graph reads the image alone.
+  // The image is allocated first, so that it is not a fresh block after the masks are freed.
+  filters::InkParams ip = ink_params(*ctx.params);
+  ip.keep_lines = false;
+  ip.keep_coverage = ctx.uses("coverage");
+  PlaneF image;
+  if (ctx.uses("image")) image = PlaneF(gb.width, gb.height, 4, 0.0f);
   filters::InkMasks masks;
-  INKWELL_TRY(detect_ink_on(ctx.params->text("backend"), gb, masks, ink_params(*ctx.params), ctx.notes));
+  INKWELL_TRY(detect_ink_on(ctx.params->text("backend"), gb, masks, ip, ctx.notes));
   for (const auto& n : masks.notes) ctx.notes.push_back(n);
-
-  // The centre lines are not outputs: free them before the image is made (5 planes at peak).
-  for (PlaneF& l : masks.lines) l = PlaneF();
-  // Stack the coloured types, lowest priority first, so a silhouette is drawn on top.
-  PlaneF image(gb.width, gb.height, 4, 0.0f);
-  for (int t = filters::kEdgeTypeCount - 1; t >= 0; --t) {
-    if (masks.styled[t].empty()) continue;
-    const auto c = type_color(*ctx.params, kTypes[t]);
-    const float rgb[3] = {static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])};
-    INKWELL_TRY(colorize_over(masks.styled[t], rgb, image));
+  if (!image.empty()) {
+    // Stack the coloured types, lowest priority first, so a silhouette is drawn on top.
+    std::vector<ColorLayer> layers;
+    for (int t = filters::kEdgeTypeCount - 1; t >= 0; --t) {
+      if (masks.styled[t].empty()) continue;
+      const auto c = type_color(*ctx.params, kTypes[t]);
+      ColorLayer l;
+      l.coverage = &masks.styled[t];
+      for (int i = 0; i < 3; ++i) l.rgb[i] = static_cast<float>(c[static_cast<size_t>(i)]);
+      layers.push_back(l);
+    }
+    INKWELL_TRY(colorize_stack(layers, image));
+    for (int t = 0; t < filters::kEdgeTypeCount; ++t)
+      if (!ctx.uses(filters::to_string(kTypes[t]))) masks.styled[t] = PlaneF();
   }
   ctx.outputs["image"] = Value::of_image(std::move(image));
   ctx.outputs["coverage"] = Value::of_mask(std::move(masks.coverage));
   for (int t = 0; t < filters::kEdgeTypeCount; ++t) {
     PlaneF& m = masks.styled[t];
+    const bool used = ctx.uses(filters::to_string(kTypes[t]));
     ctx.outputs[filters::to_string(kTypes[t])] =
-        Value::of_mask(m.empty() ? PlaneF(gb.width, gb.height, 1, 0.0f) : std::move(m));
+        Value::of_mask(!used ? PlaneF() : m.empty() ? PlaneF(gb.width, gb.height, 1, 0.0f) : std::move(m));
   }
   return {};
 }

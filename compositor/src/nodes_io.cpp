@@ -86,7 +86,13 @@ Status run_pass(NodeContext& ctx) {
   const gbuffer::GBuffer& gb = input_gbuffer(ctx, "gbuffer");
   const PlaneF* color = gb.find(gbuffer::kColor);
   if (!color) return Status::input_error("the G-buffer has no color plane");
-  ctx.outputs["image"] = Value::of_image(*color);
+  // The beauty is the G-buffer's own plane, shared rather than copied (32 MiB at 1080p): the
+  // G-buffer stays alive while the image is referenced, and is counted once (owned = false).
+  Value v;
+  v.type = ValueType::Image;
+  v.plane = std::shared_ptr<const PlaneF>(ctx.inputs.at("gbuffer")->gbuffer, color);
+  v.owned = false;
+  ctx.outputs["image"] = std::move(v);
   return {};
 }
 

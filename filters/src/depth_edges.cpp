@@ -1,74 +1,118 @@
 // Depth jumps from the second difference of 1/z: zero on every plane (1/z is affine in
 // screen space under perspective), relative (divided by 1/z), and signed so that only
 // the nearer pixel of a jump fires: a one-pixel line on the occluding side.
+#include "band_filter.h"
 #include "ink_internal.h"
 
-#include <inkwell/filters/sobel.h>
-
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 namespace inkwell::filters::detail {
 
 Status depth_jumps(const PlaneF& depth, const Mask& valid, const Mask& footprint, const SeparableKernel& k,
-                   float depth_rel, PlaneF& out) {
+                   float depth_rel, PlaneF& lines) {
   const int w = depth.width, h = depth.height;
-  // 1/z of surfaces only; background (1e10, 1e30, ...) and depth <= 0 become 0 and are
-  // outside `footprint` anyway, so they never reach a tested pixel.
-  PlaneF inv(w, h, 1, 0.f);
-  for (size_t i = 0; i < inv.data.size(); ++i)
-    if (valid.data[i] && depth.data[i] > 0) inv.data[i] = 1.0f / depth.data[i];
-
+  const int r = k.radius();
+  const size_t n = static_cast<size_t>(w);
   std::vector<float> smooth = k.smoothing;
   float sum = 0;
   for (float s : smooth) sum += s;
   for (float& s : smooth) s /= sum;  // D2 reads b - a across a step from a to b
-  PlaneF dxx, dyy;
-  INKWELL_TRY(separable_filter(inv, k.second, smooth, dxx).with_context("depth"));
-  INKWELL_TRY(separable_filter(inv, smooth, k.second, dyy).with_context("depth"));
+  const std::vector<Tap> second = taps_of(k.second), smooth_n = taps_of(smooth);
+  enum { kInput, kDxx, kDyy, kChecks };
+  std::vector<std::array<FirstNonFinite, kChecks>> bad(static_cast<size_t>(band_count(h, kBandRows)));
 
-  // Thin to the jump itself: a wide kernel (Sobel 5) reads the jump on two pixels of the near
-  // side; the one touching it has the larger central difference |1/z(x+1) - 1/z(x-1)|. A pixel is
-  // dropped only when a firing neighbour along the axis is larger by a clear relative margin, so
-  // float rounding (depths scaled by 1000, say) cannot flip a near-tie.
-  auto central = [&](int x, int y, int dx, int dy) {
-    const int x0 = std::clamp(x - dx, 0, w - 1), x1 = std::clamp(x + dx, 0, w - 1);
-    const int y0 = std::clamp(y - dy, 0, h - 1), y1 = std::clamp(y + dy, 0, h - 1);
-    return std::fabs(inv.at(x1, y1) - inv.at(x0, y0));
-  };
-  const int r = k.radius();
-  // On the near side of a jump, inside the tested area (D2 < 0 by a margin; within r of the image edge the
-  // replicated border makes D2 of a plane non-zero, so there is no test along that axis).
-  auto near_side = [&](const PlaneF& d2, int x, int y, int dx) {
-    const size_t i = static_cast<size_t>(y) * w + x;
-    const int pos = dx ? x : y, len = dx ? w : h;
-    // A 0.1 % kink, not merely D2 < 0: on planes D2 is 0 up to float rounding (~1e-7 relative),
-    // whose sign must not decide anything (mirroring or scaling the image would flip it).
-    return footprint.data[i] && inv.data[i] > 0 && pos >= r && pos < len - r && d2.data[i] < -1e-3f * inv.data[i];
-  };
-  // Kept: past the threshold, and no near-side neighbour along the axis has a clearly larger
-  // central difference. The neighbour test does not depend on depth_rel, so raising the
-  // threshold can only remove pixels (monotonic).
-  auto kept = [&](const PlaneF& d2, int x, int y, int dx, int dy) {
-    const size_t i = static_cast<size_t>(y) * w + x;
-    if (!near_side(d2, x, y, dx) || !(d2.data[i] < -depth_rel * inv.data[i])) return false;
-    const float mine = central(x, y, dx, dy) * 1.01f;
-    for (int s = -1; s <= 1; s += 2) {
-      const int nx = x + s * dx, ny = y + s * dy;
-      if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-      if (near_side(d2, nx, ny, dx) && central(nx, ny, dx, dy) > mine) return false;
+  // One pass in bands of rows (band_filter.h). A band's rows [y0, y1) test dxx on their own rows
+  // and dyy one row beyond (the neighbour along y), whose smoothing reaches r rows further; the
+  // central differences of those neighbours reach 2 rows: 1/z is needed on [y0 - R, y1 + R).
+  const int reach = std::max(2, r + 1);
+  for_each_band(h, kBandRows, [&](int band, int y0, int y1) {
+    const int i0 = std::max(0, y0 - reach), i1 = std::min(h, y1 + reach);  // 1/z rows
+    const int d0 = std::max(0, y0 - 1), d1 = std::min(h, y1 + 1);          // dyy rows
+    const int s0 = std::max(0, d0 - r), s1 = std::min(h, d1 + r);          // row-filtered rows
+    std::vector<float> inv(static_cast<size_t>(i1 - i0) * n), padded(n + 2 * static_cast<size_t>(r)),
+        xsecond(static_cast<size_t>(s1 - s0) * n), xsmooth(xsecond.size()), dxx(static_cast<size_t>(y1 - y0) * n),
+        dyy(static_cast<size_t>(d1 - d0) * n);
+    auto& f = bad[static_cast<size_t>(band)];
+    // 1/z of surfaces only; background (1e10, 1e30, ...) and depth <= 0 become 0 and are
+    // outside `footprint` anyway, so they never reach a tested pixel.
+    for (int y = i0; y < i1; ++y) {
+      const float* z = depth.row(y);
+      const std::uint8_t* v = valid.row(y);
+      float* o = &inv[static_cast<size_t>(y - i0) * n];
+      for (int x = 0; x < w; ++x) o[x] = v[x] && z[x] > 0 ? 1.0f / z[x] : 0.f;
+      if (y >= y0 && y < y1) note_non_finite(o, n, static_cast<size_t>(y) * n, f[kInput]);
     }
-    return true;
-  };
-  out = PlaneF(w, h, 1, 0.f);
-  for_each_row(h, [&](int y) {
-    for (int x = 0; x < w; ++x) {
-      const size_t i = static_cast<size_t>(y) * w + x;
-      const bool along_x = kept(dxx, x, y, 1, 0);
-      const bool along_y = kept(dyy, x, y, 0, 1);
-      out.data[i] = (along_x || along_y) ? 1.f : 0.f;
+    auto inv_row = [&](int yy) { return &inv[static_cast<size_t>(std::clamp(yy, 0, h - 1) - i0) * n]; };
+    // dxx = second along x, then smoothing along y; dyy = smoothing along x, then second along y.
+    for (int y = s0; y < s1; ++y) {
+      const float* src = inv_row(y);
+      for (int x = -r; x < w + r; ++x) padded[static_cast<size_t>(x + r)] = src[std::clamp(x, 0, w - 1)];
+      row_taps(padded.data() + r, 1, n, second, &xsecond[static_cast<size_t>(y - s0) * n]);
+      row_taps(padded.data() + r, 1, n, smooth_n, &xsmooth[static_cast<size_t>(y - s0) * n]);
+    }
+    auto rows_of = [&](const std::vector<float>& rows) {
+      return [&rows, s0, h, n](int yy) { return &rows[static_cast<size_t>(std::clamp(yy, 0, h - 1) - s0) * n]; };
+    };
+    for (int y = y0; y < y1; ++y) {
+      float* o = &dxx[static_cast<size_t>(y - y0) * n];
+      column_taps(rows_of(xsecond), y, n, smooth_n, o);
+      note_non_finite(o, n, static_cast<size_t>(y) * n, f[kDxx]);
+    }
+    for (int y = d0; y < d1; ++y) {
+      float* o = &dyy[static_cast<size_t>(y - d0) * n];
+      column_taps(rows_of(xsmooth), y, n, second, o);
+      if (y >= y0 && y < y1) note_non_finite(o, n, static_cast<size_t>(y) * n, f[kDyy]);
+    }
+
+    // Thin to the jump itself: a wide kernel (Sobel 5) reads the jump on two pixels of the near
+    // side; the one touching it has the larger central difference |1/z(x+1) - 1/z(x-1)|. A pixel is
+    // dropped only when a firing neighbour along the axis is larger by a clear relative margin, so
+    // float rounding (depths scaled by 1000, say) cannot flip a near-tie.
+    auto inv_at = [&](int x, int y) { return inv_row(y)[std::clamp(x, 0, w - 1)]; };
+    auto central = [&](int x, int y, int dx, int dy) {
+      return std::fabs(inv_at(x + dx, y + dy) - inv_at(x - dx, y - dy));
+    };
+    auto d2_at = [&](int x, int y, int dx) {
+      return dx ? dxx[static_cast<size_t>(y - y0) * n + x] : dyy[static_cast<size_t>(y - d0) * n + x];
+    };
+    // On the near side of a jump, inside the tested area (D2 < 0 by a margin; within r of the image edge the
+    // replicated border makes D2 of a plane non-zero, so there is no test along that axis).
+    auto near_side = [&](int x, int y, int dx) {
+      const int pos = dx ? x : y, len = dx ? w : h;
+      const float iv = inv_at(x, y);
+      // A 0.1 % kink, not merely D2 < 0: on planes D2 is 0 up to float rounding (~1e-7 relative),
+      // whose sign must not decide anything (mirroring or scaling the image would flip it).
+      return footprint.at(x, y) && iv > 0 && pos >= r && pos < len - r && d2_at(x, y, dx) < -1e-3f * iv;
+    };
+    // Kept: past the threshold, and no near-side neighbour along the axis has a clearly larger
+    // central difference. The neighbour test does not depend on depth_rel, so raising the
+    // threshold can only remove pixels (monotonic).
+    auto kept = [&](int x, int y, int dx, int dy) {
+      if (!near_side(x, y, dx) || !(d2_at(x, y, dx) < -depth_rel * inv_at(x, y))) return false;
+      const float mine = central(x, y, dx, dy) * 1.01f;
+      for (int s = -1; s <= 1; s += 2) {
+        const int nx = x + s * dx, ny = y + s * dy;
+        if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+        if (near_side(nx, ny, dx) && central(nx, ny, dx, dy) > mine) return false;
+      }
+      return true;
+    };
+    for (int y = y0; y < y1; ++y) {
+      const std::uint8_t* fp = footprint.row(y);
+      float* o = lines.row(y);
+      for (int x = 0; x < w; ++x)
+        if (fp[x] && (kept(x, y, 1, 0) || kept(x, y, 0, 1))) o[x] = 1.f;
     }
   });
+  for (int check = 0; check < kChecks; ++check) {
+    FirstNonFinite first;
+    for (const auto& b : bad) first.merge(b[static_cast<size_t>(check)]);
+    if (first.found()) return non_finite_error(check == kInput ? "input" : "output", first, w, 1).with_context("depth");
+  }
   return {};
 }
 

@@ -6,20 +6,22 @@ namespace inkwell::filters::detail {
 
 PlaneF id_changes(const PlaneF& ids, const PlaneF* depth, const Mask& valid) {
   const int w = ids.width, h = ids.height;
-  PlaneF out(w, h, 1, 0.f);
-  auto mark_pair = [&](size_t i, size_t j) {
-    if (!valid.data[i] || !valid.data[j] || ids.data[i] == ids.data[j]) return;
-    const bool i_nearer = !depth || depth->data[i] <= depth->data[j];
-    out.data[i_nearer ? i : j] = 1.f;
-  };
-  // Rows are independent for horizontal pairs; vertical pairs write row y or y+1, so run serially.
-  for (int y = 0; y < h; ++y) {
+  PlaneF out(w, h, 1);
+  // Each pixel gathers its four pairs, so rows run in parallel. Pair (i, j) with j the right or
+  // lower neighbour marks i when depth[i] <= depth[j] (or without depth), else j.
+  auto differ = [&](size_t i, size_t j) { return valid.data[i] && valid.data[j] && ids.data[i] != ids.data[j]; };
+  auto first_nearer = [&](size_t i, size_t j) { return !depth || depth->data[i] <= depth->data[j]; };
+  for_each_row(h, [&](int y) {
     for (int x = 0; x < w; ++x) {
       const size_t i = static_cast<size_t>(y) * w + x;
-      if (x + 1 < w) mark_pair(i, i + 1);
-      if (y + 1 < h) mark_pair(i, i + w);
+      bool line = false;
+      if (x + 1 < w && differ(i, i + 1)) line = first_nearer(i, i + 1);
+      if (!line && x > 0 && differ(i - 1, i)) line = !first_nearer(i - 1, i);
+      if (!line && y + 1 < h && differ(i, i + w)) line = first_nearer(i, i + w);
+      if (!line && y > 0 && differ(i - w, i)) line = !first_nearer(i - w, i);
+      out.data[i] = line ? 1.f : 0.f;
     }
-  }
+  });
   return out;
 }
 

@@ -175,13 +175,14 @@ Status detect_ink(const gbuffer::GBuffer& source, InkMasks& out, const InkParams
     PlaneF* lines = m.lines;
 
     // 1. Centre lines per type.
+    // The 3x3 footprint serves the background boundary and every radius-1 kernel.
+    const bool need_box1 = p.silhouette || p.border || (p.crease && k.radius() * p.crease_span_px == 1);
+    const Mask box1 = need_box1 ? detail::erode_box(valid, 1) : Mask();
+    auto footprint_of = [&](int radius) { return radius == 1 ? box1 : detail::erode_box(valid, radius); };
     if (p.silhouette || p.border) {
-      lines[idx(EdgeType::Silhouette)] = detail::background_boundary(valid);
-      PlaneF jumps;
-      INKWELL_TRY(detail::depth_jumps(*depth, valid, detail::erode_box(valid, k.radius()), k, p.depth_rel, jumps)
-                      .with_context("ink"));
       PlaneF& sil = lines[idx(EdgeType::Silhouette)];
-      for (size_t i = 0; i < jumps.data.size(); ++i) sil.data[i] = std::max(sil.data[i], jumps.data[i]);
+      sil = detail::background_boundary(valid, box1);
+      INKWELL_TRY(detail::depth_jumps(*depth, valid, footprint_of(k.radius()), k, p.depth_rel, sil).with_context("ink"));
       const bool border_ok = p.border && normal && object && gb.intrinsics.known() &&
                              gb.normal_space == gbuffer::NormalSpace::View;
       if (border_ok) {
@@ -193,9 +194,8 @@ Status detect_ink(const gbuffer::GBuffer& source, InkMasks& out, const InkParams
       if (!p.silhouette) sil = PlaneF();
     }
     if (p.crease) {
-      const Mask footprint = detail::erode_box(valid, k.radius() * p.crease_span_px);
-      INKWELL_TRY(detail::normal_creases(*normal, valid, footprint, k, p.crease_span_px, p.crease_deg,
-                                         lines[idx(EdgeType::Crease)])
+      INKWELL_TRY(detail::normal_creases(*normal, valid, footprint_of(k.radius() * p.crease_span_px), k,
+                                         p.crease_span_px, p.crease_deg, lines[idx(EdgeType::Crease)])
                       .with_context("ink"));
     }
     if (material) lines[idx(EdgeType::Material)] = detail::id_changes(*material, depth, valid);
@@ -204,22 +204,31 @@ Status detect_ink(const gbuffer::GBuffer& source, InkMasks& out, const InkParams
     else if (p.object) m.notes.push_back("object: off (no object id plane)");
 
     // 2. One type per pixel, in priority order (silhouette > border > crease > material > object).
-    Mask taken(w, h, 1, 0);
-    for (PlaneF& l : m.lines) {
-      if (l.empty()) continue;
-      for (size_t i = 0; i < l.data.size(); ++i) {
-        if (taken.data[i]) l.data[i] = 0.f;
-        if (l.data[i] > 0) taken.data[i] = 1;
+    std::vector<float*> present;
+    for (PlaneF& l : m.lines)
+      if (!l.empty()) present.push_back(l.data.data());
+    detail::for_each_row(h, [&](int y) {
+      for (size_t i = static_cast<size_t>(y) * w; i < static_cast<size_t>(y + 1) * w; ++i) {
+        bool taken = false;
+        for (float* l : present) {
+          if (taken) l[i] = 0.f;
+          else if (l[i] > 0) taken = true;
+        }
       }
-    }
+    });
 
     // 3. Width and anti-aliasing; the union of the styled types.
-    m.coverage = PlaneF(w, h, 1, 0.f);
+    if (p.keep_coverage) m.coverage = PlaneF(w, h, 1, 0.f);
     for (int t = 0; t < kEdgeTypeCount; ++t) {
       if (m.lines[t].empty()) continue;
       INKWELL_TRY(detail::stroke(m.lines[t], depth, p.width_px, p.width_ref_depth, m.styled[t]));
-      for (size_t i = 0; i < m.coverage.data.size(); ++i)
-        m.coverage.data[i] = std::max(m.coverage.data[i], m.styled[t].data[i]);
+      if (!p.keep_lines) m.lines[t] = PlaneF();
+      if (!p.keep_coverage) continue;
+      detail::for_each_row(h, [&](int y) {
+        float* c = m.coverage.row(y);
+        const float* s = m.styled[t].row(y);
+        for (int x = 0; x < w; ++x) c[x] = std::max(c[x], s[x]);
+      });
     }
     out = std::move(m);
   } catch (const std::bad_alloc&) {

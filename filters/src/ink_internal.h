@@ -26,13 +26,15 @@ void for_each_row(int height, const Body& body) {
 Mask erode_box(const Mask& valid, int radius);
 
 /// 1 on a valid pixel with an invalid 8-neighbour: the surface side of the
-/// surface/background boundary (the nearer side: background is infinitely far). O(pixels).
-PlaneF background_boundary(const Mask& valid);
+/// surface/background boundary (the nearer side: background is infinitely far). `box1` is
+/// erode_box(valid, 1). O(pixels).
+PlaneF background_boundary(const Mask& valid, const Mask& box1);
 
-/// 1 on the nearer pixel of a depth jump: -D2(1/z) / (1/z) > depth_rel along x or y, where
-/// D2 is the kernel's second-derivative taps (smoothed across), on pixels whose footprint is valid.
+/// Sets 1 in `lines` (width x height, already holding other lines) on the nearer pixel of a depth
+/// jump: -D2(1/z) / (1/z) > depth_rel along x or y, where D2 is the kernel's second-derivative
+/// taps (smoothed across), on pixels whose footprint is valid.
 Status depth_jumps(const PlaneF& depth, const Mask& valid, const Mask& footprint, const SeparableKernel& k,
-                   float depth_rel, PlaneF& out);
+                   float depth_rel, PlaneF& lines);
 
 /// 1 where the normals on either side (derivative halves, spread `span` px) differ by more
 /// than crease_deg, along x or y, on pixels whose footprint is valid. Cosines only.

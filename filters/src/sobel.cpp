@@ -2,6 +2,8 @@
 // taps of kernel_weights apply as written: gx > 0 where values grow to the right).
 #include <inkwell/filters/sobel.h>
 
+#include "band_filter.h"
+
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -39,16 +41,8 @@ Status check_shape(const PlaneF& src) {
 
 // The reader guarantees finite planes; a NaN here is a caller's bug we report, not filter.
 Status check_finite(const PlaneF& p, const char* what) {
-  for (size_t i = 0; i < p.data.size(); ++i) {
-    if (!std::isfinite(p.data[i])) {
-      const size_t pixel = i / static_cast<size_t>(p.channels);
-      std::ostringstream s;
-      s << "sobel: " << what << " value " << p.data[i] << " at pixel (" << pixel % static_cast<size_t>(p.width) << ", "
-        << pixel / static_cast<size_t>(p.width) << ") channel " << i % static_cast<size_t>(p.channels);
-      if (std::string(what) != "input") s << " (the input is finite: the filter overflowed float)";
-      return Status::input_error(s.str());
-    }
-  }
+  for (size_t i = 0; i < p.data.size(); ++i)
+    if (!std::isfinite(p.data[i])) return detail::non_finite_error(what, {i, p.data[i]}, p.width, p.channels);
   return {};
 }
 
@@ -63,6 +57,15 @@ void filter(const cv::Mat& src, const std::vector<float>& along_x, const std::ve
 }
 
 }  // namespace
+
+Status detail::non_finite_error(const char* what, const detail::FirstNonFinite& f, int width, int channels) {
+  const size_t pixel = f.index / static_cast<size_t>(channels);
+  std::ostringstream s;
+  s << "sobel: " << what << " value " << f.value << " at pixel (" << pixel % static_cast<size_t>(width) << ", "
+    << pixel / static_cast<size_t>(width) << ") channel " << f.index % static_cast<size_t>(channels);
+  if (std::string(what) != "input") s << " (the input is finite: the filter overflowed float)";
+  return Status::input_error(s.str());
+}
 
 Status sobel(const PlaneF& src, PlaneF& gx, PlaneF& gy, const SobelParams& p) {
   if (&gx == &gy) return Status::usage_error("sobel: gx and gy must be different planes");

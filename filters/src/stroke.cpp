@@ -9,7 +9,10 @@
 // O(line pixels x (2 reach + 1)^2), far below a full-image distance transform (which had a
 // cliff: 148 ms at 1080p, 1.7 s at 1440p for the five types on 2 cores). The transform stays
 // for wide strokes on dense lines, where stamping would cost more.
+#include "band_filter.h"
 #include "ink_internal.h"
+
+#include <tbb/parallel_reduce.h>
 
 #include <opencv2/imgproc.hpp>
 
@@ -23,13 +26,26 @@ namespace {
 
 int reach_px(float width_px) { return static_cast<int>(std::ceil(width_px * 0.5f + 0.5f)); }
 
-bool stamp_is_cheaper(const PlaneF& lines, float width_px) {
-  const size_t n = static_cast<size_t>(std::count_if(lines.data.begin(), lines.data.end(), [](float v) { return v > 0; }));
+size_t line_pixel_count(const PlaneF& lines) {
+  return tbb::parallel_reduce(
+      tbb::blocked_range<int>(0, lines.height), size_t{0},
+      [&](const tbb::blocked_range<int>& rows, size_t n) {
+        for (int y = rows.begin(); y != rows.end(); ++y) {
+          const float* l = lines.row(y);
+          for (int x = 0; x < lines.width; ++x) n += l[x] > 0 ? 1 : 0;
+        }
+        return n;
+      },
+      [](size_t a, size_t b) { return a + b; });
+}
+
+bool stamp_is_cheaper(const PlaneF& lines, size_t line_pixels, float width_px) {
   const size_t side = 2 * static_cast<size_t>(reach_px(width_px)) + 1;
-  return n * side * side < lines.data.size();
+  return line_pixels * side * side < lines.data.size();
 }
 
 // The same distances as the precise transform: sqrt of the integer squared offset, in float.
+// Bands of output rows run in parallel; each stamps the line pixels within reach of its rows.
 void stamp_discs(const PlaneF& lines, float width_px, PlaneF& out) {
   const int w = lines.width, h = lines.height, r = reach_px(width_px);
   const float reach = width_px * 0.5f + 0.5f;
@@ -39,36 +55,41 @@ void stamp_discs(const PlaneF& lines, float width_px, PlaneF& out) {
       disc[static_cast<size_t>(dy + r) * (2 * r + 1) + (dx + r)] =
           std::clamp(reach - std::sqrt(static_cast<float>(dx * dx + dy * dy)), 0.f, 1.f);
   out = PlaneF(w, h, 1, 0.f);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      if (!(lines.at(x, y) > 0)) continue;
-      for (int yy = std::max(0, y - r); yy <= std::min(h - 1, y + r); ++yy) {
-        const float* row = &disc[static_cast<size_t>(yy - y + r) * (2 * r + 1) + r];
-        float* o = &out.data[static_cast<size_t>(yy) * w];
-        for (int xx = std::max(0, x - r); xx <= std::min(w - 1, x + r); ++xx) o[xx] = std::max(o[xx], row[xx - x]);
+  for_each_band(h, kBandRows, [&](int, int y0, int y1) {
+    for (int y = std::max(0, y0 - r); y < std::min(h, y1 + r); ++y) {
+      const float* l = lines.row(y);
+      for (int x = 0; x < w; ++x) {
+        if (!(l[x] > 0)) continue;
+        for (int yy = std::max(y0, y - r); yy <= std::min(y1 - 1, y + r); ++yy) {
+          const float* row = &disc[static_cast<size_t>(yy - y + r) * (2 * r + 1) + r];
+          float* o = out.row(yy);
+          for (int xx = std::max(0, x - r); xx <= std::min(w - 1, x + r); ++xx) o[xx] = std::max(o[xx], row[xx - x]);
+        }
       }
     }
+  });
 }
 
 }  // namespace
 
 Status stroke(const PlaneF& lines, const PlaneF* depth, float width_px, float width_ref_depth, PlaneF& out) {
   const int w = lines.width, h = lines.height;
-  if (std::none_of(lines.data.begin(), lines.data.end(), [](float v) { return v > 0; })) {
+  const size_t line_pixels = line_pixel_count(lines);
+  if (line_pixels == 0) {
     out = PlaneF(w, h, 1, 0.f);  // no line: nothing to measure distances to
     return {};
   }
   try {
+    const bool scaled = width_ref_depth > 0 && depth;
+    if (!scaled && stamp_is_cheaper(lines, line_pixels, width_px)) {
+      stamp_discs(lines, width_px, out);
+      return {};
+    }
     cv::Mat not_line(h, w, CV_8U);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) not_line.at<unsigned char>(y, x) = lines.at(x, y) > 0 ? 0 : 255;
     cv::Mat dist, labels;
     std::vector<float> width_of_label;
-    const bool scaled = width_ref_depth > 0 && depth;
-    if (!scaled && stamp_is_cheaper(lines, width_px)) {
-      stamp_discs(lines, width_px, out);
-      return {};
-    }
     if (!scaled) {
       // Exact Euclidean distances (Felzenszwalb's algorithm in OpenCV's precise mode).
       cv::distanceTransform(not_line, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);

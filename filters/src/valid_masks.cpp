@@ -4,43 +4,47 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <vector>
 
 namespace inkwell::filters::detail {
 
 Mask erode_box(const Mask& valid, int radius) {
   const int w = valid.width, h = valid.height;
-  // Separable: the min over a box is the min over columns of the min over rows.
+  // Separable: the min over a box is the min over columns of the min over rows. Each pass is
+  // a min of shifted whole rows (vectorised); pixels outside the image count as 1, which is
+  // the same as replicating the edge pixel, already inside the box.
   Mask rows(w, h), out(w, h);
   for_each_row(h, [&](int y) {
-    for (int x = 0; x < w; ++x) {
-      std::uint8_t m = 1;
-      for (int i = std::max(0, x - radius); i <= std::min(w - 1, x + radius); ++i) m = std::min(m, valid.at(i, y));
-      rows.at(x, y) = m;
+    std::vector<std::uint8_t> padded(static_cast<size_t>(w) + 2 * radius, 1);
+    std::copy(valid.row(y), valid.row(y) + w, padded.begin() + radius);
+    std::uint8_t* m = rows.row(y);
+    std::copy(padded.begin(), padded.begin() + w, m);
+    for (int i = 1; i <= 2 * radius; ++i) {
+      const std::uint8_t* s = padded.data() + i;
+      for (int x = 0; x < w; ++x) m[x] = std::min(m[x], s[x]);
     }
   });
   for_each_row(h, [&](int y) {
-    for (int x = 0; x < w; ++x) {
-      std::uint8_t m = 1;
-      for (int j = std::max(0, y - radius); j <= std::min(h - 1, y + radius); ++j) m = std::min(m, rows.at(x, j));
-      out.at(x, y) = m;
+    std::uint8_t* m = out.row(y);
+    std::fill(m, m + w, std::uint8_t{1});
+    for (int j = std::max(0, y - radius); j <= std::min(h - 1, y + radius); ++j) {
+      const std::uint8_t* s = rows.row(j);
+      for (int x = 0; x < w; ++x) m[x] = std::min(m[x], s[x]);
     }
   });
   return out;
 }
 
-PlaneF background_boundary(const Mask& valid) {
+PlaneF background_boundary(const Mask& valid, const Mask& box1) {
   const int w = valid.width, h = valid.height;
-  PlaneF out(w, h, 1, 0.f);
+  // Neighbours outside the image are not background (box1 counts them as surface): the image
+  // border is not a silhouette.
+  PlaneF out(w, h, 1);
   for_each_row(h, [&](int y) {
-    for (int x = 0; x < w; ++x) {
-      if (!valid.at(x, y)) continue;
-      bool touches_background = false;
-      // Neighbours outside the image are not background: the image border is not a silhouette.
-      for (int j = std::max(0, y - 1); j <= std::min(h - 1, y + 1) && !touches_background; ++j)
-        for (int i = std::max(0, x - 1); i <= std::min(w - 1, x + 1) && !touches_background; ++i)
-          touches_background = !valid.at(i, j);
-      out.at(x, y) = touches_background ? 1.f : 0.f;
-    }
+    const std::uint8_t* v = valid.row(y);
+    const std::uint8_t* b = box1.row(y);
+    float* o = out.row(y);
+    for (int x = 0; x < w; ++x) o[x] = v[x] && !b[x] ? 1.f : 0.f;
   });
   return out;
 }

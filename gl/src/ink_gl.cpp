@@ -226,10 +226,10 @@ Status detect_ink_gl(Context& ctx, const gbuffer::GBuffer& source, filters::InkM
     t0 = Clock::now();
     try {
       cls.resize(static_cast<size_t>(w) * h);
-      m.coverage = PlaneF(w, h, 1);
+      if (p.keep_coverage) m.coverage = PlaneF(w, h, 1);
       for (int type = 0; type < filters::kEdgeTypeCount; ++type) {
         if (!plan.type_on(type)) continue;
-        m.lines[type] = PlaneF(w, h, 1);
+        if (p.keep_lines) m.lines[type] = PlaneF(w, h, 1);
         m.styled[type] = PlaneF(w, h, 1);
       }
     } catch (const std::bad_alloc&) {
@@ -242,7 +242,7 @@ Status detect_ink_gl(Context& ctx, const gbuffer::GBuffer& source, filters::InkM
       if (plan.type_on(type))
         read(gl, cache.ink.fbo[kFboStrokeH], type < 3 ? 0 : 1, channel[type % 3], w, h, m.styled[type].data.data());
     }
-    read(gl, cache.ink.fbo[kFboStrokeH], 1, GL_BLUE, w, h, m.coverage.data.data());
+    if (p.keep_coverage) read(gl, cache.ink.fbo[kFboStrokeH], 1, GL_BLUE, w, h, m.coverage.data.data());
     if (const std::string e = ink_gl_error(gl, "glReadPixels"); !e.empty()) return Status::internal_error(e);
   }
   // The filters' overflow, reported as detect_ink does (depth first).
@@ -255,7 +255,7 @@ Status detect_ink_gl(Context& ctx, const gbuffer::GBuffer& source, filters::InkM
     }
   }
   for (int type = 0; type < filters::kEdgeTypeCount; ++type) {
-    if (!plan.type_on(type)) continue;
+    if (!plan.type_on(type) || !p.keep_lines) continue;
     const int code = type + 1;
     float* lines = m.lines[type].data.data();
     for (size_t i = 0; i < cls.size(); ++i) lines[i] = (static_cast<int>(cls[i] + 0.5f) & 7) == code ? 1.f : 0.f;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 using namespace inkwell;
 using namespace inkwell::compositor;
 
@@ -87,4 +89,39 @@ TEST(Colorize, PremultipliesColourByCoverage) {
   EXPECT_FLOAT_EQ(out.data[3], 0.5f);
   EXPECT_FLOAT_EQ(out.data[4], 1.0f);
   EXPECT_FLOAT_EQ(out.data[7], 1.0f);
+}
+
+// colorize_stack is successive colorize_over calls in one pass: bit for bit the same image, on
+// layers with zero, partial, full and out-of-range coverage, over a non-trivial start image
+// (overlapping coloured layers, and the zero-coverage skip next to non-zero pixels).
+TEST(ColorizeStack, EqualsSuccessiveColorizeOverBitForBit) {
+  const int w = 37, h = 23;
+  PlaneF start(w, h, 4);
+  for (size_t i = 0; i < start.data.size(); ++i) start.data[i] = static_cast<float>((i * 7919) % 1000) / 1000.f;
+  std::vector<PlaneF> masks;
+  for (int t = 0; t < 4; ++t) {
+    PlaneF m(w, h, 1, 0.f);
+    for (size_t i = 0; i < m.data.size(); ++i) {
+      const size_t k = (i * (3 + t) + static_cast<size_t>(t)) % 11;
+      m.data[i] = k < 5 ? 0.f : k == 10 ? 1.5f : static_cast<float>(k) / 9.f;  // 0, (0, 1], > 1
+    }
+    masks.push_back(m);
+  }
+  const float rgb[4][3] = {{0, 0, 0}, {1, 1, 1}, {0.2f, 0.5f, 0.9f}, {3, -1, 0.5f}};
+  PlaneF expected = start, stacked = start;
+  std::vector<ColorLayer> layers;
+  for (int t = 0; t < 4; ++t) {
+    ASSERT_TRUE(colorize_over(masks[static_cast<size_t>(t)], rgb[t], expected).ok());
+    ColorLayer l;
+    l.coverage = &masks[static_cast<size_t>(t)];
+    for (int c = 0; c < 3; ++c) l.rgb[c] = rgb[t][c];
+    layers.push_back(l);
+  }
+  ASSERT_TRUE(colorize_stack(layers, stacked).ok());
+  EXPECT_EQ(stacked.data, expected.data);
+  EXPECT_NE(stacked.data, start.data);
+  ASSERT_TRUE(colorize_stack({}, stacked).ok());  // no layer: unchanged
+  EXPECT_EQ(stacked.data, expected.data);
+  PlaneF small(3, 3, 1, 0.f);
+  EXPECT_FALSE(colorize_stack({{&small, {0, 0, 0}}}, stacked).ok());  // wrong size: refused
 }

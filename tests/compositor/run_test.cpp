@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <map>
 
 using namespace inkwell;
 using namespace inkwell::compositor;
@@ -133,14 +135,36 @@ TEST(Run, ResultsAreFreedAfterLastConsumer) {
   ASSERT_TRUE(plan.ok());
   Trace trace;
   ASSERT_TRUE(run(*plan, in, &trace).ok());
-  // Sum of everything the nodes allocated vs what was alive at once: the ink node's
-  // masks that nobody consumes are dropped at once, so the peak stays below the sum.
-  size_t total = 0;
-  for (const auto& e : trace.entries) total += e.bytes;
+  // What each node allocated: the beauty pass shares the G-buffer's own plane (nothing), the ink
+  // node keeps its image only (no consumer reads its masks), comp its result.
+  std::map<std::string, size_t> bytes;
+  for (const auto& e : trace.entries) bytes[e.node] = e.bytes;
   const size_t rgba = 64 * 64 * 4 * sizeof(float);
-  EXPECT_GT(total, 3 * rgba);
-  EXPECT_LE(trace.peak_bytes, 3 * rgba);  // beauty + ink image + comp at the very most
+  EXPECT_EQ(bytes.at("beauty"), 0u);
+  EXPECT_EQ(bytes.at("ink"), rgba);
+  EXPECT_EQ(bytes.at("comp"), rgba);
+  EXPECT_LE(trace.peak_bytes, 2 * rgba);  // ink image + comp at the very most
   EXPECT_NE(trace.to_text().find("trace: ink"), std::string::npos);
+}
+
+// Asked for its coverage as well, the ink node keeps it (and still no centre line).
+TEST(Run, InkKeepsTheMasksThatAreRead) {
+  gbuffer::GBuffer gb = test::square_gbuffer(64, 64);
+  RunInputs in;
+  in.gbuffers["frame"] = &gb;
+  auto plan = compile(test::memory_graph(), {"image", "ink"});
+  ASSERT_TRUE(plan.ok());
+  Trace trace;
+  auto res = run(*plan, in, &trace);
+  ASSERT_TRUE(res.ok());
+  const size_t rgba = 64 * 64 * 4 * sizeof(float), mask = 64 * 64 * sizeof(float);
+  for (const auto& e : trace.entries)
+    if (e.node == "ink") {
+      EXPECT_EQ(e.bytes, rgba + mask);
+    }
+  const auto& coverage = *res->outputs.at("ink").plane;
+  ASSERT_EQ(coverage.data.size(), 64u * 64u);
+  EXPECT_GT(*std::max_element(coverage.data.begin(), coverage.data.end()), 0.f);  // the square's outline
 }
 
 TEST(Run, MissingCallerGBufferIsAUsageError) {

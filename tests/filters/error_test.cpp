@@ -6,6 +6,8 @@
 
 #include <cfloat>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "filters_test_util.h"
 
@@ -157,6 +159,54 @@ TEST(InkError, NonFiniteNormalOnASurfaceIsAnInputError) {
   EXPECT_EQ(s.kind(), ErrorKind::Input);
   EXPECT_EQ(s.message(), "ink: normal: sobel: input value nan at pixel (1, 3) channel 0");
   EXPECT_EQ(m.coverage.data, std::vector<float>{0.5f});  // out untouched
+}
+
+// detect_ink's filters run fused, in bands of rows (filters/src/band_filter.h), and fold the finite
+// check into the same pass. The first non-finite value (row-major) must still be the one the
+// plain separable_filter reports on the same plane, whichever band finds it first: the bad
+// pixels below sit in different bands, the later row in the earlier-scheduled band.
+namespace {
+std::string separable_message(const PlaneF& src, const std::vector<float>& ax, const std::vector<float>& ay) {
+  PlaneF out;
+  return inkwell::filters::separable_filter(src, ax, ay, out).message();
+}
+}  // namespace
+
+TEST(InkError, DepthFilterInputAndOverflowAreReportedAtTheFirstPixel) {
+  const int w = 24, h = 70;
+  for (const float tiny : {1e-39f, 3e-39f}) {  // 1/z is inf; 1/z is finite and its 2nd difference overflows
+    PlaneF depth(w, h, 1, 1.f);
+    depth.at(20, 50) = tiny;
+    depth.at(3, 21) = tiny;
+    depth.at(9, 66) = tiny;
+    auto gb = make_gbuffer(w, h, depth, {});
+    InkMasks m;
+    const auto s = inkwell::filters::detect_ink(gb, m, types(true, false, false));
+    ASSERT_EQ(s.kind(), ErrorKind::Input) << s.message();
+    PlaneF inv(w, h, 1);
+    for (size_t i = 0; i < inv.data.size(); ++i) inv.data[i] = 1.0f / depth.data[i];
+    const auto k = inkwell::filters::kernel_weights(inkwell::filters::KernelKind::Sobel3);
+    const std::vector<float> smooth = {0.25f, 0.5f, 0.25f};  // k.smoothing / its sum
+    const std::string expected = separable_message(inv, k.second, smooth);
+    ASSERT_FALSE(expected.empty());
+    EXPECT_EQ(s.message(), "ink: depth: " + expected) << "depth " << tiny;
+  }
+}
+
+TEST(InkError, NormalFilterOverflowIsReportedAtTheFirstPixel) {
+  const int w = 30, h = 70;
+  auto normal = inkwell::test::constant_normals(w, h, 0, 0, 1);
+  normal.at(7, 52, 1) = 2e38f;  // finite, but twice it is not: the smoothing overflows
+  normal.at(12, 40, 0) = 2e38f;
+  auto gb = make_gbuffer(w, h, PlaneF(w, h, 1, 1.f), normal);
+  InkMasks m;
+  const auto s = inkwell::filters::detect_ink(gb, m, types(false, false, true));
+  ASSERT_EQ(s.kind(), ErrorKind::Input) << s.message();
+  // The first check detect_ink makes on normals: the + half along x (spread 2 px), smoothed along y.
+  const auto k = inkwell::filters::kernel_weights(inkwell::filters::KernelKind::Sobel3);
+  const auto halves = inkwell::filters::derivative_halves(k, InkParams{}.crease_span_px);
+  EXPECT_EQ(s.message(), "ink: normal: " + separable_message(normal, halves.plus, k.smoothing));
+  EXPECT_NE(s.message().find("overflowed float"), std::string::npos) << s.message();
 }
 
 // Packed formats refuse what they cannot encode, with the format named.

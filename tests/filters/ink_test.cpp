@@ -711,3 +711,29 @@ TEST(Ink, SemanticsDoNotListPlanesThatAreNotRead) {
   EXPECT_EQ(inkwell::filters::ink_semantics(ink_only({EdgeType::Material}), V{"depth", "material_id", "normal"}),
             (V{"depth", "material_id"}));
 }
+
+// keep_lines / keep_coverage change what is handed back, never the styled masks: the same
+// planes bit for bit with constant and depth-scaled widths, centre lines and union left empty.
+TEST(InkOutputs, DroppingLinesAndCoverageLeavesTheStyledMasksAlone) {
+  const GBuffer gb = inkwell::test::smooth_scene();
+  for (const float ref_depth : {0.f, 5.f}) {
+    InkParams all;
+    all.width_ref_depth = ref_depth;
+    InkParams lean = all;
+    lean.keep_lines = false;
+    lean.keep_coverage = false;
+    InkMasks a, b;
+    ASSERT_TRUE(detect_ink(gb, a, all).ok());
+    ASSERT_TRUE(detect_ink(gb, b, lean).ok());
+    int present = 0;
+    for (int t = 0; t < inkwell::filters::kEdgeTypeCount; ++t) {
+      EXPECT_EQ(a.styled[t].data, b.styled[t].data) << "type " << t << ", ref depth " << ref_depth;
+      EXPECT_TRUE(b.lines[t].empty()) << "type " << t;
+      present += a.lines[t].empty() ? 0 : 1;
+    }
+    EXPECT_GE(present, 3);  // silhouette, border, crease, material at least: the test compares something
+    EXPECT_TRUE(b.coverage.empty());
+    EXPECT_FALSE(a.coverage.empty());
+    EXPECT_EQ(a.notes, b.notes);
+  }
+}

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -224,4 +225,34 @@ TEST(GlInkHardCases, AllHalfValuesAsPlanes) {
 TEST(GlInkHardCases, WideFloatRangeAsPlanes) {
   INKWELL_REQUIRE_SHARED(path, "openexr-images/TestImages/WideFloatRange.exr");
   exr_as_planes(path, {"G"});
+}
+
+// keep_lines / keep_coverage on the GL backend: the same styled masks as with everything kept
+// (and as the CPU's lean call), no centre line and no union handed back.
+TEST(GlInkHardCases, DroppingLinesAndCoverageLeavesTheStyledMasksAlone) {
+  inkwell::gl::Context* ctx = inkwell::test::ink_test_context();
+  ASSERT_NE(ctx, nullptr);
+  const GBuffer gb = inkwell::test::smooth_scene();
+  InkParams all, lean;
+  lean.keep_lines = false;
+  lean.keep_coverage = false;
+  filters::InkMasks gl_all, gl_lean, cpu_lean;
+  ASSERT_TRUE(inkwell::gl::detect_ink_gl(*ctx, gb, gl_all, all).ok());
+  ASSERT_TRUE(inkwell::gl::detect_ink_gl(*ctx, gb, gl_lean, lean).ok());
+  ASSERT_TRUE(filters::detect_ink(gb, cpu_lean, lean).ok());
+  int present = 0;
+  for (int t = 0; t < filters::kEdgeTypeCount; ++t) {
+    EXPECT_EQ(gl_lean.styled[t].data, gl_all.styled[t].data) << "type " << t;
+    EXPECT_TRUE(gl_lean.lines[t].empty()) << "type " << t;
+    EXPECT_EQ(gl_lean.styled[t].empty(), cpu_lean.styled[t].empty()) << "type " << t;
+    if (gl_lean.styled[t].empty()) continue;
+    ++present;
+    float diff = 0;
+    for (size_t i = 0; i < gl_lean.styled[t].data.size(); ++i)
+      diff = std::max(diff, std::fabs(gl_lean.styled[t].data[i] - cpu_lean.styled[t].data[i]));
+    EXPECT_LE(diff, 1e-6f) << "type " << t;  // tolerance 1 of tests/gl_ink/README.md
+  }
+  EXPECT_GE(present, 3);
+  EXPECT_TRUE(gl_lean.coverage.empty());
+  EXPECT_FALSE(gl_all.coverage.empty());
 }

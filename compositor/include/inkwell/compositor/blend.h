@@ -6,6 +6,8 @@
 // transparent pixel stays transparent. Cost: one pass, O(pixels).
 #pragma once
 
+#include <vector>
+
 #include <inkwell/gbuffer/plane.h>
 #include <inkwell/gbuffer/status.h>
 
@@ -27,5 +29,15 @@ Status colorize(const PlaneF& coverage, const float rgb[3], PlaneF& out);
 /// image = colorize(coverage, rgb) over image, in place: the same arithmetic (bit for bit)
 /// without the two temporary RGBA planes (2 x 33 MB at 1080p), for stacking many layers.
 Status colorize_over(const PlaneF& coverage, const float rgb[3], PlaneF& image);
+
+/// One coloured layer of colorize_stack: a coverage mask (1 channel, the image's size) and its colour.
+struct ColorLayer {
+  const PlaneF* coverage = nullptr;
+  float rgb[3] = {0, 0, 0};
+};
+/// colorize_over of each layer in turn (the first is the lowest), in one pass over the image:
+/// the same arithmetic per pixel, bit for bit, reading and writing the RGBA image once instead
+/// of once per layer.
+Status colorize_stack(const std::vector<ColorLayer>& layers, PlaneF& image);
 
 }  // namespace inkwell::compositor

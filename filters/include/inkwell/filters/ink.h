@@ -54,6 +54,9 @@ struct InkParams {
   float border_facing = 0.5f;  // |N.V| at or above which a same-object silhouette is a border; [0, 1]
   float width_px = 2.f;      // line width in pixels; [0.5, 64]. Cost grows with width (distance transform is O(pixels))
   float width_ref_depth = 0; // > 0: width scales as width_px * width_ref_depth / depth (thinner far away); 0 = constant
+  // What to hand back (memory, not accuracy: the styled masks are the same either way).
+  bool keep_lines = true;     // fill InkMasks::lines; false frees each type's centre line once styled (4 planes less at peak)
+  bool keep_coverage = true;  // fill InkMasks::coverage; false leaves it empty
 };
 Status validate(const InkParams& p);
 
@@ -67,7 +70,7 @@ struct InkMasks {
   PlaneF lines[kEdgeTypeCount];
   /// Styled coverage per type (width and anti-aliasing applied), same emptiness as lines.
   PlaneF styled[kEdgeTypeCount];
-  PlaneF coverage;  ///< styled union of all types
+  PlaneF coverage;  ///< styled union of all types; empty when InkParams::keep_coverage is false
   std::vector<std::string> notes;  ///< e.g. "border: off (no camera intrinsics)"
 };
 
@@ -85,8 +88,9 @@ Status find_ink_planes(const gbuffer::GBuffer& gb, const InkParams& p, InkPlanes
 /// gb.valid is empty (all surface) or width x height x 1; else detect_ink's Input error. O(1).
 Status check_valid_mask(const gbuffer::GBuffer& gb);
 
-/// Cost: a few separable filter passes (1/z: 2, normals: 4 x 3 channels) plus O(pixels)
-/// classification and one distance transform per enabled type.
+/// Cost: O(pixels). The depth and normal filters (1/z: 2, normals: 4 x 3 channels, the kernels
+/// of kernels.h) run fused with their classification in bands of rows that stay in cache
+/// (filters/src/band_filter.h); then O(pixels) priority and one stroke per enabled type.
 Status detect_ink(const gbuffer::GBuffer& gb, InkMasks& out, const InkParams& p = {});
 
 }  // namespace inkwell::filters

@@ -1,5 +1,6 @@
-// Edge kernels, defined once: the OpenCV path passes these weights to
-// sepFilter2D, the GLSL path (later) receives the same numbers as uniforms.
+// Edge kernels, defined once: sobel() and separable_filter() pass these weights to OpenCV's
+// sepFilter2D, detect_ink's fused band filters (filters/src/band_filter.h) and the GLSL path
+// (uniforms) use the same numbers.
 //
 // Every kernel is separable: derivative taps along the filtered axis, smoothing
 // taps across it. `step_response` is the largest response of the kernel to a unit
