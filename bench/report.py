@@ -93,16 +93,19 @@ class Report:
             self.md.append(text.strip() + "\n")
 
     # --- knobs through `inkwell sweep`: F1 and in-memory ink time per value, per scene -----
-    def sweep_knob(self, key, values, title, note):
+    def sweep_knob(self, key, values, title, note, warm_each=False):
         rows, per_value = [], {v: [] for v in values}
         for name, d in self.scenes():
             metrics = os.path.join(self.tmp, "sweep_%s_%s.csv" % (key.replace(".", "_"), name))
             # The first combination of a sweep pays one-time costs (thread pools, first-touch
-            # pages): a warm-up copy of the first value goes first and is dropped.
+            # pages): a warm-up copy of the first value goes first and is dropped. warm_each:
+            # every value pays its own (the GL backend makes a context and builds programs), so
+            # all values run once as warm-up first.
+            warm = values if warm_each else [values[0]]
             run([self.cli, "sweep", os.path.join(d, "gbuffer.exr"), "--camera", os.path.join(d, "camera.json"),
-                 "--vary", "%s=%s" % (key, ",".join([values[0]] + values)), "-o", os.path.join(self.tmp, "sheet.png"),
+                 "--vary", "%s=%s" % (key, ",".join(warm + values)), "-o", os.path.join(self.tmp, "sheet.png"),
                  "--ref", os.path.join(d, "freestyle.png"), "--output", "ink", "--metrics", metrics])
-            for r in read_csv(metrics)[1:]:
+            for r in read_csv(metrics)[len(warm):]:
                 per_value[r[key]].append((float(r["f1"]), float(r["ms"])))
                 rows.append((name, r[key], "%.3f" % float(r["f1"]), "%.1f" % float(r["ms"])))
         summary = []
@@ -254,13 +257,16 @@ class Report:
         t_oiio = timed(["oiiotool", exr, "--ch", ",".join(beauty), "-o", png], 5)
         ours = os.path.join(self.tmp, "ours.png")
         t_ours = timed([self.cli, "composite", exr, "--camera", cam, "-o", ours], 5)
-        # GLSL vs OpenCV: in-memory ink of the same frame by the two backends (sweep, one read).
+        # GLSL vs CPU: in-memory ink of the same frame by the two backends (sweep, one read).
         metrics = os.path.join(self.tmp, "backend_1080p.csv")
-        run([self.cli, "sweep", exr, "--camera", cam, "--vary", "ink.backend=cpu,cpu,gl,cpu,gl", "-o",
+        # Alternating, three each; the first run of each backend is its warm-up (the GL one makes
+        # the context and builds the programs, ~0.4 s) and is dropped.
+        run([self.cli, "sweep", exr, "--camera", cam, "--vary", "ink.backend=cpu,gl,cpu,gl,cpu,gl", "-o",
              os.path.join(self.tmp, "s.png"), "--output", "ink", "--metrics", metrics])
         ms = {}
-        for r in read_csv(metrics)[1:]:  # the first is the warm-up
+        for r in read_csv(metrics):
             ms.setdefault(r["ink.backend"], []).append(float(r["ms"]))
+        ms = {k: v[1:] for k, v in ms.items()}
         gl_ratio = statistics.median(ms["gl"]) / statistics.median(ms["cpu"])
         # Threads: a frame sequence of the same file, on one core vs both.
         seq = os.path.join(self.tmp, "seq")
@@ -297,13 +303,13 @@ class Report:
              "no" if ink_ms / floor_ms > 3 else "yes"),
             ("`inkwell composite` whole process vs oiiotool I/O floor", "≤ 1.0×",
              "%.0f ms / %.0f ms = %.2f×" % (t_ours, t_oiio, t_ours / t_oiio), "no" if t_ours / t_oiio > 1 else "yes"),
-            ("GLSL ink (llvmpipe) vs OpenCV ink, in memory", "≤ 2×",
+            ("GLSL ink (llvmpipe) vs CPU ink, in memory", "≤ 2×",
              "%.0f ms / %.0f ms = %.2f×" % (statistics.median(ms["gl"]), statistics.median(ms["cpu"]), gl_ratio),
              "no" if gl_ratio > 2 else "yes"),
             ("%d-frame sequence, 2 cores vs 1 (throughput)" % self.a.frames, "≥ 1.8×",
              "%.1f s / %.1f s = %.2f×" % (t1, t2, t1 / t2), "no" if t1 / t2 < 1.8 else "yes"),
             # Two readings: the whole process, and above the RSS of `inkwell nodes` (the same binary with
-            # its ~280 shared libraries loaded: OIIO's plugins, OpenCV, LLVM through OSMesa), which no
+            # its ~270 shared libraries loaded: OIIO and its plugins, OpenCV; LLVM comes only with a GL context), which no
             # image size changes. The "bytes of the channels it reads" is about data, so the
             # second is the one that scales; both are reported.
             ("peak RSS of the 1080p composite vs bytes of the channels read", "≤ 4×",
@@ -424,7 +430,7 @@ def main():
                                                    "lecture's packed targets (quantize_through)."),
                                       r.format_depth_error())),
         ("kernel", lambda: r.sweep_knob("ink.kernel", ["sobel3", "sobel5", "scharr3", "prewitt3"], "Edge kernel", "")),
-        ("backend", lambda: (r.sweep_knob("ink.backend", ["cpu", "gl"], "Backend: OpenCV vs GLSL (llvmpipe)", ""),
+        ("backend", lambda: (r.sweep_knob("ink.backend", ["cpu", "gl"], "Backend: CPU vs GLSL (llvmpipe)", "", warm_each=True),
                              r.backend_difference())),
         ("supersampling", r.supersampling),
         ("silhouettes", r.silhouettes),

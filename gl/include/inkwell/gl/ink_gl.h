@@ -7,11 +7,12 @@
 // the same notes, priority and thinning rules, the taps of filters::kernel_weights /
 // derivative_halves as uniforms, replicate border (clamped texel fetches == GL_CLAMP_TO_EDGE).
 // Background and invalid pixels are zeroed before any filter (GLSL gives 0 * NaN = NaN where
-// OpenCV skips zero taps), no NaN reaches an output, and detect_ink_gl rescales depths far from
+// the CPU skips zero taps), no NaN reaches an output, and detect_ink_gl rescales depths far from
 // 1 by a power of two (exact) so that no GPU flushes a denormal 1/z to zero (host textures are
-// read as they are: keep depths within [2^-60, 2^60]). Results agree with the CPU up to float
-// rounding of the tap sums (GLSL adds in another order): a test sitting within ~1e-6 relative
-// of its threshold may go the other way. The crease peak is computed in double where the
+// read as they are: keep depths within [2^-60, 2^60]). The tap sums run in the CPU's order
+// (filters/src/band_filter.h); results agree with the CPU up to the rounding of the band test
+// (float here, double there) and of any fused multiply-add a driver makes: a test sitting
+// within ~1e-6 relative of its threshold may go the other way. The crease peak is computed in double where the
 // context has GL_ARB_gpu_shader_fp64 (llvmpipe and softpipe have it; measured bit-identical to
 // the CPU's), else by a float formula (crease lines may then differ where the CPU decides
 // between turns of 1e-16). tests/gl_ink/README.md states the measured tolerances.
