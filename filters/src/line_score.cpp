@@ -1,21 +1,12 @@
 // score_lines: threshold, Zhang-Suen skeletons (OpenCV ximgproc), distance-transform matching.
 // Mirrors shared/tools/ink_score.py step by step (see line_score.h).
-//
-// libopencv_ximgproc is opened with dlopen on the first thinning, not linked: it needs
-// imgcodecs, calib3d and video, which bring GDAL, Poppler, HDF5, GDCM and ~120 other libraries
-// into the process: 46 MiB resident and 0.13 s of start-up (measured: a program linking
-// core + imgproc against one that also links ximgproc) in every `inkwell` process, while only
-// scoring (sweep --ref) ever thins.
 #include <inkwell/filters/line_score.h>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/ximgproc.hpp>  // the declaration the symbol below must match
-
-#include <dlfcn.h>
+#include <opencv2/ximgproc.hpp>
 
 #include <cmath>
-#include <type_traits>
 #include <cstdint>
 #include <new>
 #include <string>
@@ -72,43 +63,8 @@ Status validate(const LineScoreParams& p) {
   return {};
 }
 
-namespace {
-
-using ThinningFn = void (*)(cv::InputArray, cv::OutputArray, int);
-
-struct Thinning {
-  ThinningFn fn = nullptr;
-  std::string error;  // why fn is null
-};
-
-// cv::ximgproc::thinning(InputArray, OutputArray, int), from the library CMake found.
-Thinning open_thinning() {
-  Thinning t;
-  void* handle = dlopen(INKWELL_XIMGPROC_SONAME, RTLD_NOW | RTLD_LOCAL);
-  if (!handle) {
-    const char* why = dlerror();
-    t.error = std::string("cannot load ") + INKWELL_XIMGPROC_SONAME + " (" + (why ? why : "?") +
-              "); on Debian: apt-get install libopencv-contrib-dev";
-    return t;
-  }
-  // The Itanium-mangled name of that declaration; a compile-time check keeps the types in step.
-  static_assert(std::is_same_v<decltype(&cv::ximgproc::thinning), ThinningFn>, "cv::ximgproc::thinning changed");
-  t.fn = reinterpret_cast<ThinningFn>(dlsym(handle, "_ZN2cv8ximgproc8thinningERKNS_11_InputArrayERKNS_12_OutputArrayEi"));
-  if (!t.fn) t.error = std::string(INKWELL_XIMGPROC_SONAME) + " has no cv::ximgproc::thinning";
-  return t;
-}
-
-const Thinning& thinning() {
-  static const Thinning t = open_thinning();  // once per process, thread-safe
-  return t;
-}
-
-}  // namespace
-
-Status thin_zhang_suen(Mask& mask) {
-  if (mask.empty()) return {};
-  const Thinning& thin_fn = thinning();
-  if (!thin_fn.fn) return Status::internal_error("line score: " + thin_fn.error);
+void thin_zhang_suen(Mask& mask) {
+  if (mask.empty()) return;
   // OpenCV's contrib thinning: the very routine ink_score.py calls (cv2.ximgproc.thinning).
   cv::Mat m(mask.height, mask.width, CV_8U);
   for (int y = 0; y < mask.height; ++y) {
@@ -117,13 +73,12 @@ Status thin_zhang_suen(Mask& mask) {
     for (int x = 0; x < mask.width; ++x) dst[x] = src[x] ? 255 : 0;
   }
   cv::Mat thin;
-  thin_fn.fn(m, thin, cv::ximgproc::THINNING_ZHANGSUEN);
+  cv::ximgproc::thinning(m, thin, cv::ximgproc::THINNING_ZHANGSUEN);
   for (int y = 0; y < mask.height; ++y) {
     const auto* src = thin.ptr<std::uint8_t>(y);
     std::uint8_t* dst = mask.row(y);
     for (int x = 0; x < mask.width; ++x) dst[x] = src[x] ? 1 : 0;
   }
-  return {};
 }
 
 Status score_lines(const PlaneF& ours, const PlaneF& ref, LineScore& out, const LineScoreParams& p) {
@@ -144,8 +99,8 @@ Status score_lines(const PlaneF& ours, const PlaneF& ref, LineScore& out, const 
   }
   try {
     Mask so = threshold(ours, p.level), sr = threshold(ref, p.level);
-    INKWELL_TRY(thin_zhang_suen(so));
-    INKWELL_TRY(thin_zhang_suen(sr));
+    thin_zhang_suen(so);
+    thin_zhang_suen(sr);
     s.ours_px = count_set(so);
     s.ref_px = count_set(sr);
     if (s.ours_px) s.precision = static_cast<double>(matched(so, sr, p.tolerance_px)) / static_cast<double>(s.ours_px);

@@ -58,7 +58,7 @@ TEST(LineScore, ThickBarThinsToItsCentreLine) {
   EXPECT_EQ(s.recall, 1.0);     // and the skeleton reaches within 2 px of both shortened ends
   Mask m(80, 30, 1, 0);
   for (size_t i = 0; i < m.data.size(); ++i) m.data[i] = bar.data[i] > 0.5f;
-  ASSERT_TRUE(inkwell::filters::thin_zhang_suen(m).ok());
+  inkwell::filters::thin_zhang_suen(m);
   for (int x = 0; x < 80; ++x) {  // 1 px wide: at most one pixel per column
     int n = 0;
     for (int y = 0; y < 30; ++y) n += m.at(x, y);

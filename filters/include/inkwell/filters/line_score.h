@@ -38,9 +38,8 @@ Status validate(const LineScoreParams& p);
 
 /// Thin `mask` (nonzero = set, 1 channel, modified in place) to a 1-px skeleton, exactly as
 /// cv::ximgproc::thinning(THINNING_ZHANGSUEN). Cost: O(pixels * iterations), iterations ~ half
-/// the thickest line. Internal error when libopencv_ximgproc cannot be loaded (it is opened on
-/// first use, not linked: see line_score.cpp).
-Status thin_zhang_suen(Mask& mask);
+/// the thickest line.
+void thin_zhang_suen(Mask& mask);
 
 /// Score `ours` against `ref` (see above). Errors: params or channel count (Usage), size
 /// mismatch (Usage, naming both sizes). Cost: O(pixels * thinning iterations) + two distance transforms.
