@@ -19,6 +19,10 @@ include(GNUInstallDirs)
 # only (third-party headers come in as SYSTEM through their imported targets).
 function(inkwell_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  # No code here reads the floating-point exception flags. Without this GCC keeps every float
+  # select (clamps, masks) as a branch, so their loops do not vectorise; values are unchanged
+  # (no reassociation, no contraction: this is not -ffast-math). Clang assumes it already.
+  target_compile_options(${target} PRIVATE -fno-trapping-math)
   if(INKWELL_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

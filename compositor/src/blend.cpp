@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <cstdint>
+#include <cstring>
 #include <string>
 
 #include <tbb/blocked_range.h>
@@ -26,7 +28,12 @@ Status check_rgba_pair(const char* op, const PlaneF& a, const PlaneF& b) {
 
 // Finite inputs can still overflow (a chain of multiplies, over of two huge values); a result
 // saturates at +-FLT_MAX instead of becoming Inf, and so never NaN further down the graph.
-float saturate(float v) { return std::clamp(v, -FLT_MAX, FLT_MAX); }
+// std::clamp's result, by value: its reference form keeps GCC from vectorising the loops.
+float clamp_value(float v, float lo, float hi) {
+  const float t = v < lo ? lo : v;
+  return hi < t ? hi : t;
+}
+float saturate(float v) { return clamp_value(v, -FLT_MAX, FLT_MAX); }
 
 // body(i) for i in [0, n), in parallel chunks (TBB): every op here is per pixel, independent.
 template <class Body>
@@ -107,6 +114,33 @@ Status colorize_over(const PlaneF& coverage, const float rgb[3], PlaneF& image) 
   return {};
 }
 
+namespace {
+// colorize_over's arithmetic on `count` pixels: o = saturate(rgb a + o (1 - a)), alpha likewise.
+// Branch-free and a plain function, so that the pixel loop vectorises.
+void colorize_span(const float* coverage, const float rgb[3], size_t count, float* o) {
+  const float r = rgb[0], g = rgb[1], b = rgb[2];
+  for (size_t i = 0; i < count; ++i) {
+    const float a = clamp_value(coverage[i], 0.0f, 1.0f);
+    const float k = 1.0f - a;
+    float* p = o + i * 4;
+    p[0] = saturate(r * a + p[0] * k);
+    p[1] = saturate(g * a + p[1] * k);
+    p[2] = saturate(b * a + p[2] * k);
+    p[3] = saturate(a + p[3] * k);
+  }
+}
+// True when some coverage[0..count) is not +0 (NaN included): an OR of the bits, vectorised.
+bool any_coverage(const float* coverage, size_t count) {
+  std::uint32_t acc = 0;
+  for (size_t i = 0; i < count; ++i) {
+    std::uint32_t bits;
+    std::memcpy(&bits, coverage + i, sizeof bits);
+    acc |= bits;
+  }
+  return acc != 0;
+}
+}  // namespace
+
 Status colorize_stack(const std::vector<ColorLayer>& layers, PlaneF& image) {
   if (image.channels != 4) return Status::internal_error("colorize_stack: image must be RGBA");
   for (const ColorLayer& l : layers) {
@@ -115,16 +149,19 @@ Status colorize_stack(const std::vector<ColorLayer>& layers, PlaneF& image) {
       return Status::internal_error("colorize_stack: each coverage must be 1 channel of the image's size");
     }
   }
-  for_each_index(image.pixel_count(), [&](size_t i) {
-    float* o = &image.data[i * 4];
-    for (const ColorLayer& l : layers) {
-      const float a = std::clamp(l.coverage->data[i], 0.0f, 1.0f);
-      // Most pixels carry no ink: o = saturate(0 + o * 1) = o for the finite o here, so the
-      // layer is skipped with the same result.
-      if (a == 0.0f) continue;
-      const float f[4] = {l.rgb[0] * a, l.rgb[1] * a, l.rgb[2] * a, a};
-      const float k = 1.0f - f[3];
-      for (int c = 0; c < 4; ++c) o[c] = saturate(f[c] + o[c] * k);
+  // Spans of pixels in parallel; within a span (4 KiB of image, in L1), layer after layer, so
+  // each pixel still sees the layers in order. Most of an image carries no ink: a layer whose
+  // coverage is +0 over the whole span leaves it as it is (o = saturate(0 + o * 1) = o for the
+  // finite o here) and is skipped.
+  constexpr size_t kSpan = 256;
+  const size_t n = image.pixel_count();
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, (n + kSpan - 1) / kSpan, 64), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t s = r.begin(); s != r.end(); ++s) {
+      const size_t begin = s * kSpan, count = std::min(kSpan, n - begin);
+      for (const ColorLayer& l : layers) {
+        const float* c = l.coverage->data.data() + begin;
+        if (any_coverage(c, count)) colorize_span(c, l.rgb, count, image.data.data() + begin * 4);
+      }
     }
   });
   return {};

@@ -31,6 +31,16 @@ void for_each_band(int height, int rows, const Body& body) {
 }
 inline int band_count(int height, int rows) { return (height + rows - 1) / rows; }
 
+/// f where `keep`, else +0, by a bit mask: no branch (GCC 12 does not if-convert these selects)
+/// and no NaN * 0, so that the loops using it vectorise.
+inline float kept_or_zero(float f, bool keep) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  bits &= 0u - static_cast<std::uint32_t>(keep);
+  std::memcpy(&f, &bits, sizeof f);
+  return f;
+}
+
 /// One nonzero filter tap: weight times the sample `offset` pixels away.
 struct Tap {
   int offset;
@@ -45,26 +55,84 @@ inline std::vector<Tap> taps_of(const std::vector<float>& weights) {
   return taps;
 }
 
+namespace band_detail {
+/// dst[e] = sum over i in [0, N), in order, of w[i] * src[i][e]: one pass with the sum in a
+/// register (N is fixed, so the tap loop unrolls and the pixel loop vectorises).
+template <int N>
+void weighted_sum_n(const float* const* src, const float* w, size_t n, float* dst) {
+  const float* s[N];
+  float wt[N];
+  for (int i = 0; i < N; ++i) {
+    s[i] = src[i];
+    wt[i] = w[i];
+  }
+  for (size_t e = 0; e < n; ++e) {
+    float acc = 0.f;
+    for (int i = 0; i < N; ++i) acc += wt[i] * s[i][e];
+    dst[e] = acc;
+  }
+}
+}  // namespace band_detail
+
+/// dst[e] = sum over i in [0, count), in order and starting from 0, of w[i] * src[i][e], e in
+/// [0, n): the rounding of successive `dst += w * src` passes, in one pass. The kernels of
+/// kernels.h have 1 to 5 nonzero taps; more fall back to the successive passes.
+inline void weighted_sum(const float* const* src, const float* w, int count, size_t n, float* dst) {
+  switch (count) {
+    case 1: return band_detail::weighted_sum_n<1>(src, w, n, dst);
+    case 2: return band_detail::weighted_sum_n<2>(src, w, n, dst);
+    case 3: return band_detail::weighted_sum_n<3>(src, w, n, dst);
+    case 4: return band_detail::weighted_sum_n<4>(src, w, n, dst);
+    case 5: return band_detail::weighted_sum_n<5>(src, w, n, dst);
+    default:
+      std::fill(dst, dst + n, 0.f);
+      for (int i = 0; i < count; ++i)
+        for (size_t e = 0; e < n; ++e) dst[e] += w[i] * src[i][e];
+  }
+}
+
+/// Taps row_taps / column_taps gather on the stack. A filter of kernels.h has at most 2 r span + 1
+/// = 33 weights (radius 2, span 8); a longer list is summed pass by pass, with the same rounding.
+inline constexpr size_t kMaxTaps = 64;
+
 /// dst[e] = sum over taps, in order, of weight * src[e + channels * offset], e in [0, n).
 /// src is pixel 0 of a row padded by at least max |offset| pixels on each side.
 inline void row_taps(const float* src, int channels, size_t n, const std::vector<Tap>& taps, float* dst) {
-  std::fill(dst, dst + n, 0.f);
-  for (const Tap& t : taps) {
-    const float* s = src + static_cast<std::ptrdiff_t>(channels) * t.offset;
-    const float wt = t.weight;
-    for (size_t e = 0; e < n; ++e) dst[e] += wt * s[e];
+  const float* rows[kMaxTaps];
+  float w[kMaxTaps];
+  if (taps.size() > kMaxTaps) {
+    std::fill(dst, dst + n, 0.f);
+    for (const Tap& t : taps)
+      for (size_t e = 0; e < n; ++e) dst[e] += t.weight * src[e + static_cast<std::ptrdiff_t>(channels) * t.offset];
+    return;
   }
+  const int count = static_cast<int>(taps.size());
+  for (int i = 0; i < count; ++i) {
+    rows[i] = src + static_cast<std::ptrdiff_t>(channels) * taps[static_cast<size_t>(i)].offset;
+    w[i] = taps[static_cast<size_t>(i)].weight;
+  }
+  weighted_sum(rows, w, count, n, dst);
 }
 
 /// dst[e] = sum over taps, in order, of weight * row_at(y + offset)[e], e in [0, n).
 template <class RowAt>
 void column_taps(const RowAt& row_at, int y, size_t n, const std::vector<Tap>& taps, float* dst) {
-  std::fill(dst, dst + n, 0.f);
-  for (const Tap& t : taps) {
-    const float* s = row_at(y + t.offset);
-    const float wt = t.weight;
-    for (size_t e = 0; e < n; ++e) dst[e] += wt * s[e];
+  const float* rows[kMaxTaps];
+  float w[kMaxTaps];
+  if (taps.size() > kMaxTaps) {
+    std::fill(dst, dst + n, 0.f);
+    for (const Tap& t : taps) {
+      const float* s = row_at(y + t.offset);
+      for (size_t e = 0; e < n; ++e) dst[e] += t.weight * s[e];
+    }
+    return;
   }
+  const int count = static_cast<int>(taps.size());
+  for (int i = 0; i < count; ++i) {
+    rows[i] = row_at(y + taps[static_cast<size_t>(i)].offset);
+    w[i] = taps[static_cast<size_t>(i)].weight;
+  }
+  weighted_sum(rows, w, count, n, dst);
 }
 
 /// The first non-finite value of a plane (row-major, then channel), found band by band.

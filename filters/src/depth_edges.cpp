@@ -12,6 +12,25 @@
 
 namespace inkwell::filters::detail {
 
+namespace {
+
+// o[x] = 1/z of a surface pixel, else 0. The division is unconditional so that the select
+// vectorises (1/0 and 1/background are computed and dropped).
+void inverse_depth_row(const float* z, const std::uint8_t* v, int w, float* o) {
+  for (int x = 0; x < w; ++x) o[x] = kept_or_zero(1.0f / z[x], (v[x] != 0) & (z[x] > 0));
+}
+
+// cand[x] = 1 where dxx or dyy is below -depth_rel / z: a necessary condition of a kept pixel
+// (see `kept` below), tested vectorised so that the exact test runs on candidates only.
+void candidates_row(const float* dxx, const float* dyy, const float* inv, float depth_rel, int w, std::int32_t* cand) {
+  for (int x = 0; x < w; ++x) {
+    const float t = -depth_rel * inv[x];
+    cand[x] = (dxx[x] < t) | (dyy[x] < t);
+  }
+}
+
+}  // namespace
+
 Status depth_jumps(const PlaneF& depth, const Mask& valid, const Mask& footprint, const SeparableKernel& k,
                    float depth_rel, PlaneF& lines) {
   const int w = depth.width, h = depth.height;
@@ -43,7 +62,7 @@ Status depth_jumps(const PlaneF& depth, const Mask& valid, const Mask& footprint
       const float* z = depth.row(y);
       const std::uint8_t* v = valid.row(y);
       float* o = &inv[static_cast<size_t>(y - i0) * n];
-      for (int x = 0; x < w; ++x) o[x] = v[x] && z[x] > 0 ? 1.0f / z[x] : 0.f;
+      inverse_depth_row(z, v, w, o);
       if (y >= y0 && y < y1) note_non_finite(o, n, static_cast<size_t>(y) * n, f[kInput]);
     }
     auto inv_row = [&](int yy) { return &inv[static_cast<size_t>(std::clamp(yy, 0, h - 1) - i0) * n]; };
@@ -101,11 +120,14 @@ Status depth_jumps(const PlaneF& depth, const Mask& valid, const Mask& footprint
       }
       return true;
     };
+    std::vector<std::int32_t> cand(n);
     for (int y = y0; y < y1; ++y) {
+      candidates_row(&dxx[static_cast<size_t>(y - y0) * n], &dyy[static_cast<size_t>(y - d0) * n], inv_row(y),
+                     depth_rel, w, cand.data());
       const std::uint8_t* fp = footprint.row(y);
       float* o = lines.row(y);
       for (int x = 0; x < w; ++x)
-        if (fp[x] && (kept(x, y, 1, 0) || kept(x, y, 0, 1))) o[x] = 1.f;
+        if (cand[x] && fp[x] && (kept(x, y, 1, 0) || kept(x, y, 0, 1))) o[x] = 1.f;
     }
   });
   for (int check = 0; check < kChecks; ++check) {

@@ -1,6 +1,7 @@
 // detect_ink: validity, the five edge classifiers, priorities, styling.
 #include <inkwell/filters/ink.h>
 
+#include "band_filter.h"
 #include "ink_internal.h"
 
 #include <algorithm>
@@ -61,6 +62,16 @@ bool has(const std::vector<std::string>& list, const char* s) {
 }
 
 constexpr size_t idx(EdgeType t) { return static_cast<size_t>(t); }
+
+// One row of one type's line in priority order: zeroed where a higher type already took the
+// pixel, and its own pixels then taken (taken is 0 or 1). Branch-free, so that it vectorises.
+void keep_untaken(float* line, float* taken, int w) {
+  for (int x = 0; x < w; ++x) {
+    const float v = line[x], t = taken[x];
+    line[x] = t > 0 ? 0.f : v;
+    taken[x] = v > 0 ? 1.f : t;
+  }
+}
 
 }  // namespace
 
@@ -207,13 +218,11 @@ Status detect_ink(const gbuffer::GBuffer& source, InkMasks& out, const InkParams
     std::vector<float*> present;
     for (PlaneF& l : m.lines)
       if (!l.empty()) present.push_back(l.data.data());
-    detail::for_each_row(h, [&](int y) {
-      for (size_t i = static_cast<size_t>(y) * w; i < static_cast<size_t>(y + 1) * w; ++i) {
-        bool taken = false;
-        for (float* l : present) {
-          if (taken) l[i] = 0.f;
-          else if (l[i] > 0) taken = true;
-        }
+    detail::for_each_band(h, detail::kBandRows, [&](int, int y0, int y1) {
+      std::vector<float> taken(static_cast<size_t>(w));
+      for (int y = y0; y < y1; ++y) {
+        std::fill(taken.begin(), taken.end(), 0.f);
+        for (float* l : present) keep_untaken(l + static_cast<size_t>(y) * w, taken.data(), w);
       }
     });
 

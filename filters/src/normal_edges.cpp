@@ -33,32 +33,89 @@ void masked_padded_row(const PlaneF& normal, const Mask& valid, int y, int pad, 
   const int w = normal.width, stride = w + 2 * pad;
   const float* n = normal.row(y);
   const std::uint8_t* v = valid.row(y);
-  for (int c = 0; c < 3; ++c) {
-    float* o = &out[static_cast<size_t>(c) * stride + pad];
-    for (int x = 0; x < w; ++x) o[x] = v[x] ? n[static_cast<size_t>(x) * 3 + c] : 0.f;
+  float* o0 = &out[static_cast<size_t>(pad)];
+  float* o1 = o0 + stride;
+  float* o2 = o1 + stride;
+  for (int x = 0; x < w; ++x) {
+    const bool on = v[x] != 0;
+    o0[x] = kept_or_zero(n[static_cast<size_t>(x) * 3], on);
+    o1[x] = kept_or_zero(n[static_cast<size_t>(x) * 3 + 1], on);
+    o2[x] = kept_or_zero(n[static_cast<size_t>(x) * 3 + 2], on);
+  }
+  for (float* o : {o0, o1, o2})
     for (int i = 1; i <= pad; ++i) {
       o[-i] = o[0];
       o[w - 1 + i] = o[w - 1];
     }
-  }
 }
 
-// The band test along one axis for a row: 1 where the footprint holds and A.B < cos(t) |A| |B|,
-// A and B planar rows (x | y | z). Double (the products of floats are exact there), without the
-// square root: for cos(t) >= 0 the test is A.B < 0 or (A.B)^2 < cos^2 |A|^2 |B|^2, for cos(t) < 0
-// it is A.B < 0 and (A.B)^2 > cos^2 |A|^2 |B|^2. A zero side (cannot happen inside a valid
-// footprint of unit normals) compares as no crease.
-void band_test(const float* a, const float* b, const std::uint8_t* footprint, int w, double cos_t, std::uint8_t* out) {
+// The band test along one axis at pixel x, in double (the products of floats are exact there),
+// without the square root: for cos(t) >= 0 the test is A.B < 0 or (A.B)^2 < cos^2 |A|^2 |B|^2, for
+// cos(t) < 0 it is A.B < 0 and (A.B)^2 > cos^2 |A|^2 |B|^2. A zero side (cannot happen inside a
+// valid footprint of unit normals) compares as no crease. This is the reference decision.
+bool turned_exact(const float* a, const float* b, int w, int x, double c2, bool acute) {
+  const double ax = a[x], ay = a[w + x], az = a[2 * w + x], bx = b[x], by = b[w + x], bz = b[2 * w + x];
+  const double dot = ax * bx + ay * by + az * bz;
+  const double la = ax * ax + ay * ay + az * az, lb = bx * bx + by * by + bz * bz;
+  const double far = c2 * la * lb, dot2 = dot * dot;
+  const bool turned = acute ? (dot < 0) | (dot2 < far) : (dot < 0) & (dot2 > far);
+  return (la > 0) & (lb > 0) & turned;
+}
+
+// Margin, relative to |A|^2 |B|^2, outside which the float test decides as the double one: the
+// float sums are within 3 ulp (3.6e-7) of |A||B| and the squares within ~16 ulp (1e-6) of
+// |A|^2 |B|^2, 100x below this. Inside it (an angle within ~0.01 deg of the threshold or of
+// 90 deg, or magnitudes float cannot square) the pixel is decided in double.
+constexpr float kFloatMargin = 1e-4f;
+
+// Scratch of band_test: int32 lanes, so that the float pass vectorises (GCC 12 does not mix
+// float and byte lanes in one loop).
+struct BandScratch {
+  std::vector<std::int32_t> turned, sure;
+  std::vector<std::uint8_t> unsure;
+  explicit BandScratch(int w)
+      : turned(static_cast<size_t>(w)), sure(static_cast<size_t>(w)), unsure(static_cast<size_t>(w)) {}
+};
+
+// The band test along one axis for a row: out[x] = 1 where the footprint holds and the normals
+// turned (turned_exact's decision, bit for bit). A vectorised float pass decides every pixel
+// outside kFloatMargin; the few others are redone in double.
+template <bool kAcute>
+void band_test(const float* a, const float* b, const std::uint8_t* footprint, int w, double cos_t, std::uint8_t* out,
+               BandScratch& scratch) {
   const double c2 = cos_t * cos_t;
-  const bool acute = cos_t >= 0;
+  const float c2f = static_cast<float>(c2);
+  const float m = kFloatMargin, m2 = kFloatMargin * kFloatMargin;
+  std::int32_t* turned = scratch.turned.data();
+  std::int32_t* sure = scratch.sure.data();
+  std::uint8_t* unsure = scratch.unsure.data();
   for (int x = 0; x < w; ++x) {
-    const double ax = a[x], ay = a[w + x], az = a[2 * w + x], bx = b[x], by = b[w + x], bz = b[2 * w + x];
-    const double dot = ax * bx + ay * by + az * bz;
-    const double la = ax * ax + ay * ay + az * az, lb = bx * bx + by * by + bz * bz;
-    const double far = c2 * la * lb, dot2 = dot * dot;
-    const bool turned = acute ? (dot < 0) | (dot2 < far) : (dot < 0) & (dot2 > far);
-    out[x] = static_cast<std::uint8_t>((footprint[x] != 0) & (la > 0) & (lb > 0) & turned);
+    const float ax = a[x], ay = a[w + x], az = a[2 * w + x], bx = b[x], by = b[w + x], bz = b[2 * w + x];
+    const float dot = ax * bx + ay * by + az * bz;
+    const float la = ax * ax + ay * ay + az * az, lb = bx * bx + by * by + bz * bz;
+    const float s = la * lb, dot2 = dot * dot, far = c2f * s;
+    turned[x] = kAcute ? (dot < 0) | (dot2 < far) : (dot < 0) & (dot2 > far);
+    // Unsure: a side too small or too large to square in float (or not finite), A.B near 0, or
+    // (A.B)^2 near cos^2 |A|^2 |B|^2.
+    const float gap = dot2 - far;
+    sure[x] = (la > 1e-18f) & (lb > 1e-18f) & (s < 1e30f) & (dot2 > m2 * s) & ((gap > m * s) | (gap < -m * s));
   }
+  unsigned any_unsure = 0;
+  for (int x = 0; x < w; ++x) {
+    const std::uint8_t on = footprint[x] != 0;
+    out[x] = on & static_cast<std::uint8_t>(turned[x]);
+    unsure[x] = on & static_cast<std::uint8_t>(sure[x] ^ 1);
+    any_unsure |= unsure[x];
+  }
+  if (!any_unsure) return;
+  for (int x = 0; x < w; ++x)
+    if (unsure[x]) out[x] = static_cast<std::uint8_t>(turned_exact(a, b, w, x, c2, kAcute));
+}
+
+void band_test(const float* a, const float* b, const std::uint8_t* footprint, int w, double cos_t, std::uint8_t* out,
+               BandScratch& scratch) {
+  if (cos_t >= 0) band_test<true>(a, b, footprint, w, cos_t, out, scratch);
+  else band_test<false>(a, b, footprint, w, cos_t, out, scratch);
 }
 
 // The first non-finite value of a planar row of pixel row y, in value-index (interleaved) order.
@@ -120,6 +177,7 @@ Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footp
     std::vector<float> across(static_cast<size_t>(s1 - s0) * n), xplus(static_cast<size_t>(p1 - p0) * n),
         xminus(xplus.size()), ax(n), bx(n), ay(n), by(n);
     std::vector<std::uint8_t> band_x(static_cast<size_t>(w)), band_y(static_cast<size_t>(w));
+    BandScratch scratch(w);
     for (int y = s0; y < s1; ++y) {
       masked_padded_row(normal, valid, y, rs, padded);
       for (int c = 0; c < 3; ++c) {
@@ -154,8 +212,8 @@ Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footp
       note_non_finite_planar(bx.data(), w, y, f[kMinusX]);
       note_non_finite_planar(ay.data(), w, y, f[kPlusY]);
       note_non_finite_planar(by.data(), w, y, f[kMinusY]);
-      band_test(ax.data(), bx.data(), footprint.row(y), w, cos_t, band_x.data());
-      band_test(ay.data(), by.data(), footprint.row(y), w, cos_t, band_y.data());
+      band_test(ax.data(), bx.data(), footprint.row(y), w, cos_t, band_x.data(), scratch);
+      band_test(ay.data(), by.data(), footprint.row(y), w, cos_t, band_y.data(), scratch);
       float* o = out.row(y);
       for (int x = 0; x < w; ++x) {
         if (!(band_x[x] | band_y[x])) continue;

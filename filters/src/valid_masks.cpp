@@ -8,6 +8,14 @@
 
 namespace inkwell::filters::detail {
 
+namespace {
+// m[x] = min(m[x], s[x]): a plain function, so that n is a local the byte stores cannot alias
+// (inside a lambda it is read through the closure, and the loop would not vectorise).
+void min_into(std::uint8_t* m, const std::uint8_t* s, int n) {
+  for (int x = 0; x < n; ++x) m[x] = std::min(m[x], s[x]);
+}
+}  // namespace
+
 Mask erode_box(const Mask& valid, int radius) {
   const int w = valid.width, h = valid.height;
   // Separable: the min over a box is the min over columns of the min over rows. Each pass is
@@ -19,18 +27,12 @@ Mask erode_box(const Mask& valid, int radius) {
     std::copy(valid.row(y), valid.row(y) + w, padded.begin() + radius);
     std::uint8_t* m = rows.row(y);
     std::copy(padded.begin(), padded.begin() + w, m);
-    for (int i = 1; i <= 2 * radius; ++i) {
-      const std::uint8_t* s = padded.data() + i;
-      for (int x = 0; x < w; ++x) m[x] = std::min(m[x], s[x]);
-    }
+    for (int i = 1; i <= 2 * radius; ++i) min_into(m, padded.data() + i, w);
   });
   for_each_row(h, [&](int y) {
     std::uint8_t* m = out.row(y);
     std::fill(m, m + w, std::uint8_t{1});
-    for (int j = std::max(0, y - radius); j <= std::min(h - 1, y + radius); ++j) {
-      const std::uint8_t* s = rows.row(j);
-      for (int x = 0; x < w; ++x) m[x] = std::min(m[x], s[x]);
-    }
+    for (int j = std::max(0, y - radius); j <= std::min(h - 1, y + radius); ++j) min_into(m, rows.row(j), w);
   });
   return out;
 }
@@ -40,11 +42,11 @@ PlaneF background_boundary(const Mask& valid, const Mask& box1) {
   // Neighbours outside the image are not background (box1 counts them as surface): the image
   // border is not a silhouette.
   PlaneF out(w, h, 1);
-  for_each_row(h, [&](int y) {
+  for_each_row(h, [&out, &valid, &box1, w](int y) {
     const std::uint8_t* v = valid.row(y);
     const std::uint8_t* b = box1.row(y);
     float* o = out.row(y);
-    for (int x = 0; x < w; ++x) o[x] = v[x] && !b[x] ? 1.f : 0.f;
+    for (int x = 0; x < w; ++x) o[x] = static_cast<float>((v[x] != 0) & (b[x] == 0));
   });
   return out;
 }

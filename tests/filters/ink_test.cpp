@@ -316,6 +316,51 @@ TEST(InkCrease, Sobel5MatchesTheDoubleReference) {
     }
 }
 
+// Angles within 1e-6 deg of the threshold: the band test's float pass cannot decide them (its
+// margin is 1e-4 of |A|^2 |B|^2, ~0.007 deg), so they are decided in double and must match the
+// double reference. The normals are integer vectors (a, 0, b) with a / b close to tan 60 deg
+// beside (0, 0, 1): the integer kernel weights then sum them exactly in float, so the filter's A
+// and B are the reference's, and cos(A, B) - cos 60 = b / |(a, b)| - 1/2 is known in double
+// (5e-10 .. 2e-8 here, both signs). With the double step removed, these pixels misdraw.
+TEST(InkCrease, AnglesAtTheThresholdAreDecidedInDouble) {
+  struct Pair {
+    int a, b;
+  };
+  std::vector<Pair> pairs;
+  for (int b = 100; b < 12000; ++b)
+    for (int a : {static_cast<int>(std::floor(b * std::sqrt(3.0))), static_cast<int>(std::ceil(b * std::sqrt(3.0)))}) {
+      const double margin = std::abs(b / std::hypot(double(a), double(b)) - 0.5);
+      if (margin < 2e-8 && margin > 1e-12) pairs.push_back({a, b});
+    }
+  ASSERT_GE(pairs.size(), 8u);
+  for (KernelKind kind : inkwell::test::all_kinds()) {
+    int with_lines = 0, without = 0;
+    for (const Pair& pr : pairs) {
+      SCOPED_TRACE("(" + std::to_string(pr.a) + ", 0, " + std::to_string(pr.b) + ") " +
+                   inkwell::filters::to_string(kind));
+      PlaneF n = constant_normals(kW, kH, 0, 0, 1);
+      for (int y = 0; y < kH; ++y)
+        for (int x = kW / 2; x < kW; ++x) {
+          n.at(x, y, 0) = static_cast<float>(pr.a);
+          n.at(x, y, 2) = static_cast<float>(pr.b);
+        }
+      InkParams p = ink_only({EdgeType::Crease});
+      p.kernel = kind;
+      const InkMasks m = run(make_gbuffer(kW, kH, {}, n), p);
+      const Mask all(kW, kH, 1, 1);
+      const auto lines = inkwell::test::crease_lines_ref(n, all, kind, p.crease_span_px, 60.0);
+      size_t drawn = 0;
+      for (size_t i = 0; i < lines.size(); ++i) {
+        EXPECT_EQ(lines_of(m, EdgeType::Crease).data[i], lines[i]) << "pixel " << i;
+        drawn += lines[i] > 0;
+      }
+      ++(drawn > 0 ? with_lines : without);
+    }
+    EXPECT_GT(with_lines, 2);  // angles on both sides of the threshold
+    EXPECT_GT(without, 2);
+  }
+}
+
 // The crease lies between two pixels: the span-wide band is thinned to exactly that pair (2 px,
 // so the line is symmetric under mirroring), whatever the span.
 TEST(InkCrease, FlatShadedCreaseLineIsThePairAtTheStep) {

@@ -35,9 +35,8 @@ struct ColorLayer {
   const PlaneF* coverage = nullptr;
   float rgb[3] = {0, 0, 0};
 };
-/// colorize_over of each layer in turn (the first is the lowest), in one pass over the image:
-/// the same arithmetic per pixel, bit for bit, reading and writing the RGBA image once instead
-/// of once per layer.
+/// colorize_over of each layer in turn (the first is the lowest), bit for bit, in one pass over
+/// the image: chunks of it stay in cache while every layer is applied, instead of a pass per layer.
 Status colorize_stack(const std::vector<ColorLayer>& layers, PlaneF& image);
 
 }  // namespace inkwell::compositor
