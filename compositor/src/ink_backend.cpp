@@ -33,18 +33,22 @@ Expected<gl::Context*> thread_gl_context(const std::string& what) {
 }
 
 Status detect_ink_on(const std::string& backend, const gbuffer::GBuffer& gb, filters::InkMasks& out,
-                     const filters::InkParams& p, std::vector<std::string>& notes) {
+                     const filters::InkParams& p, std::vector<std::string>& notes, const filters::StyledSink& sink) {
   if (backend != "gl") {
     notes.push_back("backend: cpu");
-    return filters::detect_ink(gb, out, p);
+    return filters::detect_ink(gb, out, p, sink);
   }
 #ifdef INKWELL_HAVE_GL
   auto context = thread_gl_context("backend gl");
   if (!context) return Status::input_error(context.status().message() + "; backend cpu needs none");
   notes.push_back("backend: gl (" + (*context)->renderer() + ", " + (*context)->version() + ")");
-  return gl::detect_ink_gl(**context, gb, out, p);
+  INKWELL_TRY(gl::detect_ink_gl(**context, gb, out, p));
+  if (sink)
+    for (int t = filters::kEdgeTypeCount - 1; t >= 0; --t)
+      if (!out.styled[t].empty()) INKWELL_TRY(sink(static_cast<filters::EdgeType>(t), out.styled[t]));
+  return {};
 #else
-  (void)gb, (void)out, (void)p;
+  (void)gb, (void)out, (void)p, (void)sink;
   return Status::input_error("backend gl: this inkwell was built without OpenGL (INKWELL_WITH_GL=OFF or no "
                              "OSMesa); backend cpu needs none");
 #endif

@@ -24,7 +24,10 @@ Expected<gl::Context*> thread_gl_context(const std::string& what);
 /// `notes` for the trace. Without GL (built without it, INKWELL_GL_DISABLE=1, no driver) "gl"
 /// is an Input error that says so; "cpu" never touches GL. The GL context is created on a
 /// thread's first gl call and kept for the thread's later frames (programs and textures too).
+/// `sink` as filters::detect_ink's; the GL backend, which styles every type at once, calls it
+/// afterwards in the same order.
 Status detect_ink_on(const std::string& backend, const gbuffer::GBuffer& gb, filters::InkMasks& out,
-                     const filters::InkParams& p, std::vector<std::string>& notes);
+                     const filters::InkParams& p, std::vector<std::string>& notes,
+                     const filters::StyledSink& sink = {});
 
 }  // namespace inkwell::compositor::detail

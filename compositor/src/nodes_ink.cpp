@@ -53,24 +53,22 @@ Status run_ink(NodeContext& ctx) {
   ip.keep_coverage = ctx.uses("coverage");
   PlaneF image;
   if (ctx.uses("image")) image = PlaneF(gb.width, gb.height, 4, 0.0f);
-  filters::InkMasks masks;
-  INKWELL_TRY(detect_ink_on(ctx.params->text("backend"), gb, masks, ip, ctx.notes));
-  for (const auto& n : masks.notes) ctx.notes.push_back(n);
-  if (!image.empty()) {
-    // Stack the coloured types, lowest priority first, so a silhouette is drawn on top.
-    std::vector<ColorLayer> layers;
-    for (int t = filters::kEdgeTypeCount - 1; t >= 0; --t) {
-      if (masks.styled[t].empty()) continue;
-      const auto c = type_color(*ctx.params, kTypes[t]);
+  // Each type is coloured into the image as soon as it is styled, lowest priority first (so a
+  // silhouette is drawn on top), and freed unless its port is read: one styled plane at a time.
+  const filters::StyledSink paint = [&](EdgeType t, PlaneF& styled) {
+    if (!image.empty()) {
+      const auto c = type_color(*ctx.params, t);
       ColorLayer l;
-      l.coverage = &masks.styled[t];
+      l.coverage = &styled;
       for (int i = 0; i < 3; ++i) l.rgb[i] = static_cast<float>(c[static_cast<size_t>(i)]);
-      layers.push_back(l);
+      INKWELL_TRY(colorize_stack({l}, image));
     }
-    INKWELL_TRY(colorize_stack(layers, image));
-    for (int t = 0; t < filters::kEdgeTypeCount; ++t)
-      if (!ctx.uses(filters::to_string(kTypes[t]))) masks.styled[t] = PlaneF();
-  }
+    if (!ctx.uses(filters::to_string(t))) styled = PlaneF();
+    return Status{};
+  };
+  filters::InkMasks masks;
+  INKWELL_TRY(detect_ink_on(ctx.params->text("backend"), gb, masks, ip, ctx.notes, paint));
+  for (const auto& n : masks.notes) ctx.notes.push_back(n);
   ctx.outputs["image"] = Value::of_image(std::move(image));
   ctx.outputs["coverage"] = Value::of_mask(std::move(masks.coverage));
   for (int t = 0; t < filters::kEdgeTypeCount; ++t) {

@@ -8,10 +8,10 @@
 
 namespace inkwell::filters::detail {
 
-PlaneF split_borders(PlaneF& silhouette, const PlaneF& normal, const PlaneF& object_id, const PlaneF& depth,
+Mask split_borders(Mask& silhouette, const PlaneF& normal, const PlaneF& object_id, const PlaneF& depth,
                      const gbuffer::Intrinsics& k, float facing) {
   const int w = silhouette.width, h = silhouette.height;
-  PlaneF border(w, h, 1, 0.f);
+  Mask border(w, h, 1, 0);
   for_each_row(h, [&](int y) {
     for (int x = 0; x < w; ++x) {
       const size_t i = static_cast<size_t>(y) * w + x;
@@ -32,8 +32,8 @@ PlaneF split_borders(PlaneF& silhouette, const PlaneF& normal, const PlaneF& obj
       if (!(len_n > 0)) continue;
       const double ndotv = std::fabs(n[0] * vx + n[1] * vy + n[2] * vz) / (len_n * len_v);
       if (ndotv >= facing) {
-        border.data[i] = 1.f;
-        silhouette.data[i] = 0.f;
+        border.data[i] = 1;
+        silhouette.data[i] = 0;
       }
     }
   });

@@ -32,7 +32,7 @@ void candidates_row(const float* dxx, const float* dyy, const float* inv, float 
 }  // namespace
 
 Status depth_jumps(const PlaneF& depth, const Mask& valid, const Mask& footprint, const SeparableKernel& k,
-                   float depth_rel, PlaneF& lines) {
+                   float depth_rel, Mask& lines) {
   const int w = depth.width, h = depth.height;
   const int r = k.radius();
   const size_t n = static_cast<size_t>(w);
@@ -125,9 +125,9 @@ Status depth_jumps(const PlaneF& depth, const Mask& valid, const Mask& footprint
       candidates_row(&dxx[static_cast<size_t>(y - y0) * n], &dyy[static_cast<size_t>(y - d0) * n], inv_row(y),
                      depth_rel, w, cand.data());
       const std::uint8_t* fp = footprint.row(y);
-      float* o = lines.row(y);
+      std::uint8_t* o = lines.row(y);
       for (int x = 0; x < w; ++x)
-        if (cand[x] && fp[x] && (kept(x, y, 1, 0) || kept(x, y, 0, 1))) o[x] = 1.f;
+        if (cand[x] && fp[x] && (kept(x, y, 1, 0) || kept(x, y, 0, 1))) o[x] = 1;
     }
   });
   for (int check = 0; check < kChecks; ++check) {

@@ -5,6 +5,7 @@
 #include "ink_internal.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <new>
 #include <sstream>
 #include <string>
@@ -64,13 +65,24 @@ bool has(const std::vector<std::string>& list, const char* s) {
 constexpr size_t idx(EdgeType t) { return static_cast<size_t>(t); }
 
 // One row of one type's line in priority order: zeroed where a higher type already took the
-// pixel, and its own pixels then taken (taken is 0 or 1). Branch-free, so that it vectorises.
-void keep_untaken(float* line, float* taken, int w) {
+// pixel, and its own pixels then taken. Bytes {0, 1}, branch-free, so that it vectorises.
+void keep_untaken(std::uint8_t* line, std::uint8_t* taken, int w) {
   for (int x = 0; x < w; ++x) {
-    const float v = line[x], t = taken[x];
-    line[x] = t > 0 ? 0.f : v;
-    taken[x] = v > 0 ? 1.f : t;
+    const std::uint8_t v = line[x], t = taken[x];
+    line[x] = v & static_cast<std::uint8_t>(t ^ 1);
+    taken[x] = v | t;
   }
+}
+
+// The float plane of a byte line mask (InkMasks::lines).
+PlaneF to_plane(const Mask& m) {
+  PlaneF out(m.width, m.height, 1);
+  detail::for_each_row(m.height, [&](int y) {
+    const std::uint8_t* s = m.row(y);
+    float* o = out.row(y);
+    for (int x = 0; x < m.width; ++x) o[x] = s[x];
+  });
+  return out;
 }
 
 }  // namespace
@@ -156,7 +168,7 @@ std::vector<std::string> ink_semantics(const InkParams& p, const std::vector<std
   return out;
 }
 
-Status detect_ink(const gbuffer::GBuffer& source, InkMasks& out, const InkParams& p) {
+Status detect_ink(const gbuffer::GBuffer& source, InkMasks& out, const InkParams& p, const StyledSink& sink) {
   INKWELL_TRY(validate(p));
   // The packed formats: the filter sees normals and depth as a renderer's RGBA8/16 target holds them.
   gbuffer::GBuffer quantized;
@@ -183,7 +195,7 @@ Status detect_ink(const gbuffer::GBuffer& source, InkMasks& out, const InkParams
     Mask valid;
     INKWELL_TRY(validity(gb, valid));
     const SeparableKernel k = kernel_weights(p.kernel);
-    PlaneF* lines = m.lines;
+    Mask lines[kEdgeTypeCount];  // byte masks; m.lines gets their float planes when kept
 
     // 1. Centre lines per type.
     // The 3x3 footprint serves the background boundary and every radius-1 kernel.
@@ -191,7 +203,7 @@ Status detect_ink(const gbuffer::GBuffer& source, InkMasks& out, const InkParams
     const Mask box1 = need_box1 ? detail::erode_box(valid, 1) : Mask();
     auto footprint_of = [&](int radius) { return radius == 1 ? box1 : detail::erode_box(valid, radius); };
     if (p.silhouette || p.border) {
-      PlaneF& sil = lines[idx(EdgeType::Silhouette)];
+      Mask& sil = lines[idx(EdgeType::Silhouette)];
       sil = detail::background_boundary(valid, box1);
       INKWELL_TRY(detail::depth_jumps(*depth, valid, footprint_of(k.radius()), k, p.depth_rel, sil).with_context("ink"));
       const bool border_ok = p.border && normal && object && gb.intrinsics.known() &&
@@ -202,7 +214,7 @@ Status detect_ink(const gbuffer::GBuffer& source, InkMasks& out, const InkParams
       } else if (p.border) {
         m.notes.push_back("border: off (needs view-space normals, camera intrinsics and object ids: pass a camera)");
       }
-      if (!p.silhouette) sil = PlaneF();
+      if (!p.silhouette) sil = Mask();
     }
     if (p.crease) {
       INKWELL_TRY(detail::normal_creases(*normal, valid, footprint_of(k.radius() * p.crease_span_px), k,
@@ -215,29 +227,33 @@ Status detect_ink(const gbuffer::GBuffer& source, InkMasks& out, const InkParams
     else if (p.object) m.notes.push_back("object: off (no object id plane)");
 
     // 2. One type per pixel, in priority order (silhouette > border > crease > material > object).
-    std::vector<float*> present;
-    for (PlaneF& l : m.lines)
+    std::vector<std::uint8_t*> present;
+    for (Mask& l : lines)
       if (!l.empty()) present.push_back(l.data.data());
     detail::for_each_band(h, detail::kBandRows, [&](int, int y0, int y1) {
-      std::vector<float> taken(static_cast<size_t>(w));
+      std::vector<std::uint8_t> taken(static_cast<size_t>(w));
       for (int y = y0; y < y1; ++y) {
-        std::fill(taken.begin(), taken.end(), 0.f);
-        for (float* l : present) keep_untaken(l + static_cast<size_t>(y) * w, taken.data(), w);
+        std::fill(taken.begin(), taken.end(), std::uint8_t{0});
+        for (std::uint8_t* l : present) keep_untaken(l + static_cast<size_t>(y) * w, taken.data(), w);
       }
     });
 
-    // 3. Width and anti-aliasing; the union of the styled types.
+    // 3. Width and anti-aliasing; the union of the styled types. Lowest priority first, the
+    // order the sink stacks them in (each type's styling is independent of the others').
     if (p.keep_coverage) m.coverage = PlaneF(w, h, 1, 0.f);
-    for (int t = 0; t < kEdgeTypeCount; ++t) {
-      if (m.lines[t].empty()) continue;
-      INKWELL_TRY(detail::stroke(m.lines[t], depth, p.width_px, p.width_ref_depth, m.styled[t]));
-      if (!p.keep_lines) m.lines[t] = PlaneF();
-      if (!p.keep_coverage) continue;
-      detail::for_each_row(h, [&](int y) {
-        float* c = m.coverage.row(y);
-        const float* s = m.styled[t].row(y);
-        for (int x = 0; x < w; ++x) c[x] = std::max(c[x], s[x]);
-      });
+    for (int t = kEdgeTypeCount - 1; t >= 0; --t) {
+      if (lines[t].empty()) continue;
+      INKWELL_TRY(detail::stroke(lines[t], depth, p.width_px, p.width_ref_depth, m.styled[t]));
+      if (p.keep_lines) m.lines[t] = to_plane(lines[t]);
+      lines[t] = Mask();
+      if (p.keep_coverage) {
+        detail::for_each_row(h, [&](int y) {
+          float* c = m.coverage.row(y);
+          const float* s = m.styled[t].row(y);
+          for (int x = 0; x < w; ++x) c[x] = std::max(c[x], s[x]);
+        });
+      }
+      if (sink) INKWELL_TRY(sink(static_cast<EdgeType>(t), m.styled[t]));
     }
     out = std::move(m);
   } catch (const std::bad_alloc&) {

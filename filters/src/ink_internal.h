@@ -1,6 +1,7 @@
 // Private pieces of detect_ink (not installed): validity masks, the edge
 // classifiers and line styling. Every mask is width x height, 1 channel, {0, 1}
-// unless it says otherwise.
+// unless it says otherwise; centre lines are byte masks (a quarter of a float plane's
+// memory: they are converted to InkMasks' float planes only when kept).
 #pragma once
 
 #include <inkwell/filters/kernels.h>
@@ -28,30 +29,30 @@ Mask erode_box(const Mask& valid, int radius);
 /// 1 on a valid pixel with an invalid 8-neighbour: the surface side of the
 /// surface/background boundary (the nearer side: background is infinitely far). `box1` is
 /// erode_box(valid, 1). O(pixels).
-PlaneF background_boundary(const Mask& valid, const Mask& box1);
+Mask background_boundary(const Mask& valid, const Mask& box1);
 
 /// Sets 1 in `lines` (width x height, already holding other lines) on the nearer pixel of a depth
 /// jump: -D2(1/z) / (1/z) > depth_rel along x or y, where D2 is the kernel's second-derivative
 /// taps (smoothed across), on pixels whose footprint is valid.
 Status depth_jumps(const PlaneF& depth, const Mask& valid, const Mask& footprint, const SeparableKernel& k,
-                   float depth_rel, PlaneF& lines);
+                   float depth_rel, Mask& lines);
 
 /// 1 where the normals on either side (derivative halves, spread `span` px) differ by more
 /// than crease_deg, along x or y, on pixels whose footprint is valid. Cosines only.
 Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footprint, const SeparableKernel& k,
-                      int span, float crease_deg, PlaneF& out);
+                      int span, float crease_deg, Mask& out);
 
 /// 1 on the nearer pixel of each valid 4-neighbour pair whose ids differ.
-PlaneF id_changes(const PlaneF& ids, const PlaneF* depth, const Mask& valid);
+Mask id_changes(const PlaneF& ids, const PlaneF* depth, const Mask& valid);
 
 /// Moves same-object silhouette pixels whose surface faces the camera (|N.V| >= facing)
 /// from `silhouette` into the returned border mask. `nearer_object` is the object id.
-PlaneF split_borders(PlaneF& silhouette, const PlaneF& normal, const PlaneF& object_id, const PlaneF& depth,
+Mask split_borders(Mask& silhouette, const PlaneF& normal, const PlaneF& object_id, const PlaneF& depth,
                      const gbuffer::Intrinsics& k, float facing);
 
 /// Coverage of a stroke of width w (px) centred on the line pixels: clamp(w/2 + 1/2 - d, 0, 1)
 /// with d the Euclidean distance to the nearest line pixel centre. `width_at` gives w per
 /// line pixel (constant or depth-scaled). O(pixels).
-Status stroke(const PlaneF& lines, const PlaneF* depth, float width_px, float width_ref_depth, PlaneF& out);
+Status stroke(const Mask& lines, const PlaneF* depth, float width_px, float width_ref_depth, PlaneF& out);
 
 }  // namespace inkwell::filters::detail

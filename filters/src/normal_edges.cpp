@@ -134,7 +134,7 @@ void note_non_finite_planar(const float* v, int w, int y, FirstNonFinite& f) {
 }  // namespace
 
 Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footprint, const SeparableKernel& k,
-                      int span, float crease_deg, PlaneF& out) {
+                      int span, float crease_deg, Mask& out) {
   const int w = normal.width, h = normal.height, r = k.radius(), rs = r * span;
   const size_t n = static_cast<size_t>(w) * 3;
   const DerivativeHalves halves = derivative_halves(k, span);
@@ -166,7 +166,7 @@ Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footp
     return t > 0 && t >= turn(px - dx, py - dy, dx, dy) && t >= turn(px + dx, py + dy, dx, dy);
   };
 
-  out = PlaneF(w, h, 1, 0.f);
+  out = Mask(w, h, 1, 0);
   std::vector<std::array<FirstNonFinite, kChecks>> bad(static_cast<size_t>(band_count(h, kBandRows)));
   for_each_band(h, kBandRows, [&](int band, int y0, int y1) {
     // Image rows feeding the band: the y-axis halves reach rs rows, the x-axis smoothing r rows.
@@ -214,12 +214,12 @@ Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footp
       note_non_finite_planar(by.data(), w, y, f[kMinusY]);
       band_test(ax.data(), bx.data(), footprint.row(y), w, cos_t, band_x.data(), scratch);
       band_test(ay.data(), by.data(), footprint.row(y), w, cos_t, band_y.data(), scratch);
-      float* o = out.row(y);
+      std::uint8_t* o = out.row(y);
       for (int x = 0; x < w; ++x) {
         if (!(band_x[x] | band_y[x])) continue;
         const bool along_x = band_x[x] && (peak(x, y, 1, 0) || peak(x - 1, y, 1, 0));
         const bool along_y = !along_x && band_y[x] && (peak(x, y, 0, 1) || peak(x, y - 1, 0, 1));
-        if (along_x || along_y) o[x] = 1.f;
+        if (along_x || along_y) o[x] = 1;
       }
     }
   });

@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <new>
 
 namespace inkwell::filters::detail {
@@ -26,27 +27,31 @@ namespace {
 
 int reach_px(float width_px) { return static_cast<int>(std::ceil(width_px * 0.5f + 0.5f)); }
 
-size_t line_pixel_count(const PlaneF& lines) {
+// A plain function, so that the byte loop vectorises (w is a local the loads cannot alias).
+size_t count_nonzero(const std::uint8_t* l, int w) {
+  size_t n = 0;
+  for (int x = 0; x < w; ++x) n += l[x] != 0;
+  return n;
+}
+
+size_t line_pixel_count(const Mask& lines) {
   return tbb::parallel_reduce(
       tbb::blocked_range<int>(0, lines.height), size_t{0},
       [&](const tbb::blocked_range<int>& rows, size_t n) {
-        for (int y = rows.begin(); y != rows.end(); ++y) {
-          const float* l = lines.row(y);
-          for (int x = 0; x < lines.width; ++x) n += l[x] > 0 ? 1 : 0;
-        }
+        for (int y = rows.begin(); y != rows.end(); ++y) n += count_nonzero(lines.row(y), lines.width);
         return n;
       },
       [](size_t a, size_t b) { return a + b; });
 }
 
-bool stamp_is_cheaper(const PlaneF& lines, size_t line_pixels, float width_px) {
+bool stamp_is_cheaper(const Mask& lines, size_t line_pixels, float width_px) {
   const size_t side = 2 * static_cast<size_t>(reach_px(width_px)) + 1;
   return line_pixels * side * side < lines.data.size();
 }
 
 // The same distances as the precise transform: sqrt of the integer squared offset, in float.
 // Bands of output rows run in parallel; each stamps the line pixels within reach of its rows.
-void stamp_discs(const PlaneF& lines, float width_px, PlaneF& out) {
+void stamp_discs(const Mask& lines, float width_px, PlaneF& out) {
   const int w = lines.width, h = lines.height, r = reach_px(width_px);
   const float reach = width_px * 0.5f + 0.5f;
   std::vector<float> disc(static_cast<size_t>(2 * r + 1) * (2 * r + 1));
@@ -57,9 +62,9 @@ void stamp_discs(const PlaneF& lines, float width_px, PlaneF& out) {
   out = PlaneF(w, h, 1, 0.f);
   for_each_band(h, kBandRows, [&](int, int y0, int y1) {
     for (int y = std::max(0, y0 - r); y < std::min(h, y1 + r); ++y) {
-      const float* l = lines.row(y);
+      const std::uint8_t* l = lines.row(y);
       for (int x = 0; x < w; ++x) {
-        if (!(l[x] > 0)) continue;
+        if (!l[x]) continue;
         for (int yy = std::max(y0, y - r); yy <= std::min(y1 - 1, y + r); ++yy) {
           const float* row = &disc[static_cast<size_t>(yy - y + r) * (2 * r + 1) + r];
           float* o = out.row(yy);
@@ -72,7 +77,7 @@ void stamp_discs(const PlaneF& lines, float width_px, PlaneF& out) {
 
 }  // namespace
 
-Status stroke(const PlaneF& lines, const PlaneF* depth, float width_px, float width_ref_depth, PlaneF& out) {
+Status stroke(const Mask& lines, const PlaneF* depth, float width_px, float width_ref_depth, PlaneF& out) {
   const int w = lines.width, h = lines.height;
   const size_t line_pixels = line_pixel_count(lines);
   if (line_pixels == 0) {
@@ -87,7 +92,7 @@ Status stroke(const PlaneF& lines, const PlaneF* depth, float width_px, float wi
     }
     cv::Mat not_line(h, w, CV_8U);
     for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) not_line.at<unsigned char>(y, x) = lines.at(x, y) > 0 ? 0 : 255;
+      for (int x = 0; x < w; ++x) not_line.at<unsigned char>(y, x) = lines.at(x, y) ? 0 : 255;
     cv::Mat dist, labels;
     std::vector<float> width_of_label;
     if (!scaled) {
@@ -102,7 +107,7 @@ Status stroke(const PlaneF& lines, const PlaneF* depth, float width_px, float wi
       width_of_label.assign(static_cast<size_t>(max_label) + 1, width_px);
       for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
-          if (lines.at(x, y) <= 0) continue;
+          if (!lines.at(x, y)) continue;
           const float z = depth->at(x, y);
           const float wz = z > 0 ? width_px * width_ref_depth / z : width_px;
           width_of_label[static_cast<size_t>(labels.at<int>(y, x))] = std::clamp(wz, 0.5f, 64.f);

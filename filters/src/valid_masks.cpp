@@ -14,6 +14,10 @@ namespace {
 void min_into(std::uint8_t* m, const std::uint8_t* s, int n) {
   for (int x = 0; x < n; ++x) m[x] = std::min(m[x], s[x]);
 }
+// o[x] = v[x] && !b[x], a plain function for the same reason.
+void surface_not_inside(const std::uint8_t* v, const std::uint8_t* b, int n, std::uint8_t* o) {
+  for (int x = 0; x < n; ++x) o[x] = (v[x] != 0) & (b[x] == 0);
+}
 }  // namespace
 
 Mask erode_box(const Mask& valid, int radius) {
@@ -37,16 +41,13 @@ Mask erode_box(const Mask& valid, int radius) {
   return out;
 }
 
-PlaneF background_boundary(const Mask& valid, const Mask& box1) {
+Mask background_boundary(const Mask& valid, const Mask& box1) {
   const int w = valid.width, h = valid.height;
   // Neighbours outside the image are not background (box1 counts them as surface): the image
   // border is not a silhouette.
-  PlaneF out(w, h, 1);
+  Mask out(w, h, 1);
   for_each_row(h, [&out, &valid, &box1, w](int y) {
-    const std::uint8_t* v = valid.row(y);
-    const std::uint8_t* b = box1.row(y);
-    float* o = out.row(y);
-    for (int x = 0; x < w; ++x) o[x] = static_cast<float>((v[x] != 0) & (b[x] == 0));
+    surface_not_inside(valid.row(y), box1.row(y), w, out.row(y));
   });
   return out;
 }

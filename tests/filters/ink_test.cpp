@@ -782,3 +782,37 @@ TEST(InkOutputs, DroppingLinesAndCoverageLeavesTheStyledMasksAlone) {
     EXPECT_EQ(a.notes, b.notes);
   }
 }
+
+// The sink sees every present type once, lowest priority first, with the plane detect_ink
+// returns without one; what it releases is empty afterwards, what it leaves is returned.
+TEST(InkOutputs, StyledSinkSeesEachTypeLowestPriorityFirst) {
+  const GBuffer gb = inkwell::test::smooth_scene();
+  InkMasks plain, sunk;
+  ASSERT_TRUE(detect_ink(gb, plain, InkParams{}).ok());
+  std::vector<int> order;
+  const inkwell::filters::StyledSink sink = [&](EdgeType t, PlaneF& styled) {
+    const int i = static_cast<int>(t);
+    order.push_back(i);
+    EXPECT_EQ(styled.data, plain.styled[i].data) << "type " << i;
+    if (t == EdgeType::Crease || t == EdgeType::Material) styled = PlaneF();  // released
+    return inkwell::Status{};
+  };
+  ASSERT_TRUE(detect_ink(gb, sunk, InkParams{}, sink).ok());
+  std::vector<int> expected;
+  for (int t = inkwell::filters::kEdgeTypeCount - 1; t >= 0; --t)
+    if (!plain.styled[t].empty()) expected.push_back(t);
+  EXPECT_GE(expected.size(), 3u);  // the scene has silhouette, crease and material at least
+  EXPECT_EQ(order, expected);
+  for (int t = 0; t < inkwell::filters::kEdgeTypeCount; ++t) {
+    const bool released = t == static_cast<int>(EdgeType::Crease) || t == static_cast<int>(EdgeType::Material);
+    if (released) EXPECT_TRUE(sunk.styled[t].empty()) << "type " << t;
+    else EXPECT_EQ(sunk.styled[t].data, plain.styled[t].data) << "type " << t;
+  }
+  EXPECT_EQ(sunk.coverage.data, plain.coverage.data);  // the union is made before the sink runs
+  // A failing sink stops detect_ink with its error.
+  InkMasks failed;
+  const inkwell::Status s = detect_ink(gb, failed, InkParams{},
+                                       [](EdgeType, PlaneF&) { return inkwell::Status::internal_error("sink says no"); });
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("sink says no"), std::string::npos) << s.message();
+}

@@ -30,6 +30,7 @@
 #include <inkwell/filters/packed_format.h>
 #include <inkwell/gbuffer/gbuffer.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -55,7 +56,7 @@ struct InkParams {
   float width_px = 2.f;      // line width in pixels; [0.5, 64]. Cost grows with width (distance transform is O(pixels))
   float width_ref_depth = 0; // > 0: width scales as width_px * width_ref_depth / depth (thinner far away); 0 = constant
   // What to hand back (memory, not accuracy: the styled masks are the same either way).
-  bool keep_lines = true;     // fill InkMasks::lines; false frees each type's centre line once styled (4 planes less at peak)
+  bool keep_lines = true;     // fill InkMasks::lines (float planes made from the internal byte masks); false makes none
   bool keep_coverage = true;  // fill InkMasks::coverage; false leaves it empty
 };
 Status validate(const InkParams& p);
@@ -68,7 +69,8 @@ std::vector<std::string> ink_semantics(const InkParams& p, const std::vector<std
 struct InkMasks {
   /// Centre lines per edge type (1 px, {0,1}); empty when the type is off or cannot be computed.
   PlaneF lines[kEdgeTypeCount];
-  /// Styled coverage per type (width and anti-aliasing applied), same emptiness as lines.
+  /// Styled coverage per type (width and anti-aliasing applied), same emptiness as lines (or
+  /// empty where a StyledSink released it).
   PlaneF styled[kEdgeTypeCount];
   PlaneF coverage;  ///< styled union of all types; empty when InkParams::keep_coverage is false
   std::vector<std::string> notes;  ///< e.g. "border: off (no camera intrinsics)"
@@ -88,9 +90,15 @@ Status find_ink_planes(const gbuffer::GBuffer& gb, const InkParams& p, InkPlanes
 /// gb.valid is empty (all surface) or width x height x 1; else detect_ink's Input error. O(1).
 Status check_valid_mask(const gbuffer::GBuffer& gb);
 
+/// Called with each styled type as soon as it is made, lowest priority first (object, material,
+/// crease, border, silhouette: the order to stack them in). The sink may release the plane
+/// (assign an empty one) to free it at once; what it leaves is returned in InkMasks::styled.
+/// A consumer that only paints the types then holds one styled plane at a time, not five.
+using StyledSink = std::function<Status(EdgeType type, PlaneF& styled)>;
+
 /// Cost: O(pixels). The depth and normal filters (1/z: 2, normals: 4 x 3 channels, the kernels
 /// of kernels.h) run fused with their classification in bands of rows that stay in cache
 /// (filters/src/band_filter.h); then O(pixels) priority and one stroke per enabled type.
-Status detect_ink(const gbuffer::GBuffer& gb, InkMasks& out, const InkParams& p = {});
+Status detect_ink(const gbuffer::GBuffer& gb, InkMasks& out, const InkParams& p = {}, const StyledSink& sink = {});
 
 }  // namespace inkwell::filters
