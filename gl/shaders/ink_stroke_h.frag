@@ -42,20 +42,38 @@ float coverage_of(float best, float width) {
   return best < 1e30 ? clamp(width * 0.5 + 0.5 - sqrt(best), 0.0, 1.0) : 0.0;
 }
 
+// Constant width: only the nearest squared distance matters, so the four types of u_dy14 are
+// one vec4 min per column (the same values as consider(): min of i^2 + dy^2 over the columns).
+void nearest_constant(ivec2 p, ivec2 size, inout vec4 b14, inout float b5) {
+  for (int i = -u_radius; i <= u_radius; ++i) {
+    int x = p.x + i;
+    if (x < 0 || x >= size.x) continue;
+    vec4 a = texelFetch(u_dy14, ivec2(x, p.y), 0);
+    float a5 = texelFetch(u_dy5, ivec2(x, p.y), 0).r;
+    float fi = float(i * i);
+    b14 = min(b14, mix(vec4(fi) + a * a, vec4(1e30), equal(a, vec4(kNone))));
+    b5 = min(b5, a5 == kNone ? 1e30 : fi + a5 * a5);
+  }
+}
+
 void main() {
   ivec2 size = textureSize(u_dy14, 0);
   ivec2 p = ivec2(gl_FragCoord.xy);
   vec4 b14 = vec4(1e30), w14 = vec4(u_width);
   float b5 = 1e30, w5 = u_width;
-  for (int i = -u_radius; i <= u_radius; ++i) {
-    int x = p.x + i;
-    if (x < 0 || x >= size.x) continue;
-    vec4 a = texelFetch(u_dy14, ivec2(x, p.y), 0);
-    consider(a.x, i, x, p.y, b14.x, w14.x);
-    consider(a.y, i, x, p.y, b14.y, w14.y);
-    consider(a.z, i, x, p.y, b14.z, w14.z);
-    consider(a.w, i, x, p.y, b14.w, w14.w);
-    consider(texelFetch(u_dy5, ivec2(x, p.y), 0).r, i, x, p.y, b5, w5);
+  if (u_scaled == 1) {
+    for (int i = -u_radius; i <= u_radius; ++i) {
+      int x = p.x + i;
+      if (x < 0 || x >= size.x) continue;
+      vec4 a = texelFetch(u_dy14, ivec2(x, p.y), 0);
+      consider(a.x, i, x, p.y, b14.x, w14.x);
+      consider(a.y, i, x, p.y, b14.y, w14.y);
+      consider(a.z, i, x, p.y, b14.z, w14.z);
+      consider(a.w, i, x, p.y, b14.w, w14.w);
+      consider(texelFetch(u_dy5, ivec2(x, p.y), 0).r, i, x, p.y, b5, w5);
+    }
+  } else {
+    nearest_constant(p, size, b14, b5);
   }
   vec4 s14 = vec4(coverage_of(b14.x, w14.x), coverage_of(b14.y, w14.y), coverage_of(b14.z, w14.z),
                   coverage_of(b14.w, w14.w));
