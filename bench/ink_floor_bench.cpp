@@ -66,23 +66,28 @@ int main(int argc, char** argv) {
   const size_t out_bytes = static_cast<size_t>(g->width) * g->height * 4 * sizeof(float);
 
   std::vector<double> ink_ms, detect_ms, floor_ms;
-  inkwell::PlaneF out;
   for (int i = 0; i < 6; ++i) {
     auto t0 = Clock::now();
-    // As the ink_lines node runs it for the default graph (compositor/src/nodes_ink.cpp): the
-    // image first, the styled types only (no centre lines, no union), each coloured over it.
+    // As the default graph runs it (compositor/src/nodes_ink.cpp, nodes_blend.cpp): the image
+    // first, no centre lines and no union; each type coloured over it (black) as soon as it is
+    // styled, then freed; then "over" the beauty, written into the ink image (its last reader).
     inkwell::PlaneF ink(g->width, g->height, 4, 0.f);
     filters::InkParams node_ip = ip;
     node_ip.keep_lines = false;
     node_ip.keep_coverage = false;
     filters::InkMasks m;
-    if (!filters::detect_ink(*g, m, node_ip).ok()) return 4;
-    if (i) detect_ms.push_back(ms_since(t0));
-    std::vector<inkwell::compositor::ColorLayer> layers;  // black, lowest priority first
-    for (int t = filters::kEdgeTypeCount - 1; t >= 0; --t)
-      if (!m.styled[t].empty()) layers.push_back({&m.styled[t], {0, 0, 0}});
-    if (!inkwell::compositor::colorize_stack(layers, ink).ok()) return 4;
-    if (!inkwell::compositor::over(ink, beauty, out).ok()) return 4;
+    double detect = 0;
+    const filters::StyledSink paint = [&](filters::EdgeType, inkwell::PlaneF& styled) {
+      const auto t1 = Clock::now();
+      INKWELL_TRY(inkwell::compositor::colorize_stack({{&styled, {0, 0, 0}}}, ink));
+      styled = inkwell::PlaneF();
+      detect -= ms_since(t1);
+      return inkwell::Status{};
+    };
+    if (!filters::detect_ink(*g, m, node_ip, paint).ok()) return 4;
+    detect += ms_since(t0);
+    if (i) detect_ms.push_back(detect);
+    if (!inkwell::compositor::over_in_place(ink, beauty).ok()) return 4;
     if (i) ink_ms.push_back(ms_since(t0));
   }
   for (int i = 0; i < 6; ++i) {

@@ -45,17 +45,39 @@ void for_each_index(size_t n, const Body& body) {
 
 }  // namespace
 
+namespace {
+// o = f + b (1 - f.a) per channel for `count` RGBA pixels; o may be f (each pixel reads its own
+// values before writing them).
+void over_span(const float* f, const float* b, size_t count, float* o) {
+  for (size_t i = 0; i < count * 4; i += 4) {
+    const float k = 1.0f - f[i + 3];
+    const float r = saturate(f[i] + b[i] * k), g = saturate(f[i + 1] + b[i + 1] * k),
+                bl = saturate(f[i + 2] + b[i + 2] * k), a = saturate(f[i + 3] + b[i + 3] * k);
+    o[i] = r;
+    o[i + 1] = g;
+    o[i + 2] = bl;
+    o[i + 3] = a;
+  }
+}
+
+void over_all(const PlaneF& fg, const PlaneF& bg, float* out) {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, fg.pixel_count(), 16384), [&](const tbb::blocked_range<size_t>& r) {
+    over_span(fg.data.data() + r.begin() * 4, bg.data.data() + r.begin() * 4, r.size(), out + r.begin() * 4);
+  });
+}
+}  // namespace
+
 Status over(const PlaneF& fg, const PlaneF& bg, PlaneF& out) {
   INKWELL_TRY(check_rgba_pair("over", fg, bg));
-  out = PlaneF(fg.width, fg.height, 4);
-  const size_t n = fg.pixel_count();
-  for_each_index(n, [&](size_t i) {
-    const float* f = &fg.data[i * 4];
-    const float* b = &bg.data[i * 4];
-    float* o = &out.data[i * 4];
-    const float k = 1.0f - f[3];
-    for (int c = 0; c < 4; ++c) o[c] = saturate(f[c] + b[c] * k);
-  });
+  PlaneF result(fg.width, fg.height, 4);
+  over_all(fg, bg, result.data.data());
+  out = std::move(result);
+  return {};
+}
+
+Status over_in_place(PlaneF& fg, const PlaneF& bg) {
+  INKWELL_TRY(check_rgba_pair("over", fg, bg));
+  over_all(fg, bg, fg.data.data());
   return {};
 }
 

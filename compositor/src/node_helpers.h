@@ -3,6 +3,7 @@
 
 #include <inkwell/compositor/node_type.h>
 
+#include <algorithm>
 #include <string>
 
 namespace inkwell::compositor::detail {
@@ -60,6 +61,20 @@ inline const PlaneF& input_plane(const NodeContext& ctx, const std::string& port
   auto it = ctx.inputs.find(port);
   INKWELL_CHECK(it != ctx.inputs.end() && it->second && it->second->plane, "input " + port + " missing");
   return *it->second->plane;
+}
+
+/// Moves the plane of input `port` into `out` when this node holds it alone (an owned Image or
+/// Mask among NodeContext::exclusive_inputs); false, and `out` untouched, otherwise.
+inline bool take_input_plane(NodeContext& ctx, const std::string& port, PlaneF& out) {
+  if (std::find(ctx.exclusive_inputs.begin(), ctx.exclusive_inputs.end(), port) == ctx.exclusive_inputs.end()) {
+    return false;
+  }
+  auto it = ctx.inputs.find(port);
+  if (it == ctx.inputs.end() || !it->second || !it->second->plane || !it->second->owned) return false;
+  if (it->second.use_count() != 1 || it->second->plane.use_count() != 1) return false;
+  // Value::of_image / of_mask made the plane as a non-const object, and nothing else holds it.
+  out = std::move(const_cast<PlaneF&>(*it->second->plane));
+  return true;
 }
 
 inline const gbuffer::GBuffer& input_gbuffer(const NodeContext& ctx, const std::string& port) {

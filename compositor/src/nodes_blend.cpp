@@ -28,8 +28,25 @@ NodeType binary_node(std::string name, std::string doc, const char* a, const cha
 }  // namespace
 
 void add_blend_nodes(std::map<std::string, NodeType>& types) {
-  types["over"] = binary_node("over", "fg over bg (Porter-Duff)", "fg", "bg",
-                              [](const PlaneF& f, const PlaneF& b, const ParamSet&, PlaneF& o) { return over(f, b, o); });
+  NodeType over_node = binary_node("over", "fg over bg (Porter-Duff)", "fg", "bg",
+                                   [](const PlaneF& f, const PlaneF& b, const ParamSet&, PlaneF& o) {
+                                     return over(f, b, o);
+                                   });
+  // The last reader of fg (the default graph's ink image) writes the result into it: one
+  // image less in memory, the same values.
+  over_node.run = [](NodeContext& ctx) {
+    PlaneF fg;
+    if (take_input_plane(ctx, "fg", fg)) {
+      INKWELL_TRY(over_in_place(fg, input_plane(ctx, "bg")));
+      ctx.outputs["image"] = Value::of_image(std::move(fg));
+      return Status{};
+    }
+    PlaneF out;
+    INKWELL_TRY(over(input_plane(ctx, "fg"), input_plane(ctx, "bg"), out));
+    ctx.outputs["image"] = Value::of_image(std::move(out));
+    return Status{};
+  };
+  types["over"] = over_node;
   types["multiply"] = binary_node("multiply", "a multiplied with b", "a", "b",
                                   [](const PlaneF& x, const PlaneF& y, const ParamSet&, PlaneF& o) {
                                     return multiply(x, y, o);

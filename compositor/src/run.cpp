@@ -33,10 +33,22 @@ Expected<Results> run(const Plan& plan, const RunInputs& inputs, Trace* trace) {
       auto c = plan.consumers.find(Source{step.node, out.name});
       if (c != plan.consumers.end() && c->second > 0) ctx.used_outputs.push_back(out.name);
     }
+    // A result this step reads on one port and no later step or requested output reads is
+    // handed over (moved out of `alive`): the node then holds it alone and may write into it.
+    std::map<Source, int> reads;
+    for (const auto& [port, src] : step.inputs) ++reads[src];
+    std::map<std::string, size_t> handed;  // port -> bytes it held when handed over
     for (const auto& [port, src] : step.inputs) {
       auto it = alive.find(src);
       INKWELL_CHECK(it != alive.end(), "result " + src.str() + " freed before its consumer " + step.node);
-      ctx.inputs[port] = it->second;
+      if (reads[src] == 1 && remaining[src] == 1) {
+        handed[port] = it->second->bytes();
+        ctx.inputs[port] = std::move(it->second);
+        alive.erase(it);
+        ctx.exclusive_inputs.push_back(port);
+      } else {
+        ctx.inputs[port] = it->second;
+      }
     }
 
     const auto t0 = std::chrono::steady_clock::now();
@@ -51,6 +63,8 @@ Expected<Results> run(const Plan& plan, const RunInputs& inputs, Trace* trace) {
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (!status.ok()) return status.with_context(where);
 
+    // A handed-over input the node took now lives in its output: count its bytes there only.
+    for (const auto& [port, bytes] : handed) alive_bytes -= bytes - ctx.inputs[port]->bytes();
     TraceEntry entry{step.node, step.type->name, ms, 0, std::move(ctx.notes)};
     for (const auto& out : step.type->outputs) {
       auto it = ctx.outputs.find(out.name);
@@ -67,6 +81,7 @@ Expected<Results> run(const Plan& plan, const RunInputs& inputs, Trace* trace) {
     }
     peak = std::max(peak, alive_bytes);
     for (const auto& [port, src] : step.inputs) {
+      if (auto h = handed.find(port); h != handed.end()) alive_bytes -= ctx.inputs[port]->bytes();
       ctx.inputs.erase(port);
       if (--remaining[src] == 0) release(src);
     }

@@ -21,14 +21,15 @@ Value Value::of_gbuffer(std::shared_ptr<const gbuffer::GBuffer> gb) {
 Value Value::of_image(PlaneF image) {
   Value v;
   v.type = ValueType::Image;
-  v.plane = std::make_shared<const PlaneF>(std::move(image));
+  // A non-const object behind the const pointer: its last consumer may take it (run.cpp).
+  v.plane = std::make_shared<PlaneF>(std::move(image));
   return v;
 }
 
 Value Value::of_mask(PlaneF mask) {
   Value v;
   v.type = ValueType::Mask;
-  v.plane = std::make_shared<const PlaneF>(std::move(mask));
+  v.plane = std::make_shared<PlaneF>(std::move(mask));
   return v;
 }
 

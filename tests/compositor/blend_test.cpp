@@ -25,6 +25,28 @@ TEST(Over, OpaqueForegroundHidesBackground) {
   EXPECT_FLOAT_EQ(out.data[3], 1.0f);
 }
 
+// In place gives over's values bit for bit, huge values saturating alike, and the same error.
+TEST(Over, InPlaceEqualsOverBitForBit) {
+  PlaneF fg(37, 5, 4), bg(37, 5, 4);
+  for (size_t i = 0; i < fg.data.size(); ++i) {
+    fg.data[i] = static_cast<float>((i * 7919) % 1000) / 997.0f;
+    bg.data[i] = static_cast<float>((i * 104729) % 1000) / 991.0f;
+  }
+  fg.data[0] = 3e38f;  // saturates at FLT_MAX in both
+  bg.data[0] = 3e38f;
+  fg.data[3] = -1.0f;
+  PlaneF expected;
+  ASSERT_TRUE(over(fg, bg, expected).ok());
+  PlaneF in_place = fg;
+  ASSERT_TRUE(over_in_place(in_place, bg).ok());
+  EXPECT_EQ(in_place.data, expected.data);
+  EXPECT_NE(in_place.data, fg.data);  // it did change fg
+  PlaneF small(2, 2, 4);
+  const auto a = over_in_place(small, bg), b = over(small, bg, expected);
+  EXPECT_FALSE(a.ok());
+  EXPECT_EQ(a.message(), b.message());
+}
+
 TEST(Over, HalfCoverageBlackInkHalvesBackground) {
   PlaneF out;
   // black ink at coverage 0.5 premultiplied = (0,0,0,0.5); bg (0.8,0.6,0.4,1)

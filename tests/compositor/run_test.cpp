@@ -143,8 +143,36 @@ TEST(Run, ResultsAreFreedAfterLastConsumer) {
   EXPECT_EQ(bytes.at("beauty"), 0u);
   EXPECT_EQ(bytes.at("ink"), rgba);
   EXPECT_EQ(bytes.at("comp"), rgba);
-  EXPECT_LE(trace.peak_bytes, 2 * rgba);  // ink image + comp at the very most
+  // comp is the ink image's last reader: it writes the result into that image (run.cpp hands
+  // it over), so one RGBA image is alive at a time.
+  EXPECT_EQ(trace.peak_bytes, rgba);
   EXPECT_NE(trace.to_text().find("trace: ink"), std::string::npos);
+}
+
+// A result that is also a requested output, or read by a later step, is not handed over: the
+// over node writes a new image and the ink image stays as the ink node made it.
+TEST(Run, SharedResultsAreNotWrittenInto) {
+  gbuffer::GBuffer gb = test::square_gbuffer(64, 64);
+  RunInputs in;
+  in.gbuffers["frame"] = &gb;
+  Graph g = test::memory_graph();
+  g.outputs["ink_image"] = {"ink", "image"};
+  auto alone = compile(g, {"ink_image"});
+  auto both = compile(g, {"image", "ink_image"});
+  auto comp_only = compile(g, {"image"});
+  ASSERT_TRUE(alone.ok() && both.ok() && comp_only.ok());
+  auto a = run(*alone, in);
+  Trace trace;
+  auto b = run(*both, in, &trace);
+  auto c = run(*comp_only, in);
+  ASSERT_TRUE(a.ok() && b.ok() && c.ok());
+  const PlaneF& ink_alone = *a->outputs.at("ink_image").plane;
+  EXPECT_GT(*std::max_element(ink_alone.data.begin(), ink_alone.data.end()), 0.f);  // there is ink
+  EXPECT_EQ(b->outputs.at("ink_image").plane->data, ink_alone.data);      // untouched by comp
+  EXPECT_EQ(b->outputs.at("image").plane->data, c->outputs.at("image").plane->data);  // same result
+  EXPECT_NE(b->outputs.at("image").plane->data, ink_alone.data);
+  const size_t rgba = 64 * 64 * 4 * sizeof(float);
+  EXPECT_EQ(trace.peak_bytes, 2 * rgba);  // both images are alive
 }
 
 // Asked for its coverage as well, the ink node keeps it (and still no centre line).

@@ -15,6 +15,8 @@ namespace inkwell::compositor {
 
 /// out = fg + bg * (1 - fg.a)
 Status over(const PlaneF& fg, const PlaneF& bg, PlaneF& out);
+/// fg = fg over bg, in place: over's arithmetic, bit for bit, without a third image.
+Status over_in_place(PlaneF& fg, const PlaneF& bg);
 
 /// Multiply blend: out.rgb = a.rgb * b.rgb + a.rgb * (1 - b.a) + b.rgb * (1 - a.a);
 /// out.a = a.a + b.a - a.a * b.a (the W3C/PDF separable multiply on premultiplied data).

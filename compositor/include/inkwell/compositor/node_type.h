@@ -42,6 +42,10 @@ struct NodeContext {
   /// the work of the others (it must still fill every port, e.g. with an empty value).
   std::vector<std::string> used_outputs;
   bool uses(const std::string& port) const;
+  /// Input ports whose value no one else holds: this node is its last consumer, it is no
+  /// requested output, and no other port of this node reads it. The node may take such a plane
+  /// (take_input_plane in node_helpers.h) and write its result into it instead of a new one.
+  std::vector<std::string> exclusive_inputs;
 };
 
 struct NodeType {
