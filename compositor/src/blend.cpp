@@ -43,9 +43,6 @@ void for_each_index(size_t n, const Body& body) {
   });
 }
 
-}  // namespace
-
-namespace {
 // o = f + b (1 - f.a) per channel for `count` RGBA pixels; o may be f (each pixel reads its own
 // values before writing them).
 void over_span(const float* f, const float* b, size_t count, float* o) {
@@ -65,6 +62,33 @@ void over_all(const PlaneF& fg, const PlaneF& bg, float* out) {
     over_span(fg.data.data() + r.begin() * 4, bg.data.data() + r.begin() * 4, r.size(), out + r.begin() * 4);
   });
 }
+
+// colorize_over's arithmetic on `count` pixels: o = saturate(rgb a + o (1 - a)), alpha likewise.
+// Branch-free and a plain function, so that the pixel loop vectorises.
+void colorize_span(const float* coverage, const float rgb[3], size_t count, float* o) {
+  const float r = rgb[0], g = rgb[1], b = rgb[2];
+  for (size_t i = 0; i < count; ++i) {
+    const float a = clamp_value(coverage[i], 0.0f, 1.0f);
+    const float k = 1.0f - a;
+    float* p = o + i * 4;
+    p[0] = saturate(r * a + p[0] * k);
+    p[1] = saturate(g * a + p[1] * k);
+    p[2] = saturate(b * a + p[2] * k);
+    p[3] = saturate(a + p[3] * k);
+  }
+}
+
+// True when some coverage[0..count) is not +0 (NaN included): an OR of the bits, vectorised.
+bool any_coverage(const float* coverage, size_t count) {
+  std::uint32_t acc = 0;
+  for (size_t i = 0; i < count; ++i) {
+    std::uint32_t bits;
+    std::memcpy(&bits, coverage + i, sizeof bits);
+    acc |= bits;
+  }
+  return acc != 0;
+}
+
 }  // namespace
 
 Status over(const PlaneF& fg, const PlaneF& bg, PlaneF& out) {
@@ -135,33 +159,6 @@ Status colorize_over(const PlaneF& coverage, const float rgb[3], PlaneF& image) 
   });
   return {};
 }
-
-namespace {
-// colorize_over's arithmetic on `count` pixels: o = saturate(rgb a + o (1 - a)), alpha likewise.
-// Branch-free and a plain function, so that the pixel loop vectorises.
-void colorize_span(const float* coverage, const float rgb[3], size_t count, float* o) {
-  const float r = rgb[0], g = rgb[1], b = rgb[2];
-  for (size_t i = 0; i < count; ++i) {
-    const float a = clamp_value(coverage[i], 0.0f, 1.0f);
-    const float k = 1.0f - a;
-    float* p = o + i * 4;
-    p[0] = saturate(r * a + p[0] * k);
-    p[1] = saturate(g * a + p[1] * k);
-    p[2] = saturate(b * a + p[2] * k);
-    p[3] = saturate(a + p[3] * k);
-  }
-}
-// True when some coverage[0..count) is not +0 (NaN included): an OR of the bits, vectorised.
-bool any_coverage(const float* coverage, size_t count) {
-  std::uint32_t acc = 0;
-  for (size_t i = 0; i < count; ++i) {
-    std::uint32_t bits;
-    std::memcpy(&bits, coverage + i, sizeof bits);
-    acc |= bits;
-  }
-  return acc != 0;
-}
-}  // namespace
 
 Status colorize_stack(const std::vector<ColorLayer>& layers, PlaneF& image) {
   if (image.channels != 4) return Status::internal_error("colorize_stack: image must be RGBA");
