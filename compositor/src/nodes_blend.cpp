@@ -8,15 +8,26 @@ namespace {
 
 using namespace detail;
 
-NodeType binary_node(std::string name, std::string doc, const char* a, const char* b,
-                     std::function<Status(const PlaneF&, const PlaneF&, const ParamSet&, PlaneF&)> op) {
+using BinaryOp = std::function<Status(const PlaneF&, const PlaneF&, const ParamSet&, PlaneF&)>;
+using InPlaceOp = std::function<Status(PlaneF&, const PlaneF&, const ParamSet&)>;
+
+// `in_place` (optional): the same op writing into input `a`, used when the node is a's last
+// reader (NodeContext::exclusive_inputs): one image less in memory, the same values.
+NodeType binary_node(std::string name, std::string doc, const char* a, const char* b, BinaryOp op,
+                     InPlaceOp in_place = {}) {
   NodeType t;
   t.name = std::move(name);
   t.doc = std::move(doc);
   t.inputs = {{a, ValueType::Image, "RGBA premultiplied"}, {b, ValueType::Image, "RGBA premultiplied"}};
   t.outputs = {{"image", ValueType::Image, "RGBA premultiplied"}};
   const std::string pa = a, pb = b;
-  t.run = [pa, pb, op](NodeContext& ctx) {
+  t.run = [pa, pb, op, in_place](NodeContext& ctx) {
+    PlaneF taken;
+    if (in_place && take_input_plane(ctx, pa, taken)) {
+      INKWELL_TRY(in_place(taken, input_plane(ctx, pb), *ctx.params));
+      ctx.outputs["image"] = Value::of_image(std::move(taken));
+      return Status{};
+    }
     PlaneF out;
     INKWELL_TRY(op(input_plane(ctx, pa), input_plane(ctx, pb), *ctx.params, out));
     ctx.outputs["image"] = Value::of_image(std::move(out));
@@ -28,25 +39,11 @@ NodeType binary_node(std::string name, std::string doc, const char* a, const cha
 }  // namespace
 
 void add_blend_nodes(std::map<std::string, NodeType>& types) {
-  NodeType over_node = binary_node("over", "fg over bg (Porter-Duff)", "fg", "bg",
-                                   [](const PlaneF& f, const PlaneF& b, const ParamSet&, PlaneF& o) {
-                                     return over(f, b, o);
-                                   });
-  // The last reader of fg (the default graph's ink image) writes the result into it: one
-  // image less in memory, the same values.
-  over_node.run = [](NodeContext& ctx) {
-    PlaneF fg;
-    if (take_input_plane(ctx, "fg", fg)) {
-      INKWELL_TRY(over_in_place(fg, input_plane(ctx, "bg")));
-      ctx.outputs["image"] = Value::of_image(std::move(fg));
-      return Status{};
-    }
-    PlaneF out;
-    INKWELL_TRY(over(input_plane(ctx, "fg"), input_plane(ctx, "bg"), out));
-    ctx.outputs["image"] = Value::of_image(std::move(out));
-    return Status{};
-  };
-  types["over"] = over_node;
+  // The default graph's ink image is read by "over" alone, which then writes into it.
+  types["over"] = binary_node(
+      "over", "fg over bg (Porter-Duff)", "fg", "bg",
+      [](const PlaneF& f, const PlaneF& b, const ParamSet&, PlaneF& o) { return over(f, b, o); },
+      [](PlaneF& f, const PlaneF& b, const ParamSet&) { return over_in_place(f, b); });
   types["multiply"] = binary_node("multiply", "a multiplied with b", "a", "b",
                                   [](const PlaneF& x, const PlaneF& y, const ParamSet&, PlaneF& o) {
                                     return multiply(x, y, o);

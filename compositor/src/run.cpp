@@ -81,7 +81,7 @@ Expected<Results> run(const Plan& plan, const RunInputs& inputs, Trace* trace) {
     }
     peak = std::max(peak, alive_bytes);
     for (const auto& [port, src] : step.inputs) {
-      if (auto h = handed.find(port); h != handed.end()) alive_bytes -= ctx.inputs[port]->bytes();
+      if (handed.count(port)) alive_bytes -= ctx.inputs[port]->bytes();
       ctx.inputs.erase(port);
       if (--remaining[src] == 0) release(src);
     }

@@ -76,7 +76,7 @@ void weighted_sum_n(const float* const* src, const float* w, size_t n, float* ds
 
 /// dst[e] = sum over i in [0, count), in order and starting from 0, of w[i] * src[i][e], e in
 /// [0, n): the rounding of successive `dst += w * src` passes, in one pass. The kernels of
-/// kernels.h have 1 to 5 nonzero taps; more fall back to the successive passes.
+/// kernels.h have 1 to 5 nonzero taps; other counts take the successive passes themselves.
 inline void weighted_sum(const float* const* src, const float* w, int count, size_t n, float* dst) {
   switch (count) {
     case 1: return band_detail::weighted_sum_n<1>(src, w, n, dst);
@@ -91,21 +91,16 @@ inline void weighted_sum(const float* const* src, const float* w, int count, siz
   }
 }
 
-/// Taps row_taps / column_taps gather on the stack. A filter of kernels.h has at most 2 r span + 1
-/// = 33 weights (radius 2, span 8); a longer list is summed pass by pass, with the same rounding.
-inline constexpr size_t kMaxTaps = 64;
+/// Taps row_taps / column_taps gather on the stack: a filter of kernels.h has at most 2 r span + 1
+/// = 33 weights (radius 2, span 8).
+inline constexpr size_t kMaxTaps = 33;
 
 /// dst[e] = sum over taps, in order, of weight * src[e + channels * offset], e in [0, n).
 /// src is pixel 0 of a row padded by at least max |offset| pixels on each side.
 inline void row_taps(const float* src, int channels, size_t n, const std::vector<Tap>& taps, float* dst) {
+  INKWELL_CHECK(taps.size() <= kMaxTaps, "row_taps: more taps than any kernel of kernels.h has");
   const float* rows[kMaxTaps];
   float w[kMaxTaps];
-  if (taps.size() > kMaxTaps) {
-    std::fill(dst, dst + n, 0.f);
-    for (const Tap& t : taps)
-      for (size_t e = 0; e < n; ++e) dst[e] += t.weight * src[e + static_cast<std::ptrdiff_t>(channels) * t.offset];
-    return;
-  }
   const int count = static_cast<int>(taps.size());
   for (int i = 0; i < count; ++i) {
     rows[i] = src + static_cast<std::ptrdiff_t>(channels) * taps[static_cast<size_t>(i)].offset;
@@ -117,16 +112,9 @@ inline void row_taps(const float* src, int channels, size_t n, const std::vector
 /// dst[e] = sum over taps, in order, of weight * row_at(y + offset)[e], e in [0, n).
 template <class RowAt>
 void column_taps(const RowAt& row_at, int y, size_t n, const std::vector<Tap>& taps, float* dst) {
+  INKWELL_CHECK(taps.size() <= kMaxTaps, "column_taps: more taps than any kernel of kernels.h has");
   const float* rows[kMaxTaps];
   float w[kMaxTaps];
-  if (taps.size() > kMaxTaps) {
-    std::fill(dst, dst + n, 0.f);
-    for (const Tap& t : taps) {
-      const float* s = row_at(y + t.offset);
-      for (size_t e = 0; e < n; ++e) dst[e] += t.weight * s[e];
-    }
-    return;
-  }
   const int count = static_cast<int>(taps.size());
   for (int i = 0; i < count; ++i) {
     rows[i] = row_at(y + taps[static_cast<size_t>(i)].offset);

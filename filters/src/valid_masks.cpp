@@ -46,9 +46,7 @@ Mask background_boundary(const Mask& valid, const Mask& box1) {
   // Neighbours outside the image are not background (box1 counts them as surface): the image
   // border is not a silhouette.
   Mask out(w, h, 1);
-  for_each_row(h, [&out, &valid, &box1, w](int y) {
-    surface_not_inside(valid.row(y), box1.row(y), w, out.row(y));
-  });
+  for_each_row(h, [&](int y) { surface_not_inside(valid.row(y), box1.row(y), w, out.row(y)); });
   return out;
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cfloat>
 #include <vector>
 
 using namespace inkwell;
@@ -41,6 +43,13 @@ TEST(Over, InPlaceEqualsOverBitForBit) {
   ASSERT_TRUE(over_in_place(in_place, bg).ok());
   EXPECT_EQ(in_place.data, expected.data);
   EXPECT_NE(in_place.data, fg.data);  // it did change fg
+  // Both against the formula, worked out here per pixel: saturate(f + b (1 - f.a)).
+  for (size_t p = 0; p < fg.pixel_count(); ++p)
+    for (int c = 0; c < 4; ++c) {
+      const float want = std::clamp(fg.data[p * 4 + c] + bg.data[p * 4 + c] * (1.0f - fg.data[p * 4 + 3]),
+                                    -FLT_MAX, FLT_MAX);
+      ASSERT_EQ(in_place.data[p * 4 + c], want) << "pixel " << p << " channel " << c;
+    }
   PlaneF small(2, 2, 4);
   const auto a = over_in_place(small, bg), b = over(small, bg, expected);
   EXPECT_FALSE(a.ok());
