@@ -4,12 +4,15 @@
 //    the beauty: what the default graph does between reading and writing (the ink_lines node's
 //    own sequence), median of 5;
 //  - floor: streaming the planes the ink reads once and writing the output once: memcpy of
-//    the same bytes into fresh buffers, median of 5.
+//    the same bytes into fresh buffers, median of 5;
+//  - the ink again with the filters' loops on baseline x86-64 instead of AVX2
+//    (inkwell/filters/vector_isa.h), where the CPU has AVX2: the same masks, the time each costs.
 // Prints one line of key=value pairs for bench/report.py, and a readable line. Nothing is
 // asserted (STYLE.md §7). Usage: inkwell_bench_ink_floor GBUFFER.exr [camera.json [--default-allocator]]
 #include <inkwell/compositor/allocator.h>
 #include <inkwell/compositor/blend.h>
 #include <inkwell/filters/ink.h>
+#include <inkwell/filters/vector_isa.h>
 #include <inkwell/gbuffer/camera.h>
 #include <inkwell/gbuffer/exr_io.h>
 
@@ -65,31 +68,44 @@ int main(int argc, char** argv) {
   read_bytes += beauty.data.size() * sizeof(float);
   const size_t out_bytes = static_cast<size_t>(g->width) * g->height * 4 * sizeof(float);
 
-  std::vector<double> ink_ms, detect_ms, floor_ms;
-  for (int i = 0; i < 6; ++i) {
-    auto t0 = Clock::now();
-    // As the default graph runs it (compositor/src/nodes_ink.cpp, nodes_blend.cpp): the image
-    // first, no centre lines and no union; each type coloured over it (black) as soon as it is
-    // styled, then freed; then "over" the beauty, written into the ink image (its last reader).
-    inkwell::PlaneF ink(g->width, g->height, 4, 0.f);
-    filters::InkParams node_ip = ip;
-    node_ip.keep_lines = false;
-    node_ip.keep_coverage = false;
-    filters::InkMasks m;
-    double detect = 0;
-    const filters::StyledSink paint = [&](filters::EdgeType, inkwell::PlaneF& styled) {
-      const auto t1 = Clock::now();
-      INKWELL_TRY(inkwell::compositor::colorize_stack({{&styled, {0, 0, 0}}}, ink));
-      styled = inkwell::PlaneF();
-      detect -= ms_since(t1);
-      return inkwell::Status{};
-    };
-    if (!filters::detect_ink(*g, m, node_ip, paint).ok()) return 4;
-    detect += ms_since(t0);
-    if (i) detect_ms.push_back(detect);
-    if (!inkwell::compositor::over_in_place(ink, beauty).ok()) return 4;
-    if (i) ink_ms.push_back(ms_since(t0));
-  }
+  std::vector<double> floor_ms;
+  struct InkTimes {
+    double ink_ms = 0, detect_ms = 0;
+  };
+  const auto time_ink = [&]() -> InkTimes {
+    std::vector<double> ink_ms, detect_ms;
+    for (int i = 0; i < 6; ++i) {
+      auto t0 = Clock::now();
+      // As the default graph runs it (compositor/src/nodes_ink.cpp, nodes_blend.cpp): the image
+      // first, no centre lines and no union; each type coloured over it (black) as soon as it is
+      // styled, then freed; then "over" the beauty, written into the ink image (its last reader).
+      inkwell::PlaneF ink(g->width, g->height, 4, 0.f);
+      filters::InkParams node_ip = ip;
+      node_ip.keep_lines = false;
+      node_ip.keep_coverage = false;
+      filters::InkMasks m;
+      double detect = 0;
+      const filters::StyledSink paint = [&](filters::EdgeType, inkwell::PlaneF& styled) {
+        const auto t1 = Clock::now();
+        INKWELL_TRY(inkwell::compositor::colorize_stack({{&styled, {0, 0, 0}}}, ink));
+        styled = inkwell::PlaneF();
+        detect -= ms_since(t1);
+        return inkwell::Status{};
+      };
+      if (!filters::detect_ink(*g, m, node_ip, paint).ok()) return {-1, -1};
+      detect += ms_since(t0);
+      if (i) detect_ms.push_back(detect);
+      if (!inkwell::compositor::over_in_place(ink, beauty).ok()) return {-1, -1};
+      if (i) ink_ms.push_back(ms_since(t0));
+    }
+    return {median(ink_ms), median(detect_ms)};
+  };
+  const filters::VectorIsa isa = filters::vector_isa();
+  const InkTimes best = time_ink();
+  filters::set_vector_isa(filters::VectorIsa::Baseline);
+  const InkTimes baseline = isa == filters::VectorIsa::Baseline ? best : time_ink();
+  filters::set_vector_isa(isa);
+  if (best.ink_ms < 0 || baseline.ink_ms < 0) return 4;
   for (int i = 0; i < 6; ++i) {
     std::vector<float> dst(read_bytes / sizeof(float)), img(out_bytes / sizeof(float));
     auto t0 = Clock::now();
@@ -103,8 +119,9 @@ int main(int argc, char** argv) {
     if (dst[at / 2] == -12345.f || img[0] == -12345.f) std::puts("");  // keep the copies observable
     if (i) floor_ms.push_back(ms);
   }
-  std::printf("ink_floor %dx%d allocator=%s read_bytes=%zu out_bytes=%zu ink_ms=%.2f detect_ms=%.2f floor_ms=%.2f ratio=%.2f\n",
-              g->width, g->height, heap ? "heap" : "default", read_bytes, out_bytes, median(ink_ms), median(detect_ms),
-              median(floor_ms), median(ink_ms) / median(floor_ms));
+  std::printf("ink_floor %dx%d allocator=%s isa=%s read_bytes=%zu out_bytes=%zu ink_ms=%.2f detect_ms=%.2f "
+              "floor_ms=%.2f ratio=%.2f baseline_ink_ms=%.2f baseline_detect_ms=%.2f\n",
+              g->width, g->height, heap ? "heap" : "default", filters::to_string(isa), read_bytes, out_bytes, best.ink_ms,
+              best.detect_ms, median(floor_ms), best.ink_ms / median(floor_ms), baseline.ink_ms, baseline.detect_ms);
   return 0;
 }

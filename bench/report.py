@@ -323,6 +323,12 @@ class Report:
                      "Each ratio from runs made back to back in this report's run. The memory floor streams "
                      "the planes the ink reads once and writes the output once (memcpy of the same bytes).")
         self.md.append(md_table(["target", "goal", "measured", "met"], self.targets))
+        isa = re.search(r"isa=(\w+)", out).group(1)
+        if isa != "baseline":
+            self.md.append("\nThe ink above runs the filters' loops on %s; on baseline x86-64 (SSE2) the same run "
+                           "takes %.1f ms (detect_ink %.1f ms against %.1f ms). Same masks bit for bit "
+                           "(tests/filters/vector_isa_test.cpp): this knob costs no accuracy.\n"
+                           % (isa, float(kv["baseline_ink_ms"]), float(kv["baseline_detect_ms"]), float(kv["detect_ms"])))
         self.section("Peers")
         self.md.append(md_table(["peer", "status"], peers + [
             ("oiiotool (I/O floor)", "%.0f ms: read the beauty channels, write the PNG" % t_oiio)]))

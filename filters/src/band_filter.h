@@ -9,6 +9,8 @@
 #include <inkwell/gbuffer/plane.h>
 #include <inkwell/gbuffer/status.h>
 
+#include "vector_isa_dispatch.h"
+
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -59,7 +61,7 @@ namespace band_detail {
 /// dst[e] = sum over i in [0, N), in order, of w[i] * src[i][e]: one pass with the sum in a
 /// register (N is fixed, so the tap loop unrolls and the pixel loop vectorises).
 template <int N>
-void weighted_sum_n(const float* const* src, const float* w, size_t n, float* dst) {
+INKWELL_ALWAYS_INLINE void weighted_sum_n(const float* const* src, const float* w, size_t n, float* dst) {
   const float* s[N];
   float wt[N];
   for (int i = 0; i < N; ++i) {
@@ -72,23 +74,35 @@ void weighted_sum_n(const float* const* src, const float* w, size_t n, float* ds
     dst[e] = acc;
   }
 }
-}  // namespace band_detail
 
-/// dst[e] = sum over i in [0, count), in order and starting from 0, of w[i] * src[i][e], e in
-/// [0, n): the rounding of successive `dst += w * src` passes, in one pass. The kernels of
-/// kernels.h have 1 to 5 nonzero taps; other counts take the successive passes themselves.
-inline void weighted_sum(const float* const* src, const float* w, int count, size_t n, float* dst) {
+INKWELL_ALWAYS_INLINE void weighted_sum_any(const float* const* src, const float* w, int count, size_t n, float* dst) {
   switch (count) {
-    case 1: return band_detail::weighted_sum_n<1>(src, w, n, dst);
-    case 2: return band_detail::weighted_sum_n<2>(src, w, n, dst);
-    case 3: return band_detail::weighted_sum_n<3>(src, w, n, dst);
-    case 4: return band_detail::weighted_sum_n<4>(src, w, n, dst);
-    case 5: return band_detail::weighted_sum_n<5>(src, w, n, dst);
+    case 1: return weighted_sum_n<1>(src, w, n, dst);
+    case 2: return weighted_sum_n<2>(src, w, n, dst);
+    case 3: return weighted_sum_n<3>(src, w, n, dst);
+    case 4: return weighted_sum_n<4>(src, w, n, dst);
+    case 5: return weighted_sum_n<5>(src, w, n, dst);
     default:
       std::fill(dst, dst + n, 0.f);
       for (int i = 0; i < count; ++i)
         for (size_t e = 0; e < n; ++e) dst[e] += w[i] * src[i][e];
   }
+}
+inline void weighted_sum_baseline(const float* const* src, const float* w, int count, size_t n, float* dst) {
+  weighted_sum_any(src, w, count, n, dst);
+}
+INKWELL_AVX2 inline void weighted_sum_avx2(const float* const* src, const float* w, int count, size_t n, float* dst) {
+  weighted_sum_any(src, w, count, n, dst);
+}
+}  // namespace band_detail
+
+/// dst[e] = sum over i in [0, count), in order and starting from 0, of w[i] * src[i][e], e in
+/// [0, n): the rounding of successive `dst += w * src` passes, in one pass. The kernels of
+/// kernels.h have 1 to 5 nonzero taps; other counts take the successive passes themselves.
+/// AVX2 where on (vector_isa.h), the same values.
+inline void weighted_sum(const float* const* src, const float* w, int count, size_t n, float* dst) {
+  if (avx2_on()) band_detail::weighted_sum_avx2(src, w, count, n, dst);
+  else band_detail::weighted_sum_baseline(src, w, count, n, dst);
 }
 
 /// Taps row_taps / column_taps gather on the stack: a filter of kernels.h has at most 2 r span + 1
@@ -133,9 +147,8 @@ struct FirstNonFinite {
   }
 };
 
-/// True when some v[0..n) is NaN or +-Inf: a branch-free OR over the exponent bits (the
-/// exponent field is all ones only for NaN and Inf), cheap enough to run on every row.
-inline bool any_non_finite(const float* v, size_t n) {
+namespace band_detail {
+INKWELL_ALWAYS_INLINE bool any_non_finite_body(const float* v, size_t n) {
   std::uint32_t acc = 0;
   for (size_t e = 0; e < n; ++e) {
     std::uint32_t bits;
@@ -143,6 +156,15 @@ inline bool any_non_finite(const float* v, size_t n) {
     acc |= (bits & 0x7f800000u) + 0x00800000u;  // sets bit 31 only for an all-ones exponent
   }
   return (acc & 0x80000000u) != 0;
+}
+inline bool any_non_finite_baseline(const float* v, size_t n) { return any_non_finite_body(v, n); }
+INKWELL_AVX2 inline bool any_non_finite_avx2(const float* v, size_t n) { return any_non_finite_body(v, n); }
+}  // namespace band_detail
+
+/// True when some v[0..n) is NaN or +-Inf: a branch-free OR over the exponent bits (the
+/// exponent field is all ones only for NaN and Inf), cheap enough to run on every row.
+inline bool any_non_finite(const float* v, size_t n) {
+  return avx2_on() ? band_detail::any_non_finite_avx2(v, n) : band_detail::any_non_finite_baseline(v, n);
 }
 
 /// Records the first non-finite v[e] of the row starting at value index `base` in `f`.

@@ -3,6 +3,7 @@
 // the nearer pixel of a jump fires: a one-pixel line on the occluding side.
 #include "band_filter.h"
 #include "ink_internal.h"
+#include "vector_isa_dispatch.h"
 
 #include <algorithm>
 #include <array>
@@ -16,17 +17,38 @@ namespace {
 
 // o[x] = 1/z of a surface pixel, else 0. The division is unconditional so that the select
 // vectorises (1/0 and 1/background are computed and dropped).
-void inverse_depth_row(const float* z, const std::uint8_t* v, int w, float* o) {
+INKWELL_ALWAYS_INLINE void inverse_depth_body(const float* z, const std::uint8_t* v, int w, float* o) {
   for (int x = 0; x < w; ++x) o[x] = kept_or_zero(1.0f / z[x], (v[x] != 0) & (z[x] > 0));
+}
+void inverse_depth_baseline(const float* z, const std::uint8_t* v, int w, float* o) { inverse_depth_body(z, v, w, o); }
+INKWELL_AVX2 void inverse_depth_avx2(const float* z, const std::uint8_t* v, int w, float* o) {
+  inverse_depth_body(z, v, w, o);
+}
+void inverse_depth_row(const float* z, const std::uint8_t* v, int w, float* o) {
+  if (avx2_on()) inverse_depth_avx2(z, v, w, o);
+  else inverse_depth_baseline(z, v, w, o);
 }
 
 // cand[x] = 1 where dxx or dyy is below -depth_rel / z: a necessary condition of a kept pixel
 // (see `kept` below), tested vectorised so that the exact test runs on candidates only.
-void candidates_row(const float* dxx, const float* dyy, const float* inv, float depth_rel, int w, std::int32_t* cand) {
+INKWELL_ALWAYS_INLINE void candidates_body(const float* dxx, const float* dyy, const float* inv, float depth_rel, int w,
+                                           std::int32_t* cand) {
   for (int x = 0; x < w; ++x) {
     const float t = -depth_rel * inv[x];
     cand[x] = (dxx[x] < t) | (dyy[x] < t);
   }
+}
+void candidates_baseline(const float* dxx, const float* dyy, const float* inv, float depth_rel, int w,
+                         std::int32_t* cand) {
+  candidates_body(dxx, dyy, inv, depth_rel, w, cand);
+}
+INKWELL_AVX2 void candidates_avx2(const float* dxx, const float* dyy, const float* inv, float depth_rel, int w,
+                                  std::int32_t* cand) {
+  candidates_body(dxx, dyy, inv, depth_rel, w, cand);
+}
+void candidates_row(const float* dxx, const float* dyy, const float* inv, float depth_rel, int w, std::int32_t* cand) {
+  if (avx2_on()) candidates_avx2(dxx, dyy, inv, depth_rel, w, cand);
+  else candidates_baseline(dxx, dyy, inv, depth_rel, w, cand);
 }
 
 }  // namespace
@@ -69,7 +91,9 @@ Status depth_jumps(const PlaneF& depth, const Mask& valid, const Mask& footprint
     // dxx = second along x, then smoothing along y; dyy = smoothing along x, then second along y.
     for (int y = s0; y < s1; ++y) {
       const float* src = inv_row(y);
-      for (int x = -r; x < w + r; ++x) padded[static_cast<size_t>(x + r)] = src[std::clamp(x, 0, w - 1)];
+      std::copy(src, src + w, padded.begin() + r);  // replicated r pixels beyond both edges
+      std::fill(padded.begin(), padded.begin() + r, src[0]);
+      std::fill(padded.end() - r, padded.end(), src[w - 1]);
       row_taps(padded.data() + r, 1, n, second, &xsecond[static_cast<size_t>(y - s0) * n]);
       row_taps(padded.data() + r, 1, n, smooth_n, &xsmooth[static_cast<size_t>(y - s0) * n]);
     }

@@ -10,6 +10,7 @@
 // filters see the normals zeroed off the surface, as a separate masked copy would give.
 #include "band_filter.h"
 #include "ink_internal.h"
+#include "vector_isa_dispatch.h"
 
 #include <array>
 #include <cmath>
@@ -29,11 +30,11 @@ enum Check { kInput, kPlusX, kMinusX, kPlusY, kMinusY, kChecks };
 // Row y of the normals, zeroed where not surface, one channel after the other (planar rows
 // vectorise), each replicated `pad` pixels beyond both edges: channel c's pixel x sits at
 // out[c * (w + 2 pad) + pad + x].
-void masked_padded_row(const PlaneF& normal, const Mask& valid, int y, int pad, std::vector<float>& out) {
+void masked_padded_row(const PlaneF& normal, const Mask& valid, int y, int pad, float* out) {
   const int w = normal.width, stride = w + 2 * pad;
   const float* n = normal.row(y);
   const std::uint8_t* v = valid.row(y);
-  float* o0 = &out[static_cast<size_t>(pad)];
+  float* o0 = out + pad;
   float* o1 = o0 + stride;
   float* o2 = o1 + stride;
   for (int x = 0; x < w; ++x) {
@@ -53,8 +54,9 @@ void masked_padded_row(const PlaneF& normal, const Mask& valid, int y, int pad, 
 // without the square root: for cos(t) >= 0 the test is A.B < 0 or (A.B)^2 < cos^2 |A|^2 |B|^2, for
 // cos(t) < 0 it is A.B < 0 and (A.B)^2 > cos^2 |A|^2 |B|^2. A zero side (cannot happen inside a
 // valid footprint of unit normals) compares as no crease. This is the reference decision.
-bool turned_exact(const float* a, const float* b, int w, int x, double c2, bool acute) {
-  const double ax = a[x], ay = a[w + x], az = a[2 * w + x], bx = b[x], by = b[w + x], bz = b[2 * w + x];
+bool turned_exact(const float* a, const float* b, size_t stride, int x, double c2, bool acute) {
+  const double ax = a[x], ay = a[stride + x], az = a[2 * stride + x], bx = b[x], by = b[stride + x],
+               bz = b[2 * stride + x];
   const double dot = ax * bx + ay * by + az * bz;
   const double la = ax * ax + ay * ay + az * az, lb = bx * bx + by * by + bz * bz;
   const double far = c2 * la * lb, dot2 = dot * dot;
@@ -77,20 +79,31 @@ struct BandScratch {
       : turned(static_cast<size_t>(w)), sure(static_cast<size_t>(w)), unsure(static_cast<size_t>(w)) {}
 };
 
+// Per-band scratch of a row's decision: the two band tests and their scratch.
+struct RowScratch {
+  std::vector<std::uint8_t> band_x, band_y;
+  BandScratch scratch;
+  explicit RowScratch(int w) : band_x(static_cast<size_t>(w)), band_y(static_cast<size_t>(w)), scratch(w) {}
+};
+
 // The band test along one axis for a row: out[x] = 1 where the footprint holds and the normals
 // turned (turned_exact's decision, bit for bit). A vectorised float pass decides every pixel
-// outside kFloatMargin; the few others are redone in double.
+// outside kFloatMargin; the few others are redone in double. a and b are planar rows: channel
+// c of pixel x at [c * stride + x]. Returns false when every |A|^2 |B|^2 is below 1e30, which
+// proves every value of a and b finite (a NaN or Inf component makes it NaN or Inf).
 template <bool kAcute>
-void band_test(const float* a, const float* b, const std::uint8_t* footprint, int w, double cos_t, std::uint8_t* out,
-               BandScratch& scratch) {
+INKWELL_ALWAYS_INLINE bool band_test_body(const float* a, const float* b, size_t stride, const std::uint8_t* footprint, int w, double cos_t,
+               std::uint8_t* out, BandScratch& scratch) {
   const double c2 = cos_t * cos_t;
   const float c2f = static_cast<float>(c2);
   const float m = kFloatMargin, m2 = kFloatMargin * kFloatMargin;
   std::int32_t* turned = scratch.turned.data();
   std::int32_t* sure = scratch.sure.data();
   std::uint8_t* unsure = scratch.unsure.data();
+  std::int32_t large = 0;
   for (int x = 0; x < w; ++x) {
-    const float ax = a[x], ay = a[w + x], az = a[2 * w + x], bx = b[x], by = b[w + x], bz = b[2 * w + x];
+    const float ax = a[x], ay = a[stride + x], az = a[2 * stride + x], bx = b[x], by = b[stride + x],
+                bz = b[2 * stride + x];
     const float dot = ax * bx + ay * by + az * bz;
     const float la = ax * ax + ay * ay + az * az, lb = bx * bx + by * by + bz * bz;
     const float s = la * lb, dot2 = dot * dot, far = c2f * s;
@@ -98,7 +111,9 @@ void band_test(const float* a, const float* b, const std::uint8_t* footprint, in
     // Unsure: a side too small or too large to square in float (or not finite), A.B near 0, or
     // (A.B)^2 near cos^2 |A|^2 |B|^2.
     const float gap = dot2 - far;
-    sure[x] = (la > 1e-18f) & (lb > 1e-18f) & (s < 1e30f) & (dot2 > m2 * s) & ((gap > m * s) | (gap < -m * s));
+    const std::int32_t small = s < 1e30f;
+    large |= small ^ 1;
+    sure[x] = (la > 1e-18f) & (lb > 1e-18f) & small & (dot2 > m2 * s) & ((gap > m * s) | (gap < -m * s));
   }
   unsigned any_unsure = 0;
   for (int x = 0; x < w; ++x) {
@@ -107,23 +122,37 @@ void band_test(const float* a, const float* b, const std::uint8_t* footprint, in
     unsure[x] = on & static_cast<std::uint8_t>(sure[x] ^ 1);
     any_unsure |= unsure[x];
   }
-  if (!any_unsure) return;
-  for (int x = 0; x < w; ++x)
-    if (unsure[x]) out[x] = static_cast<std::uint8_t>(turned_exact(a, b, w, x, c2, kAcute));
+  if (any_unsure)
+    for (int x = 0; x < w; ++x)
+      if (unsure[x]) out[x] = static_cast<std::uint8_t>(turned_exact(a, b, stride, x, c2, kAcute));
+  return large != 0;
 }
 
-void band_test(const float* a, const float* b, const std::uint8_t* footprint, int w, double cos_t, std::uint8_t* out,
-               BandScratch& scratch) {
-  if (cos_t >= 0) band_test<true>(a, b, footprint, w, cos_t, out, scratch);
-  else band_test<false>(a, b, footprint, w, cos_t, out, scratch);
+bool band_test_baseline(const float* a, const float* b, size_t stride, const std::uint8_t* footprint, int w,
+                        double cos_t, std::uint8_t* out, BandScratch& scratch) {
+  return cos_t >= 0 ? band_test_body<true>(a, b, stride, footprint, w, cos_t, out, scratch)
+                    : band_test_body<false>(a, b, stride, footprint, w, cos_t, out, scratch);
+}
+INKWELL_AVX2 bool band_test_avx2(const float* a, const float* b, size_t stride, const std::uint8_t* footprint, int w,
+                                 double cos_t, std::uint8_t* out, BandScratch& scratch) {
+  return cos_t >= 0 ? band_test_body<true>(a, b, stride, footprint, w, cos_t, out, scratch)
+                    : band_test_body<false>(a, b, stride, footprint, w, cos_t, out, scratch);
+}
+bool band_test(const float* a, const float* b, size_t stride, const std::uint8_t* footprint, int w, double cos_t,
+               std::uint8_t* out, BandScratch& scratch) {
+  return avx2_on() ? band_test_avx2(a, b, stride, footprint, w, cos_t, out, scratch)
+                   : band_test_baseline(a, b, stride, footprint, w, cos_t, out, scratch);
 }
 
-// The first non-finite value of a planar row of pixel row y, in value-index (interleaved) order.
-void note_non_finite_planar(const float* v, int w, int y, FirstNonFinite& f) {
-  if (!any_non_finite(v, static_cast<size_t>(w) * 3)) return;
+// The first non-finite value of a planar row of pixel row y (channel c of pixel x at
+// v[c * stride + x]), in value-index (interleaved) order.
+void note_non_finite_planar(const float* v, size_t stride, int w, int y, FirstNonFinite& f) {
+  bool any = false;
+  for (int c = 0; c < 3; ++c) any = any || any_non_finite(v + c * stride, static_cast<size_t>(w));
+  if (!any) return;
   for (int x = 0; x < w; ++x)
     for (int c = 0; c < 3; ++c) {
-      const float value = v[static_cast<size_t>(c) * w + x];
+      const float value = v[static_cast<size_t>(c) * stride + x];
       if (!std::isfinite(value)) {
         f.merge({(static_cast<size_t>(y) * w + x) * 3 + c, value});
         return;
@@ -166,6 +195,47 @@ Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footp
     return t > 0 && t >= turn(px - dx, py - dy, dx, dy) && t >= turn(px + dx, py + dy, dx, dy);
   };
 
+  // One row's decision from the two sides along x (ax, bx) and along y (ay, by): planar rows,
+  // channel c of pixel x at [c * stride + x].
+  auto decide_row = [&](int y, const float* ax, const float* bx, size_t sx, const float* ay, const float* by,
+                        size_t sy, std::array<FirstNonFinite, kChecks>& f, RowScratch& rs_) {
+    const size_t base = static_cast<size_t>(y) * n;
+    const float* in = normal.row(y);
+    if (any_non_finite(in, n)) {  // only surface normals enter the filters
+      for (size_t e = 0; e < n; ++e)
+        if (valid.data[(base + e) / 3] && !std::isfinite(in[e])) {
+          f[kInput].merge({base + e, in[e]});
+          break;
+        }
+    }
+    // The filter outputs are searched for a non-finite value only where the band test could
+    // not prove them finite.
+    if (band_test(ax, bx, sx, footprint.row(y), w, cos_t, rs_.band_x.data(), rs_.scratch)) {
+      note_non_finite_planar(ax, sx, w, y, f[kPlusX]);
+      note_non_finite_planar(bx, sx, w, y, f[kMinusX]);
+    }
+    if (band_test(ay, by, sy, footprint.row(y), w, cos_t, rs_.band_y.data(), rs_.scratch)) {
+      note_non_finite_planar(ay, sy, w, y, f[kPlusY]);
+      note_non_finite_planar(by, sy, w, y, f[kMinusY]);
+    }
+    const std::uint8_t* band_x = rs_.band_x.data();
+    const std::uint8_t* band_y = rs_.band_y.data();
+    std::uint8_t* o = out.row(y);
+    for (int x = 0; x < w; ++x) {
+      if (!(band_x[x] | band_y[x])) continue;
+      const bool along_x = band_x[x] && (peak(x, y, 1, 0) || peak(x - 1, y, 1, 0));
+      const bool along_y = !along_x && band_y[x] && (peak(x, y, 0, 1) || peak(x, y - 1, 0, 1));
+      if (along_x || along_y) o[x] = 1;
+    }
+  };
+
+  // The 3-tap kernels' halves are one tap of weight 1 each: then A and B along x are the normals
+  // smoothed along y, read span px to either side, and along y the normals smoothed along x,
+  // read span rows up and down. Each is computed once per row and read at both offsets instead
+  // of filtered once per half: the same values bit for bit (1 * v added to 0 is v, and the
+  // padding replicates the edge as the halves' own padding does), half the filter work.
+  const bool unit_halves = plus.size() == 1 && minus.size() == 1 && plus[0].weight == 1.f && minus[0].weight == 1.f;
+
   out = Mask(w, h, 1, 0);
   std::vector<std::array<FirstNonFinite, kChecks>> bad(static_cast<size_t>(band_count(h, kBandRows)));
   for_each_band(h, kBandRows, [&](int band, int y0, int y1) {
@@ -173,13 +243,38 @@ Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footp
     const int s0 = std::max(0, y0 - rs), s1 = std::min(h, y1 + rs);
     const int p0 = std::max(0, y0 - r), p1 = std::min(h, y1 + r);
     const size_t stride = static_cast<size_t>(w + 2 * rs);
+    auto rows_of = [h](const std::vector<float>& rows, int first, size_t row_size) {
+      return [&rows, first, h, row_size](int yy) {
+        return &rows[static_cast<size_t>(std::clamp(yy, 0, h - 1) - first) * row_size];
+      };
+    };
+    auto& f = bad[static_cast<size_t>(band)];
+    RowScratch row_scratch(w);
+    std::vector<float> across(static_cast<size_t>(s1 - s0) * n);
+    if (unit_halves) {
+      // Masked, padded rows p0..p1 (all 3 channels, stride apart) and their y smoothing.
+      std::vector<float> masked(static_cast<size_t>(p1 - p0) * 3 * stride), padded(stride * 3), smooth_y(stride * 3);
+      for (int y = s0; y < s1; ++y) {
+        // Rows the y smoothing reads are kept; the others only feed the x smoothing.
+        float* row = y >= p0 && y < p1 ? &masked[static_cast<size_t>(y - p0) * 3 * stride] : padded.data();
+        masked_padded_row(normal, valid, y, rs, row);
+        for (int c = 0; c < 3; ++c)
+          row_taps(row + static_cast<size_t>(c) * stride + rs, 1, static_cast<size_t>(w), smooth,
+                   &across[static_cast<size_t>(y - s0) * n + static_cast<size_t>(c) * w]);
+      }
+      const auto across_row = rows_of(across, s0, n);
+      for (int y = y0; y < y1; ++y) {
+        column_taps(rows_of(masked, p0, 3 * stride), y, 3 * stride, smooth, smooth_y.data());
+        const float* centre = smooth_y.data() + rs;
+        decide_row(y, centre + plus[0].offset, centre + minus[0].offset, stride, across_row(y + plus[0].offset),
+                   across_row(y + minus[0].offset), static_cast<size_t>(w), f, row_scratch);
+      }
+      return;
+    }
     std::vector<float> padded(stride * 3);
-    std::vector<float> across(static_cast<size_t>(s1 - s0) * n), xplus(static_cast<size_t>(p1 - p0) * n),
-        xminus(xplus.size()), ax(n), bx(n), ay(n), by(n);
-    std::vector<std::uint8_t> band_x(static_cast<size_t>(w)), band_y(static_cast<size_t>(w));
-    BandScratch scratch(w);
+    std::vector<float> xplus(static_cast<size_t>(p1 - p0) * n), xminus(xplus.size()), ax(n), bx(n), ay(n), by(n);
     for (int y = s0; y < s1; ++y) {
-      masked_padded_row(normal, valid, y, rs, padded);
+      masked_padded_row(normal, valid, y, rs, padded.data());
       for (int c = 0; c < 3; ++c) {
         const float* src = padded.data() + static_cast<size_t>(c) * stride + rs;
         const size_t at = static_cast<size_t>(c) * w;
@@ -190,37 +285,13 @@ Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footp
         }
       }
     }
-    auto rows_of = [&](const std::vector<float>& rows, int first) {
-      return [&rows, first, h, n](int yy) { return &rows[static_cast<size_t>(std::clamp(yy, 0, h - 1) - first) * n]; };
-    };
-    auto& f = bad[static_cast<size_t>(band)];
     for (int y = y0; y < y1; ++y) {
-      column_taps(rows_of(xplus, p0), y, n, smooth, ax.data());
-      column_taps(rows_of(xminus, p0), y, n, smooth, bx.data());
-      column_taps(rows_of(across, s0), y, n, plus, ay.data());
-      column_taps(rows_of(across, s0), y, n, minus, by.data());
-      const size_t base = static_cast<size_t>(y) * n;
-      const float* in = normal.row(y);
-      if (any_non_finite(in, n)) {  // only surface normals enter the filters
-        for (size_t e = 0; e < n; ++e)
-          if (valid.data[(base + e) / 3] && !std::isfinite(in[e])) {
-            f[kInput].merge({base + e, in[e]});
-            break;
-          }
-      }
-      note_non_finite_planar(ax.data(), w, y, f[kPlusX]);
-      note_non_finite_planar(bx.data(), w, y, f[kMinusX]);
-      note_non_finite_planar(ay.data(), w, y, f[kPlusY]);
-      note_non_finite_planar(by.data(), w, y, f[kMinusY]);
-      band_test(ax.data(), bx.data(), footprint.row(y), w, cos_t, band_x.data(), scratch);
-      band_test(ay.data(), by.data(), footprint.row(y), w, cos_t, band_y.data(), scratch);
-      std::uint8_t* o = out.row(y);
-      for (int x = 0; x < w; ++x) {
-        if (!(band_x[x] | band_y[x])) continue;
-        const bool along_x = band_x[x] && (peak(x, y, 1, 0) || peak(x - 1, y, 1, 0));
-        const bool along_y = !along_x && band_y[x] && (peak(x, y, 0, 1) || peak(x, y - 1, 0, 1));
-        if (along_x || along_y) o[x] = 1;
-      }
+      column_taps(rows_of(xplus, p0, n), y, n, smooth, ax.data());
+      column_taps(rows_of(xminus, p0, n), y, n, smooth, bx.data());
+      column_taps(rows_of(across, s0, n), y, n, plus, ay.data());
+      column_taps(rows_of(across, s0, n), y, n, minus, by.data());
+      decide_row(y, ax.data(), bx.data(), static_cast<size_t>(w), ay.data(), by.data(), static_cast<size_t>(w), f,
+                 row_scratch);
     }
   });
   for (int check = 0; check < kChecks; ++check) {
