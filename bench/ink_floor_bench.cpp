@@ -1,8 +1,8 @@
 // The ink pass in memory against the memory floor, on one G-buffer EXR (the report uses the
 // 1080p scene): read once (not timed), then
-//  - ink: filters::detect_ink (Sobel on normal and depth, classify, width) + colour + "over"
-//    the beauty: what the default graph does between reading and writing (the ink_lines node's
-//    own sequence), median of 5;
+//  - ink: filters::detect_ink_in_bands (Sobel on normal and depth, classify, width, colour) +
+//    "over" the beauty: what the default graph does between reading and writing (the ink_lines
+//    node's own sequence), median of 5; detect_ms is the part before "over";
 //  - floor: streaming the planes the ink reads once and writing the output once: memcpy of
 //    the same bytes into fresh buffers, median of 5;
 //  - the ink again with the filters' loops on baseline x86-64 instead of AVX2
@@ -77,23 +77,21 @@ int main(int argc, char** argv) {
     for (int i = 0; i < 6; ++i) {
       auto t0 = Clock::now();
       // As the default graph runs it (compositor/src/nodes_ink.cpp, nodes_blend.cpp): the image
-      // first, no centre lines and no union; each type coloured over it (black) as soon as it is
-      // styled, then freed; then "over" the beauty, written into the ink image (its last reader).
+      // first, no centre lines and no union; each band of rows of each type coloured over it
+      // (black) as soon as it is styled; then "over" the beauty, written into the ink image (its
+      // last reader). The colouring runs inside detect_ink_in_bands' bands and counts as ink.
       inkwell::PlaneF ink(g->width, g->height, 4, 0.f);
       filters::InkParams node_ip = ip;
       node_ip.keep_lines = false;
       node_ip.keep_coverage = false;
       filters::InkMasks m;
-      double detect = 0;
-      const filters::StyledSink paint = [&](filters::EdgeType, inkwell::PlaneF& styled) {
-        const auto t1 = Clock::now();
-        INKWELL_TRY(inkwell::compositor::colorize_stack({{&styled, {0, 0, 0}}}, ink));
-        styled = inkwell::PlaneF();
-        detect -= ms_since(t1);
-        return inkwell::Status{};
+      const float black[3] = {0, 0, 0};
+      const filters::StyledRowsSink paint = [&](const filters::StyledRows& r) {
+        return inkwell::compositor::colorize_rect({r.coverage, r.stride, r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0},
+                                                  black, ink);
       };
-      if (!filters::detect_ink(*g, m, node_ip, paint).ok()) return {-1, -1};
-      detect += ms_since(t0);
+      if (!filters::detect_ink_in_bands(*g, m, node_ip, paint).ok()) return {-1, -1};
+      const double detect = ms_since(t0);
       if (i) detect_ms.push_back(detect);
       if (!inkwell::compositor::over_in_place(ink, beauty).ok()) return {-1, -1};
       if (i) ink_ms.push_back(ms_since(t0));

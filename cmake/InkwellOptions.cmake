@@ -23,6 +23,10 @@ function(inkwell_target_defaults target)
   # select (clamps, masks) as a branch, so their loops do not vectorise; values are unchanged
   # (no reassociation, no contraction: this is not -ffast-math). Clang assumes it already.
   target_compile_options(${target} PRIVATE -fno-trapping-math)
+  # a * b + c stays two roundings: the filters' loops are compiled for several instruction sets
+  # (filters/vector_isa.h), which must give the same values bit for bit; on a target with FMA
+  # Clang would otherwise fuse (GCC does not in ISO C++ mode).
+  target_compile_options(${target} PRIVATE -ffp-contract=off)
   if(INKWELL_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -186,4 +186,27 @@ Status colorize_stack(const std::vector<ColorLayer>& layers, PlaneF& image) {
   return {};
 }
 
+Status colorize_rect(const CoverageRect& rect, const float rgb[3], PlaneF& image) {
+  if (image.channels != 4) return Status::internal_error("colorize_rect: image must be RGBA");
+  if (rect.x0 < 0 || rect.y0 < 0 || rect.width < 0 || rect.height < 0 || rect.x0 + rect.width > image.width ||
+      rect.y0 + rect.height > image.height || rect.stride < static_cast<size_t>(rect.width) ||
+      (!rect.coverage && rect.width * rect.height > 0)) {
+    return Status::internal_error("colorize_rect: the rectangle " + std::to_string(rect.width) + "x" +
+                                  std::to_string(rect.height) + " at (" + std::to_string(rect.x0) + ", " +
+                                  std::to_string(rect.y0) + ") is not inside the " + std::to_string(image.width) +
+                                  "x" + std::to_string(image.height) + " image");
+  }
+  // As colorize_stack: spans whose coverage is +0 throughout are left as they are.
+  constexpr int kSpan = 256;
+  for (int y = 0; y < rect.height; ++y) {
+    const float* c = rect.coverage + static_cast<size_t>(y) * rect.stride;
+    float* o = image.row(rect.y0 + y) + static_cast<size_t>(rect.x0) * 4;
+    for (int x = 0; x < rect.width; x += kSpan) {
+      const size_t count = static_cast<size_t>(std::min(kSpan, rect.width - x));
+      if (any_coverage(c + x, count)) colorize_span(c + x, rgb, count, o + static_cast<size_t>(x) * 4);
+    }
+  }
+  return {};
+}
+
 }  // namespace inkwell::compositor

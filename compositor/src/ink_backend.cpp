@@ -54,4 +54,25 @@ Status detect_ink_on(const std::string& backend, const gbuffer::GBuffer& gb, fil
 #endif
 }
 
+Status detect_ink_on(const std::string& backend, const gbuffer::GBuffer& gb, filters::InkMasks& out,
+                     const filters::InkParams& p, std::vector<std::string>& notes,
+                     const filters::StyledRowsSink& sink) {
+  if (backend != "gl") {
+    notes.push_back("backend: cpu");
+    return filters::detect_ink_in_bands(gb, out, p, sink);
+  }
+  const filters::StyledSink whole = [&](filters::EdgeType t, PlaneF& styled) {
+    filters::StyledRows rows;
+    rows.type = t;
+    rows.y1 = styled.height;
+    rows.x1 = styled.width;
+    rows.stride = static_cast<size_t>(styled.width);
+    rows.coverage = styled.data.data();
+    INKWELL_TRY(sink(rows));
+    styled = PlaneF();  // as detect_ink_in_bands: no styled planes are returned
+    return Status{};
+  };
+  return detect_ink_on(backend, gb, out, p, notes, whole);
+}
+
 }  // namespace inkwell::compositor::detail

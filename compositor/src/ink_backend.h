@@ -29,5 +29,10 @@ Expected<gl::Context*> thread_gl_context(const std::string& what);
 Status detect_ink_on(const std::string& backend, const gbuffer::GBuffer& gb, filters::InkMasks& out,
                      const filters::InkParams& p, std::vector<std::string>& notes,
                      const filters::StyledSink& sink = {});
+/// The same with filters::detect_ink_in_bands' sink (its styled planes are never made on the
+/// CPU); the GL backend hands each type's plane over as one block of rows, in the same order.
+Status detect_ink_on(const std::string& backend, const gbuffer::GBuffer& gb, filters::InkMasks& out,
+                     const filters::InkParams& p, std::vector<std::string>& notes,
+                     const filters::StyledRowsSink& sink);
 
 }  // namespace inkwell::compositor::detail

@@ -6,6 +6,9 @@
 #include <inkwell/compositor/blend.h>
 #include <inkwell/filters/ink.h>
 
+#include <algorithm>
+#include <iterator>
+
 namespace inkwell::compositor {
 namespace {
 
@@ -53,21 +56,39 @@ Status run_ink(NodeContext& ctx) {
   ip.keep_coverage = ctx.uses("coverage");
   PlaneF image;
   if (ctx.uses("image")) image = PlaneF(gb.width, gb.height, 4, 0.0f);
-  // Each type is coloured into the image as soon as it is styled, lowest priority first (so a
-  // silhouette is drawn on top), and freed unless its port is read: one styled plane at a time.
-  const filters::StyledSink paint = [&](EdgeType t, PlaneF& styled) {
-    if (!image.empty()) {
-      const auto c = type_color(*ctx.params, t);
-      ColorLayer l;
-      l.coverage = &styled;
-      for (int i = 0; i < 3; ++i) l.rgb[i] = static_cast<float>(c[static_cast<size_t>(i)]);
-      INKWELL_TRY(colorize_stack({l}, image));
-    }
-    if (!ctx.uses(filters::to_string(t))) styled = PlaneF();
-    return Status{};
-  };
+  float rgb[filters::kEdgeTypeCount][3];
+  for (int t = 0; t < filters::kEdgeTypeCount; ++t) {
+    const auto c = type_color(*ctx.params, kTypes[t]);
+    for (int i = 0; i < 3; ++i) rgb[t][i] = static_cast<float>(c[static_cast<size_t>(i)]);
+  }
+  const bool types_read = std::any_of(std::begin(kTypes), std::end(kTypes),
+                                      [&](EdgeType t) { return ctx.uses(filters::to_string(t)); });
   filters::InkMasks masks;
-  INKWELL_TRY(detect_ink_on(ctx.params->text("backend"), gb, masks, ip, ctx.notes, paint));
+  const std::string& backend = ctx.params->text("backend");
+  if (!types_read) {
+    // No styled plane is an output: each band of rows is coloured into the image as soon as
+    // it is styled, lowest priority first (so a silhouette is drawn on top), while in cache.
+    const filters::StyledRowsSink paint = [&](const filters::StyledRows& r) {
+      if (image.empty()) return Status{};
+      return colorize_rect({r.coverage, r.stride, r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0},
+                           rgb[static_cast<int>(r.type)], image);
+    };
+    INKWELL_TRY(detect_ink_on(backend, gb, masks, ip, ctx.notes, paint));
+  } else {
+    // Each type is coloured into the image as soon as it is styled, lowest priority first, and
+    // freed unless its port is read: one styled plane at a time beside the ones kept.
+    const filters::StyledSink paint = [&](EdgeType t, PlaneF& styled) {
+      if (!image.empty()) {
+        ColorLayer l;
+        l.coverage = &styled;
+        for (int i = 0; i < 3; ++i) l.rgb[i] = rgb[static_cast<int>(t)][i];
+        INKWELL_TRY(colorize_stack({l}, image));
+      }
+      if (!ctx.uses(filters::to_string(t))) styled = PlaneF();
+      return Status{};
+    };
+    INKWELL_TRY(detect_ink_on(backend, gb, masks, ip, ctx.notes, paint));
+  }
   for (const auto& n : masks.notes) ctx.notes.push_back(n);
   ctx.outputs["image"] = Value::of_image(std::move(image));
   ctx.outputs["coverage"] = Value::of_mask(std::move(masks.coverage));

@@ -33,6 +33,20 @@ void for_each_band(int height, int rows, const Body& body) {
 }
 inline int band_count(int height, int rows) { return (height + rows - 1) / rows; }
 
+/// Scratch slots of the band bodies: at most this many buffers in use at once.
+inline constexpr int kScratchSlots = 8;
+/// n values of this thread's scratch slot `slot`, as earlier users left them (each user writes
+/// every value it reads). Bands reuse them instead of allocating and zeroing ~1 MB of rows
+/// each. A band body runs to its end on one thread and starts no parallel work, so a thread
+/// never has a slot in use twice. The slots grow to the largest request and are kept.
+template <class T>
+T* scratch(int slot, size_t n) {
+  thread_local std::vector<T> slots[kScratchSlots];
+  std::vector<T>& s = slots[slot];
+  if (s.size() < n) s.resize(n);
+  return s.data();
+}
+
 /// f where `keep`, else +0, by a bit mask: no branch (GCC 12 does not if-convert these selects)
 /// and no NaN * 0, so that the loops using it vectorise.
 inline float kept_or_zero(float f, bool keep) {
@@ -41,6 +55,22 @@ inline float kept_or_zero(float f, bool keep) {
   bits &= 0u - static_cast<std::uint32_t>(keep);
   std::memcpy(&f, &bits, sizeof f);
   return f;
+}
+
+/// f(x) for each x in [0, w) with row[x] != 0, in order, skipping zero runs 8 bytes at a time:
+/// line masks are mostly zero.
+template <class F>
+void for_each_nonzero(const std::uint8_t* row, int w, const F& f) {
+  int x = 0;
+  for (; x + 8 <= w; x += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, row + x, sizeof word);
+    if (!word) continue;
+    for (int i = 0; i < 8; ++i)
+      if (row[x + i]) f(x + i);
+  }
+  for (; x < w; ++x)
+    if (row[x]) f(x);
 }
 
 /// One nonzero filter tap: weight times the sample `offset` pixels away.
@@ -88,21 +118,17 @@ INKWELL_ALWAYS_INLINE void weighted_sum_any(const float* const* src, const float
         for (size_t e = 0; e < n; ++e) dst[e] += w[i] * src[i][e];
   }
 }
-inline void weighted_sum_baseline(const float* const* src, const float* w, int count, size_t n, float* dst) {
-  weighted_sum_any(src, w, count, n, dst);
-}
-INKWELL_AVX2 inline void weighted_sum_avx2(const float* const* src, const float* w, int count, size_t n, float* dst) {
-  weighted_sum_any(src, w, count, n, dst);
-}
+INKWELL_VECTOR_DISPATCH(void, weighted_sum_on_isa, weighted_sum_any,
+                        (const float* const* src, const float* w, int count, size_t n, float* dst),
+                        (src, w, count, n, dst))
 }  // namespace band_detail
 
 /// dst[e] = sum over i in [0, count), in order and starting from 0, of w[i] * src[i][e], e in
 /// [0, n): the rounding of successive `dst += w * src` passes, in one pass. The kernels of
 /// kernels.h have 1 to 5 nonzero taps; other counts take the successive passes themselves.
-/// AVX2 where on (vector_isa.h), the same values.
+/// On the instruction set in use (vector_isa.h), the same values.
 inline void weighted_sum(const float* const* src, const float* w, int count, size_t n, float* dst) {
-  if (avx2_on()) band_detail::weighted_sum_avx2(src, w, count, n, dst);
-  else band_detail::weighted_sum_baseline(src, w, count, n, dst);
+  band_detail::weighted_sum_on_isa(src, w, count, n, dst);
 }
 
 /// Taps row_taps / column_taps gather on the stack: a filter of kernels.h has at most 2 r span + 1
@@ -157,14 +183,13 @@ INKWELL_ALWAYS_INLINE bool any_non_finite_body(const float* v, size_t n) {
   }
   return (acc & 0x80000000u) != 0;
 }
-inline bool any_non_finite_baseline(const float* v, size_t n) { return any_non_finite_body(v, n); }
-INKWELL_AVX2 inline bool any_non_finite_avx2(const float* v, size_t n) { return any_non_finite_body(v, n); }
+INKWELL_VECTOR_DISPATCH(bool, any_non_finite_on_isa, any_non_finite_body, (const float* v, size_t n), (v, n))
 }  // namespace band_detail
 
 /// True when some v[0..n) is NaN or +-Inf: a branch-free OR over the exponent bits (the
 /// exponent field is all ones only for NaN and Inf), cheap enough to run on every row.
 inline bool any_non_finite(const float* v, size_t n) {
-  return avx2_on() ? band_detail::any_non_finite_avx2(v, n) : band_detail::any_non_finite_baseline(v, n);
+  return band_detail::any_non_finite_on_isa(v, n);
 }
 
 /// Records the first non-finite v[e] of the row starting at value index `base` in `f`.

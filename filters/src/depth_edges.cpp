@@ -20,14 +20,8 @@ namespace {
 INKWELL_ALWAYS_INLINE void inverse_depth_body(const float* z, const std::uint8_t* v, int w, float* o) {
   for (int x = 0; x < w; ++x) o[x] = kept_or_zero(1.0f / z[x], (v[x] != 0) & (z[x] > 0));
 }
-void inverse_depth_baseline(const float* z, const std::uint8_t* v, int w, float* o) { inverse_depth_body(z, v, w, o); }
-INKWELL_AVX2 void inverse_depth_avx2(const float* z, const std::uint8_t* v, int w, float* o) {
-  inverse_depth_body(z, v, w, o);
-}
-void inverse_depth_row(const float* z, const std::uint8_t* v, int w, float* o) {
-  if (avx2_on()) inverse_depth_avx2(z, v, w, o);
-  else inverse_depth_baseline(z, v, w, o);
-}
+INKWELL_VECTOR_DISPATCH(void, inverse_depth_row, inverse_depth_body,
+                        (const float* z, const std::uint8_t* v, int w, float* o), (z, v, w, o))
 
 // cand[x] = 1 where dxx or dyy is below -depth_rel / z: a necessary condition of a kept pixel
 // (see `kept` below), tested vectorised so that the exact test runs on candidates only.
@@ -38,18 +32,10 @@ INKWELL_ALWAYS_INLINE void candidates_body(const float* dxx, const float* dyy, c
     cand[x] = (dxx[x] < t) | (dyy[x] < t);
   }
 }
-void candidates_baseline(const float* dxx, const float* dyy, const float* inv, float depth_rel, int w,
-                         std::int32_t* cand) {
-  candidates_body(dxx, dyy, inv, depth_rel, w, cand);
-}
-INKWELL_AVX2 void candidates_avx2(const float* dxx, const float* dyy, const float* inv, float depth_rel, int w,
-                                  std::int32_t* cand) {
-  candidates_body(dxx, dyy, inv, depth_rel, w, cand);
-}
-void candidates_row(const float* dxx, const float* dyy, const float* inv, float depth_rel, int w, std::int32_t* cand) {
-  if (avx2_on()) candidates_avx2(dxx, dyy, inv, depth_rel, w, cand);
-  else candidates_baseline(dxx, dyy, inv, depth_rel, w, cand);
-}
+INKWELL_VECTOR_DISPATCH(void, candidates_row, candidates_body,
+                        (const float* dxx, const float* dyy, const float* inv, float depth_rel, int w,
+                         std::int32_t* cand),
+                        (dxx, dyy, inv, depth_rel, w, cand))
 
 }  // namespace
 
@@ -74,9 +60,12 @@ Status depth_jumps(const PlaneF& depth, const Mask& valid, const Mask& footprint
     const int i0 = std::max(0, y0 - reach), i1 = std::min(h, y1 + reach);  // 1/z rows
     const int d0 = std::max(0, y0 - 1), d1 = std::min(h, y1 + 1);          // dyy rows
     const int s0 = std::max(0, d0 - r), s1 = std::min(h, d1 + r);          // row-filtered rows
-    std::vector<float> inv(static_cast<size_t>(i1 - i0) * n), padded(n + 2 * static_cast<size_t>(r)),
-        xsecond(static_cast<size_t>(s1 - s0) * n), xsmooth(xsecond.size()), dxx(static_cast<size_t>(y1 - y0) * n),
-        dyy(static_cast<size_t>(d1 - d0) * n);
+    float* inv = scratch<float>(0, static_cast<size_t>(i1 - i0) * n);
+    float* padded = scratch<float>(1, n + 2 * static_cast<size_t>(r));
+    float* xsecond = scratch<float>(2, static_cast<size_t>(s1 - s0) * n);
+    float* xsmooth = scratch<float>(3, static_cast<size_t>(s1 - s0) * n);
+    float* dxx = scratch<float>(4, static_cast<size_t>(y1 - y0) * n);
+    float* dyy = scratch<float>(5, static_cast<size_t>(d1 - d0) * n);
     auto& f = bad[static_cast<size_t>(band)];
     // 1/z of surfaces only; background (1e10, 1e30, ...) and depth <= 0 become 0 and are
     // outside `footprint` anyway, so they never reach a tested pixel.
@@ -91,14 +80,14 @@ Status depth_jumps(const PlaneF& depth, const Mask& valid, const Mask& footprint
     // dxx = second along x, then smoothing along y; dyy = smoothing along x, then second along y.
     for (int y = s0; y < s1; ++y) {
       const float* src = inv_row(y);
-      std::copy(src, src + w, padded.begin() + r);  // replicated r pixels beyond both edges
-      std::fill(padded.begin(), padded.begin() + r, src[0]);
-      std::fill(padded.end() - r, padded.end(), src[w - 1]);
-      row_taps(padded.data() + r, 1, n, second, &xsecond[static_cast<size_t>(y - s0) * n]);
-      row_taps(padded.data() + r, 1, n, smooth_n, &xsmooth[static_cast<size_t>(y - s0) * n]);
+      std::copy(src, src + w, padded + r);  // replicated r pixels beyond both edges
+      std::fill(padded, padded + r, src[0]);
+      std::fill(padded + r + w, padded + 2 * r + w, src[w - 1]);
+      row_taps(padded + r, 1, n, second, &xsecond[static_cast<size_t>(y - s0) * n]);
+      row_taps(padded + r, 1, n, smooth_n, &xsmooth[static_cast<size_t>(y - s0) * n]);
     }
-    auto rows_of = [&](const std::vector<float>& rows) {
-      return [&rows, s0, h, n](int yy) { return &rows[static_cast<size_t>(std::clamp(yy, 0, h - 1) - s0) * n]; };
+    auto rows_of = [&](const float* rows) {
+      return [rows, s0, h, n](int yy) { return &rows[static_cast<size_t>(std::clamp(yy, 0, h - 1) - s0) * n]; };
     };
     for (int y = y0; y < y1; ++y) {
       float* o = &dxx[static_cast<size_t>(y - y0) * n];
@@ -144,10 +133,10 @@ Status depth_jumps(const PlaneF& depth, const Mask& valid, const Mask& footprint
       }
       return true;
     };
-    std::vector<std::int32_t> cand(n);
+    std::int32_t* cand = scratch<std::int32_t>(0, n);
     for (int y = y0; y < y1; ++y) {
       candidates_row(&dxx[static_cast<size_t>(y - y0) * n], &dyy[static_cast<size_t>(y - d0) * n], inv_row(y),
-                     depth_rel, w, cand.data());
+                     depth_rel, w, cand);
       const std::uint8_t* fp = footprint.row(y);
       std::uint8_t* o = lines.row(y);
       for (int x = 0; x < w; ++x)

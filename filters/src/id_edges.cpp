@@ -2,6 +2,7 @@
 // they are compared, never filtered); the nearer pixel of the pair carries the line.
 #include "band_filter.h"
 #include "ink_internal.h"
+#include "vector_isa_dispatch.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -23,7 +24,7 @@ struct IdRows {
 };
 
 template <bool kDepth>
-void id_row(IdRows up, IdRows mid, IdRows down, int w, std::int32_t* out) {
+INKWELL_ALWAYS_INLINE void id_row(IdRows up, IdRows mid, IdRows down, int w, std::int32_t* out) {
   // int, not bool, throughout: byte-sized bools keep GCC 12 from vectorising the float compares.
   auto nearer = [](const IdRows& a, int i, const IdRows& b, int j) -> int {
     return kDepth ? a.depth[i] <= b.depth[j] : 1;
@@ -47,12 +48,20 @@ void id_row(IdRows up, IdRows mid, IdRows down, int w, std::int32_t* out) {
   out[w - 1] = at(w - 1, w - 2, w - 1);
 }
 
-// o[x] = v[x] != 0 and back (plain functions: the stores could alias a width read through a closure).
+// One row of id lines as bytes, through int32 lanes (line: w of scratch).
+INKWELL_ALWAYS_INLINE void id_row_bytes(IdRows up, IdRows mid, IdRows down, int w, std::int32_t* line,
+                                        std::uint8_t* out) {
+  if (mid.depth) id_row<true>(up, mid, down, w, line);
+  else id_row<false>(up, mid, down, w, line);
+  for (int x = 0; x < w; ++x) out[x] = static_cast<std::uint8_t>(line[x]);
+}
+INKWELL_VECTOR_DISPATCH(void, id_row_on_isa, id_row_bytes,
+                        (IdRows up, IdRows mid, IdRows down, int w, std::int32_t* line, std::uint8_t* out),
+                        (up, mid, down, w, line, out))
+
+// o[x] = v[x] != 0 (a plain function: the stores could alias a width read through a closure).
 void to_lanes(const std::uint8_t* v, int w, std::int32_t* o) {
   for (int x = 0; x < w; ++x) o[x] = v[x] != 0 ? 1 : 0;
-}
-void to_bytes(const std::int32_t* v, int w, std::uint8_t* o) {
-  for (int x = 0; x < w; ++x) o[x] = static_cast<std::uint8_t>(v[x]);
 }
 
 }  // namespace
@@ -63,16 +72,15 @@ Mask id_changes(const PlaneF& ids, const PlaneF* depth, const Mask& valid) {
   for_each_band(h, kBandRows, [&](int, int y0, int y1) {
     // Validity of rows [y0 - 1, y1 + 1) as int32, clamped to the image.
     const int v0 = std::max(0, y0 - 1), v1 = std::min(h, y1 + 1);
-    std::vector<std::int32_t> lanes(static_cast<size_t>(v1 - v0) * w), line(static_cast<size_t>(w));
+    std::int32_t* lanes = scratch<std::int32_t>(0, static_cast<size_t>(v1 - v0) * w);
+    std::int32_t* line = scratch<std::int32_t>(1, static_cast<size_t>(w));
     for (int y = v0; y < v1; ++y) to_lanes(valid.row(y), w, &lanes[static_cast<size_t>(y - v0) * w]);
     auto rows = [&](int yy) {
       return IdRows{ids.row(yy), &lanes[static_cast<size_t>(yy - v0) * w], depth ? depth->row(yy) : nullptr};
     };
     for (int y = y0; y < y1; ++y) {
       const IdRows up = rows(y > 0 ? y - 1 : y), mid = rows(y), down = rows(y + 1 < h ? y + 1 : y);
-      if (depth) id_row<true>(up, mid, down, w, line.data());
-      else id_row<false>(up, mid, down, w, line.data());
-      to_bytes(line.data(), w, out.row(y));
+      id_row_on_isa(up, mid, down, w, line, out.row(y));
     }
   });
   return out;

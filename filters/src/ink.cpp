@@ -168,19 +168,19 @@ std::vector<std::string> ink_semantics(const InkParams& p, const std::vector<std
   return out;
 }
 
-Status detect_ink(const gbuffer::GBuffer& source, InkMasks& out, const InkParams& p, const StyledSink& sink) {
-  INKWELL_TRY(validate(p));
-  // The packed formats: the filter sees normals and depth as a renderer's RGBA8/16 target holds them.
+namespace {
+
+// Steps 1 and 2 of detect_ink, shared by both ways of styling: the byte centre line of each type,
+// one type per pixel. Holds the G-buffer the filters saw (quantized for the packed formats).
+struct CentreLines {
   gbuffer::GBuffer quantized;
-  if (p.format != GBufferFormat::Float32) {
-    INKWELL_TRY(quantize_through(source, p.format, quantized).with_context("ink: format " +
-                                                                           std::string(to_string(p.format))));
-  }
-  const gbuffer::GBuffer& gb = p.format == GBufferFormat::Float32 ? source : quantized;
-  if (gb.width <= 0 || gb.height <= 0) {
-    return Status::input_error("ink: the G-buffer is empty (" + std::to_string(gb.width) + "x" +
-                               std::to_string(gb.height) + ")");
-  }
+  const PlaneF* depth = nullptr;  ///< in the G-buffer the filters saw; scales widths
+  int width = 0, height = 0;
+  Mask lines[kEdgeTypeCount];
+  std::vector<std::string> notes;
+};
+
+Status find_centre_lines_of(const gbuffer::GBuffer& gb, const InkParams& p, CentreLines& c) {
   // Look up only what the params need: a plane they do not need is never read.
   InkPlanes planes;
   INKWELL_TRY(find_ink_planes(gb, p, planes));
@@ -188,77 +188,177 @@ Status detect_ink(const gbuffer::GBuffer& source, InkMasks& out, const InkParams
   const PlaneF* normal = planes.normal;
   const PlaneF* material = planes.material;
   const PlaneF* object = planes.object;
+  c.depth = depth;
+  c.width = gb.width;
+  c.height = gb.height;
+  const int w = gb.width, h = gb.height;
+  Mask valid;
+  INKWELL_TRY(validity(gb, valid));
+  const SeparableKernel k = kernel_weights(p.kernel);
+  Mask* lines = c.lines;
 
+  // 1. Centre lines per type.
+  // The 3x3 footprint serves the background boundary and every radius-1 kernel.
+  const bool need_box1 = p.silhouette || p.border || (p.crease && k.radius() * p.crease_span_px == 1);
+  const Mask box1 = need_box1 ? detail::erode_box(valid, 1) : Mask();
+  auto footprint_of = [&](int radius) { return radius == 1 ? box1 : detail::erode_box(valid, radius); };
+  if (p.silhouette || p.border) {
+    Mask& sil = lines[idx(EdgeType::Silhouette)];
+    sil = detail::background_boundary(valid, box1);
+    INKWELL_TRY(detail::depth_jumps(*depth, valid, footprint_of(k.radius()), k, p.depth_rel, sil).with_context("ink"));
+    const bool border_ok = p.border && normal && object && gb.intrinsics.known() &&
+                           gb.normal_space == gbuffer::NormalSpace::View;
+    if (border_ok) {
+      lines[idx(EdgeType::Border)] = detail::split_borders(sil, *normal, *object, *depth, gb.intrinsics, p.border_facing);
+    } else if (p.border) {
+      c.notes.push_back("border: off (needs view-space normals, camera intrinsics and object ids: pass a camera)");
+    }
+    if (!p.silhouette) sil = Mask();
+  }
+  if (p.crease) {
+    INKWELL_TRY(detail::normal_creases(*normal, valid, footprint_of(k.radius() * p.crease_span_px), k,
+                                       p.crease_span_px, p.crease_deg, lines[idx(EdgeType::Crease)])
+                    .with_context("ink"));
+  }
+  if (material) lines[idx(EdgeType::Material)] = detail::id_changes(*material, depth, valid);
+  else if (p.material) c.notes.push_back("material: off (no material id plane)");
+  if (p.object && object) lines[idx(EdgeType::Object)] = detail::id_changes(*object, depth, valid);
+  else if (p.object) c.notes.push_back("object: off (no object id plane)");
+
+  // 2. One type per pixel, in priority order (silhouette > border > crease > material > object).
+  std::vector<std::uint8_t*> present;
+  for (int t = 0; t < kEdgeTypeCount; ++t)
+    if (!lines[t].empty()) present.push_back(lines[t].data.data());
+  detail::for_each_band(h, detail::kBandRows, [&](int, int y0, int y1) {
+    std::vector<std::uint8_t> taken(static_cast<size_t>(w));
+    for (int y = y0; y < y1; ++y) {
+      std::fill(taken.begin(), taken.end(), std::uint8_t{0});
+      for (std::uint8_t* l : present) keep_untaken(l + static_cast<size_t>(y) * w, taken.data(), w);
+    }
+  });
+  return {};
+}
+
+// find_centre_lines_of on the G-buffer the filters see; m gets the notes and, when kept, the
+// zeroed union.
+Status find_centre_lines(const gbuffer::GBuffer& source, const InkParams& p, CentreLines& c, InkMasks& m) {
+  INKWELL_TRY(validate(p));
+  // The packed formats: the filter sees normals and depth as a renderer's RGBA8/16 target holds them.
+  if (p.format != GBufferFormat::Float32) {
+    INKWELL_TRY(quantize_through(source, p.format, c.quantized).with_context("ink: format " +
+                                                                             std::string(to_string(p.format))));
+  }
+  const gbuffer::GBuffer& gb = p.format == GBufferFormat::Float32 ? source : c.quantized;
+  if (gb.width <= 0 || gb.height <= 0) {
+    return Status::input_error("ink: the G-buffer is empty (" + std::to_string(gb.width) + "x" +
+                               std::to_string(gb.height) + ")");
+  }
+  INKWELL_TRY(find_centre_lines_of(gb, p, c));
+  m.notes = std::move(c.notes);
+  if (p.keep_coverage) m.coverage = PlaneF(c.width, c.height, 1, 0.f);
+  return {};
+}
+
+Status out_of_memory(const gbuffer::GBuffer& gb) {
+  return Status::input_error("ink: out of memory for the masks of a " + std::to_string(gb.width) + "x" +
+                             std::to_string(gb.height) + " G-buffer");
+}
+
+// coverage = max(coverage, styled) over rows [y0, y1), columns [x0, x1) of a styled band.
+void add_to_coverage(const StyledRows& r, PlaneF& coverage) {
+  for (int y = r.y0; y < r.y1; ++y) {
+    const float* s = r.coverage + static_cast<size_t>(y - r.y0) * r.stride;
+    float* c = coverage.row(y) + r.x0;
+    for (int x = 0; x < r.x1 - r.x0; ++x) c[x] = std::max(c[x], s[x]);
+  }
+}
+
+}  // namespace
+
+Status detect_ink(const gbuffer::GBuffer& source, InkMasks& out, const InkParams& p, const StyledSink& sink) {
   try {
+    CentreLines c;
     InkMasks m;
-    const int w = gb.width, h = gb.height;
-    Mask valid;
-    INKWELL_TRY(validity(gb, valid));
-    const SeparableKernel k = kernel_weights(p.kernel);
-    Mask lines[kEdgeTypeCount];  // byte masks; m.lines gets their float planes when kept
-
-    // 1. Centre lines per type.
-    // The 3x3 footprint serves the background boundary and every radius-1 kernel.
-    const bool need_box1 = p.silhouette || p.border || (p.crease && k.radius() * p.crease_span_px == 1);
-    const Mask box1 = need_box1 ? detail::erode_box(valid, 1) : Mask();
-    auto footprint_of = [&](int radius) { return radius == 1 ? box1 : detail::erode_box(valid, radius); };
-    if (p.silhouette || p.border) {
-      Mask& sil = lines[idx(EdgeType::Silhouette)];
-      sil = detail::background_boundary(valid, box1);
-      INKWELL_TRY(detail::depth_jumps(*depth, valid, footprint_of(k.radius()), k, p.depth_rel, sil).with_context("ink"));
-      const bool border_ok = p.border && normal && object && gb.intrinsics.known() &&
-                             gb.normal_space == gbuffer::NormalSpace::View;
-      if (border_ok) {
-        lines[idx(EdgeType::Border)] =
-            detail::split_borders(sil, *normal, *object, *depth, gb.intrinsics, p.border_facing);
-      } else if (p.border) {
-        m.notes.push_back("border: off (needs view-space normals, camera intrinsics and object ids: pass a camera)");
-      }
-      if (!p.silhouette) sil = Mask();
-    }
-    if (p.crease) {
-      INKWELL_TRY(detail::normal_creases(*normal, valid, footprint_of(k.radius() * p.crease_span_px), k,
-                                         p.crease_span_px, p.crease_deg, lines[idx(EdgeType::Crease)])
-                      .with_context("ink"));
-    }
-    if (material) lines[idx(EdgeType::Material)] = detail::id_changes(*material, depth, valid);
-    else if (p.material) m.notes.push_back("material: off (no material id plane)");
-    if (p.object && object) lines[idx(EdgeType::Object)] = detail::id_changes(*object, depth, valid);
-    else if (p.object) m.notes.push_back("object: off (no object id plane)");
-
-    // 2. One type per pixel, in priority order (silhouette > border > crease > material > object).
-    std::vector<std::uint8_t*> present;
-    for (Mask& l : lines)
-      if (!l.empty()) present.push_back(l.data.data());
-    detail::for_each_band(h, detail::kBandRows, [&](int, int y0, int y1) {
-      std::vector<std::uint8_t> taken(static_cast<size_t>(w));
-      for (int y = y0; y < y1; ++y) {
-        std::fill(taken.begin(), taken.end(), std::uint8_t{0});
-        for (std::uint8_t* l : present) keep_untaken(l + static_cast<size_t>(y) * w, taken.data(), w);
-      }
-    });
-
+    INKWELL_TRY(find_centre_lines(source, p, c, m));
+    const int w = c.width, h = c.height;
     // 3. Width and anti-aliasing; the union of the styled types. Lowest priority first, the
     // order the sink stacks them in (each type's styling is independent of the others').
-    if (p.keep_coverage) m.coverage = PlaneF(w, h, 1, 0.f);
     for (int t = kEdgeTypeCount - 1; t >= 0; --t) {
-      if (lines[t].empty()) continue;
-      INKWELL_TRY(detail::stroke(lines[t], depth, p.width_px, p.width_ref_depth, m.styled[t]));
-      if (p.keep_lines) m.lines[t] = to_plane(lines[t]);
-      lines[t] = Mask();
+      Mask& lines = c.lines[t];
+      if (lines.empty()) continue;
+      INKWELL_TRY(detail::stroke(lines, c.depth, p.width_px, p.width_ref_depth, m.styled[t]));
+      if (p.keep_lines) m.lines[t] = to_plane(lines);
+      lines = Mask();
       if (p.keep_coverage) {
         detail::for_each_row(h, [&](int y) {
-          float* c = m.coverage.row(y);
+          float* cv = m.coverage.row(y);
           const float* s = m.styled[t].row(y);
-          for (int x = 0; x < w; ++x) c[x] = std::max(c[x], s[x]);
+          for (int x = 0; x < w; ++x) cv[x] = std::max(cv[x], s[x]);
         });
       }
       if (sink) INKWELL_TRY(sink(static_cast<EdgeType>(t), m.styled[t]));
     }
     out = std::move(m);
   } catch (const std::bad_alloc&) {
-    return Status::input_error("ink: out of memory for the masks of a " + std::to_string(gb.width) + "x" +
-                               std::to_string(gb.height) + " G-buffer");
+    return out_of_memory(source);
+  }
+  return {};
+}
+
+Status detect_ink_in_bands(const gbuffer::GBuffer& source, InkMasks& out, const InkParams& p,
+                           const StyledRowsSink& sink) {
+  try {
+    CentreLines c;
+    InkMasks m;
+    INKWELL_TRY(find_centre_lines(source, p, c, m));
+    const int w = c.width, h = c.height;
+    // Sparse constant-width lines are stamped band by band (detail::RowStamper); the others get
+    // stroke()'s whole plane, handed over band by band too.
+    detail::StrokeMethod method[kEdgeTypeCount];
+    std::vector<detail::RowStamper> stampers;
+    stampers.reserve(kEdgeTypeCount);
+    const detail::RowStamper* stamper[kEdgeTypeCount] = {};
+    for (int t = 0; t < kEdgeTypeCount; ++t) {
+      method[t] = c.lines[t].empty() ? detail::StrokeMethod::Nothing
+                                     : detail::stroke_method(c.lines[t], c.depth, p.width_px, p.width_ref_depth);
+      if (method[t] == detail::StrokeMethod::Transform)
+        INKWELL_TRY(detail::stroke(c.lines[t], c.depth, p.width_px, p.width_ref_depth, m.styled[t]));
+      if (method[t] == detail::StrokeMethod::Stamp) stamper[t] = &stampers.emplace_back(c.lines[t], p.width_px);
+      if (p.keep_lines && !c.lines[t].empty()) m.lines[t] = to_plane(c.lines[t]);
+    }
+    std::vector<Status> failed(static_cast<size_t>(detail::band_count(h, detail::kBandRows)));
+    detail::for_each_band(h, detail::kBandRows, [&](int band, int y0, int y1) {
+      thread_local std::vector<float> rows;  // reused across bands (stamp() zeroes what it uses)
+      for (int t = kEdgeTypeCount - 1; t >= 0; --t) {
+        StyledRows r;
+        r.type = static_cast<EdgeType>(t);
+        r.y0 = y0;
+        r.y1 = y1;
+        if (method[t] == detail::StrokeMethod::Stamp) {
+          stamper[t]->stamp(y0, y1, rows, r.x0, r.x1);
+          r.coverage = rows.data();
+          r.stride = static_cast<size_t>(r.x1 - r.x0);
+        } else if (method[t] == detail::StrokeMethod::Transform) {
+          r.x0 = 0;
+          r.x1 = w;
+          r.coverage = m.styled[t].row(y0);
+          r.stride = static_cast<size_t>(w);
+        }
+        if (r.x1 <= r.x0) continue;  // no ink of this type in these rows
+        if (p.keep_coverage) add_to_coverage(r, m.coverage);
+        Status s = sink(r);
+        if (!s.ok()) {
+          failed[static_cast<size_t>(band)] = std::move(s);
+          return;
+        }
+      }
+    });
+    for (Status& s : failed)
+      if (!s.ok()) return std::move(s);
+    for (PlaneF& styled : m.styled) styled = PlaneF();  // not an output here: see ink.h
+    out = std::move(m);
+  } catch (const std::bad_alloc&) {
+    return out_of_memory(source);
   }
   return {};
 }

@@ -12,6 +12,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <vector>
+
 namespace inkwell::filters::detail {
 
 /// Run body(y) for every row y in [0, height), rows in parallel (TBB). body must not throw.
@@ -54,5 +56,25 @@ Mask split_borders(Mask& silhouette, const PlaneF& normal, const PlaneF& object_
 /// with d the Euclidean distance to the nearest line pixel centre. `width_at` gives w per
 /// line pixel (constant or depth-scaled). O(pixels).
 Status stroke(const Mask& lines, const PlaneF* depth, float width_px, float width_ref_depth, PlaneF& out);
+
+/// How stroke() styles `lines`: not at all (no line pixel), by stamping a disc around each
+/// line pixel (constant width, sparse lines), or by a whole-plane distance transform.
+enum class StrokeMethod { Nothing, Stamp, Transform };
+StrokeMethod stroke_method(const Mask& lines, const PlaneF* depth, float width_px, float width_ref_depth);
+
+/// Styles `lines` band by band with stroke()'s stamped discs, the same values, without a
+/// whole styled plane (for StrokeMethod::Stamp). Safe to call from several threads at once.
+class RowStamper {
+ public:
+  RowStamper(const Mask& lines, float width_px);
+  /// Rows [y0, y1) of the styled mask, columns [x0, x1): those that can be nonzero (x0 == x1
+  /// when none is). rows holds them, row y at rows + (y - y0) (x1 - x0); the rest of the rows is 0.
+  void stamp(int y0, int y1, std::vector<float>& rows, int& x0, int& x1) const;
+
+ private:
+  const Mask& lines_;
+  std::vector<float> disc_;
+  int r_;
+};
 
 }  // namespace inkwell::filters::detail

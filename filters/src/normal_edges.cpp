@@ -30,11 +30,7 @@ enum Check { kInput, kPlusX, kMinusX, kPlusY, kMinusY, kChecks };
 // Row y of the normals, zeroed where not surface, one channel after the other (planar rows
 // vectorise), each replicated `pad` pixels beyond both edges: channel c's pixel x sits at
 // out[c * (w + 2 pad) + pad + x].
-void masked_padded_row(const PlaneF& normal, const Mask& valid, int y, int pad, float* out) {
-  const int w = normal.width, stride = w + 2 * pad;
-  const float* n = normal.row(y);
-  const std::uint8_t* v = valid.row(y);
-  float* o0 = out + pad;
+INKWELL_ALWAYS_INLINE void masked_planar(const float* n, const std::uint8_t* v, int w, int stride, float* o0) {
   float* o1 = o0 + stride;
   float* o2 = o1 + stride;
   for (int x = 0; x < w; ++x) {
@@ -43,6 +39,18 @@ void masked_padded_row(const PlaneF& normal, const Mask& valid, int y, int pad, 
     o1[x] = kept_or_zero(n[static_cast<size_t>(x) * 3 + 1], on);
     o2[x] = kept_or_zero(n[static_cast<size_t>(x) * 3 + 2], on);
   }
+}
+INKWELL_VECTOR_DISPATCH(void, masked_planar_on_isa, masked_planar,
+                        (const float* n, const std::uint8_t* v, int w, int stride, float* o0), (n, v, w, stride, o0))
+
+void masked_padded_row(const PlaneF& normal, const Mask& valid, int y, int pad, float* out) {
+  const int w = normal.width, stride = w + 2 * pad;
+  const float* n = normal.row(y);
+  const std::uint8_t* v = valid.row(y);
+  float* o0 = out + pad;
+  masked_planar_on_isa(n, v, w, stride, o0);
+  float* o1 = o0 + stride;
+  float* o2 = o1 + stride;
   for (float* o : {o0, o1, o2})
     for (int i = 1; i <= pad; ++i) {
       o[-i] = o[0];
@@ -73,17 +81,22 @@ constexpr float kFloatMargin = 1e-4f;
 // Scratch of band_test: int32 lanes, so that the float pass vectorises (GCC 12 does not mix
 // float and byte lanes in one loop).
 struct BandScratch {
-  std::vector<std::int32_t> turned, sure;
-  std::vector<std::uint8_t> unsure;
+  std::int32_t *turned, *sure;
+  std::uint8_t* unsure;
   explicit BandScratch(int w)
-      : turned(static_cast<size_t>(w)), sure(static_cast<size_t>(w)), unsure(static_cast<size_t>(w)) {}
+      : turned(scratch<std::int32_t>(0, static_cast<size_t>(w))),
+        sure(scratch<std::int32_t>(1, static_cast<size_t>(w))),
+        unsure(scratch<std::uint8_t>(0, static_cast<size_t>(w))) {}
 };
 
 // Per-band scratch of a row's decision: the two band tests and their scratch.
 struct RowScratch {
-  std::vector<std::uint8_t> band_x, band_y;
-  BandScratch scratch;
-  explicit RowScratch(int w) : band_x(static_cast<size_t>(w)), band_y(static_cast<size_t>(w)), scratch(w) {}
+  std::uint8_t *band_x, *band_y;
+  BandScratch bands;
+  explicit RowScratch(int w)
+      : band_x(scratch<std::uint8_t>(1, static_cast<size_t>(w))),
+        band_y(scratch<std::uint8_t>(2, static_cast<size_t>(w))),
+        bands(w) {}
 };
 
 // The band test along one axis for a row: out[x] = 1 where the footprint holds and the normals
@@ -97,9 +110,9 @@ INKWELL_ALWAYS_INLINE bool band_test_body(const float* a, const float* b, size_t
   const double c2 = cos_t * cos_t;
   const float c2f = static_cast<float>(c2);
   const float m = kFloatMargin, m2 = kFloatMargin * kFloatMargin;
-  std::int32_t* turned = scratch.turned.data();
-  std::int32_t* sure = scratch.sure.data();
-  std::uint8_t* unsure = scratch.unsure.data();
+  std::int32_t* turned = scratch.turned;
+  std::int32_t* sure = scratch.sure;
+  std::uint8_t* unsure = scratch.unsure;
   std::int32_t large = 0;
   for (int x = 0; x < w; ++x) {
     const float ax = a[x], ay = a[stride + x], az = a[2 * stride + x], bx = b[x], by = b[stride + x],
@@ -128,21 +141,15 @@ INKWELL_ALWAYS_INLINE bool band_test_body(const float* a, const float* b, size_t
   return large != 0;
 }
 
-bool band_test_baseline(const float* a, const float* b, size_t stride, const std::uint8_t* footprint, int w,
-                        double cos_t, std::uint8_t* out, BandScratch& scratch) {
+INKWELL_ALWAYS_INLINE bool band_test_either(const float* a, const float* b, size_t stride, const std::uint8_t* footprint,
+                                            int w, double cos_t, std::uint8_t* out, BandScratch& scratch) {
   return cos_t >= 0 ? band_test_body<true>(a, b, stride, footprint, w, cos_t, out, scratch)
                     : band_test_body<false>(a, b, stride, footprint, w, cos_t, out, scratch);
 }
-INKWELL_AVX2 bool band_test_avx2(const float* a, const float* b, size_t stride, const std::uint8_t* footprint, int w,
-                                 double cos_t, std::uint8_t* out, BandScratch& scratch) {
-  return cos_t >= 0 ? band_test_body<true>(a, b, stride, footprint, w, cos_t, out, scratch)
-                    : band_test_body<false>(a, b, stride, footprint, w, cos_t, out, scratch);
-}
-bool band_test(const float* a, const float* b, size_t stride, const std::uint8_t* footprint, int w, double cos_t,
-               std::uint8_t* out, BandScratch& scratch) {
-  return avx2_on() ? band_test_avx2(a, b, stride, footprint, w, cos_t, out, scratch)
-                   : band_test_baseline(a, b, stride, footprint, w, cos_t, out, scratch);
-}
+INKWELL_VECTOR_DISPATCH(bool, band_test, band_test_either,
+                        (const float* a, const float* b, size_t stride, const std::uint8_t* footprint, int w,
+                         double cos_t, std::uint8_t* out, BandScratch& scratch),
+                        (a, b, stride, footprint, w, cos_t, out, scratch))
 
 // The first non-finite value of a planar row of pixel row y (channel c of pixel x at
 // v[c * stride + x]), in value-index (interleaved) order.
@@ -210,16 +217,16 @@ Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footp
     }
     // The filter outputs are searched for a non-finite value only where the band test could
     // not prove them finite.
-    if (band_test(ax, bx, sx, footprint.row(y), w, cos_t, rs_.band_x.data(), rs_.scratch)) {
+    if (band_test(ax, bx, sx, footprint.row(y), w, cos_t, rs_.band_x, rs_.bands)) {
       note_non_finite_planar(ax, sx, w, y, f[kPlusX]);
       note_non_finite_planar(bx, sx, w, y, f[kMinusX]);
     }
-    if (band_test(ay, by, sy, footprint.row(y), w, cos_t, rs_.band_y.data(), rs_.scratch)) {
+    if (band_test(ay, by, sy, footprint.row(y), w, cos_t, rs_.band_y, rs_.bands)) {
       note_non_finite_planar(ay, sy, w, y, f[kPlusY]);
       note_non_finite_planar(by, sy, w, y, f[kMinusY]);
     }
-    const std::uint8_t* band_x = rs_.band_x.data();
-    const std::uint8_t* band_y = rs_.band_y.data();
+    const std::uint8_t* band_x = rs_.band_x;
+    const std::uint8_t* band_y = rs_.band_y;
     std::uint8_t* o = out.row(y);
     for (int x = 0; x < w; ++x) {
       if (!(band_x[x] | band_y[x])) continue;
@@ -243,20 +250,23 @@ Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footp
     const int s0 = std::max(0, y0 - rs), s1 = std::min(h, y1 + rs);
     const int p0 = std::max(0, y0 - r), p1 = std::min(h, y1 + r);
     const size_t stride = static_cast<size_t>(w + 2 * rs);
-    auto rows_of = [h](const std::vector<float>& rows, int first, size_t row_size) {
-      return [&rows, first, h, row_size](int yy) {
+    auto rows_of = [h](const float* rows, int first, size_t row_size) {
+      return [rows, first, h, row_size](int yy) {
         return &rows[static_cast<size_t>(std::clamp(yy, 0, h - 1) - first) * row_size];
       };
     };
     auto& f = bad[static_cast<size_t>(band)];
     RowScratch row_scratch(w);
-    std::vector<float> across(static_cast<size_t>(s1 - s0) * n);
+    // Float scratch slots: 0 across, then 1-3 (one-tap halves) or 1-7 (general).
+    float* across = scratch<float>(0, static_cast<size_t>(s1 - s0) * n);
     if (unit_halves) {
       // Masked, padded rows p0..p1 (all 3 channels, stride apart) and their y smoothing.
-      std::vector<float> masked(static_cast<size_t>(p1 - p0) * 3 * stride), padded(stride * 3), smooth_y(stride * 3);
+      float* masked = scratch<float>(1, static_cast<size_t>(p1 - p0) * 3 * stride);
+      float* padded = scratch<float>(2, stride * 3);
+      float* smooth_y = scratch<float>(3, stride * 3);
       for (int y = s0; y < s1; ++y) {
         // Rows the y smoothing reads are kept; the others only feed the x smoothing.
-        float* row = y >= p0 && y < p1 ? &masked[static_cast<size_t>(y - p0) * 3 * stride] : padded.data();
+        float* row = y >= p0 && y < p1 ? &masked[static_cast<size_t>(y - p0) * 3 * stride] : padded;
         masked_padded_row(normal, valid, y, rs, row);
         for (int c = 0; c < 3; ++c)
           row_taps(row + static_cast<size_t>(c) * stride + rs, 1, static_cast<size_t>(w), smooth,
@@ -264,19 +274,21 @@ Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footp
       }
       const auto across_row = rows_of(across, s0, n);
       for (int y = y0; y < y1; ++y) {
-        column_taps(rows_of(masked, p0, 3 * stride), y, 3 * stride, smooth, smooth_y.data());
-        const float* centre = smooth_y.data() + rs;
+        column_taps(rows_of(masked, p0, 3 * stride), y, 3 * stride, smooth, smooth_y);
+        const float* centre = smooth_y + rs;
         decide_row(y, centre + plus[0].offset, centre + minus[0].offset, stride, across_row(y + plus[0].offset),
                    across_row(y + minus[0].offset), static_cast<size_t>(w), f, row_scratch);
       }
       return;
     }
-    std::vector<float> padded(stride * 3);
-    std::vector<float> xplus(static_cast<size_t>(p1 - p0) * n), xminus(xplus.size()), ax(n), bx(n), ay(n), by(n);
+    float* padded = scratch<float>(1, stride * 3);
+    float* xplus = scratch<float>(2, static_cast<size_t>(p1 - p0) * n);
+    float* xminus = scratch<float>(3, static_cast<size_t>(p1 - p0) * n);
+    float *ax = scratch<float>(4, n), *bx = scratch<float>(5, n), *ay = scratch<float>(6, n), *by = scratch<float>(7, n);
     for (int y = s0; y < s1; ++y) {
-      masked_padded_row(normal, valid, y, rs, padded.data());
+      masked_padded_row(normal, valid, y, rs, padded);
       for (int c = 0; c < 3; ++c) {
-        const float* src = padded.data() + static_cast<size_t>(c) * stride + rs;
+        const float* src = padded + static_cast<size_t>(c) * stride + rs;
         const size_t at = static_cast<size_t>(c) * w;
         row_taps(src, 1, static_cast<size_t>(w), smooth, &across[static_cast<size_t>(y - s0) * n + at]);
         if (y >= p0 && y < p1) {
@@ -286,12 +298,11 @@ Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footp
       }
     }
     for (int y = y0; y < y1; ++y) {
-      column_taps(rows_of(xplus, p0, n), y, n, smooth, ax.data());
-      column_taps(rows_of(xminus, p0, n), y, n, smooth, bx.data());
-      column_taps(rows_of(across, s0, n), y, n, plus, ay.data());
-      column_taps(rows_of(across, s0, n), y, n, minus, by.data());
-      decide_row(y, ax.data(), bx.data(), static_cast<size_t>(w), ay.data(), by.data(), static_cast<size_t>(w), f,
-                 row_scratch);
+      column_taps(rows_of(xplus, p0, n), y, n, smooth, ax);
+      column_taps(rows_of(xminus, p0, n), y, n, smooth, bx);
+      column_taps(rows_of(across, s0, n), y, n, plus, ay);
+      column_taps(rows_of(across, s0, n), y, n, minus, by);
+      decide_row(y, ax, bx, static_cast<size_t>(w), ay, by, static_cast<size_t>(w), f, row_scratch);
     }
   });
   for (int check = 0; check < kChecks; ++check) {

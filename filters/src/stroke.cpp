@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <new>
 
 namespace inkwell::filters::detail {
@@ -49,33 +50,98 @@ bool stamp_is_cheaper(const Mask& lines, size_t line_pixels, float width_px) {
   return line_pixels * side * side < lines.data.size();
 }
 
-// The same distances as the precise transform: sqrt of the integer squared offset, in float.
-// Bands of output rows run in parallel; each stamps the line pixels within reach of its rows.
-void stamp_discs(const Mask& lines, float width_px, PlaneF& out) {
-  const int w = lines.width, h = lines.height, r = reach_px(width_px);
+// The disc around a line pixel, (2r + 1)^2 coverages: the same distances as the precise
+// transform (sqrt of the integer squared offset, in float).
+std::vector<float> disc_of(float width_px) {
+  const int r = reach_px(width_px);
   const float reach = width_px * 0.5f + 0.5f;
   std::vector<float> disc(static_cast<size_t>(2 * r + 1) * (2 * r + 1));
   for (int dy = -r; dy <= r; ++dy)
     for (int dx = -r; dx <= r; ++dx)
       disc[static_cast<size_t>(dy + r) * (2 * r + 1) + (dx + r)] =
           std::clamp(reach - std::sqrt(static_cast<float>(dx * dx + dy * dy)), 0.f, 1.f);
+  return disc;
+}
+
+// The first and last nonzero byte of l[0, w) (first > last when none), 8 bytes at a time: the
+// line masks are mostly zero.
+void nonzero_extent(const std::uint8_t* l, int w, int& first, int& last) {
+  first = w;
+  last = -1;
+  int x = 0;
+  for (; x + 8 <= w; x += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, l + x, sizeof word);
+    if (!word) continue;
+    if (first == w) first = x + __builtin_ctzll(word) / 8;  // little-endian: byte 0 is the low one
+    last = x + 7 - __builtin_clzll(word) / 8;
+  }
+  for (; x < w; ++x)
+    if (l[x]) {
+      first = std::min(first, x);
+      last = x;
+    }
+}
+
+// Stamps the discs of the line pixels within reach of rows [y0, y1) into dst, which holds those
+// rows from column x0 on (row y at dst + (y - y0) * stride) and is zero where nothing was stamped
+// yet; every disc must lie in the columns dst holds.
+void stamp_band(const Mask& lines, const std::vector<float>& disc, int r, int y0, int y1, int x0, float* dst,
+                size_t stride) {
+  const int w = lines.width, h = lines.height;
+  for (int y = std::max(0, y0 - r); y < std::min(h, y1 + r); ++y) {
+    for_each_nonzero(lines.row(y), w, [&](int x) {
+      for (int yy = std::max(y0, y - r); yy <= std::min(y1 - 1, y + r); ++yy) {
+        const float* row = &disc[static_cast<size_t>(yy - y + r) * (2 * r + 1) + r];
+        float* o = dst + static_cast<size_t>(yy - y0) * stride;
+        for (int xx = std::max(0, x - r); xx <= std::min(w - 1, x + r); ++xx)
+          o[xx - x0] = std::max(o[xx - x0], row[xx - x]);
+      }
+    });
+  }
+}
+
+// Bands of output rows run in parallel; each stamps the line pixels within reach of its rows.
+void stamp_discs(const Mask& lines, float width_px, PlaneF& out) {
+  const int w = lines.width, h = lines.height, r = reach_px(width_px);
+  const std::vector<float> disc = disc_of(width_px);
   out = PlaneF(w, h, 1, 0.f);
   for_each_band(h, kBandRows, [&](int, int y0, int y1) {
-    for (int y = std::max(0, y0 - r); y < std::min(h, y1 + r); ++y) {
-      const std::uint8_t* l = lines.row(y);
-      for (int x = 0; x < w; ++x) {
-        if (!l[x]) continue;
-        for (int yy = std::max(y0, y - r); yy <= std::min(y1 - 1, y + r); ++yy) {
-          const float* row = &disc[static_cast<size_t>(yy - y + r) * (2 * r + 1) + r];
-          float* o = out.row(yy);
-          for (int xx = std::max(0, x - r); xx <= std::min(w - 1, x + r); ++xx) o[xx] = std::max(o[xx], row[xx - x]);
-        }
-      }
-    }
+    stamp_band(lines, disc, r, y0, y1, 0, out.row(y0), static_cast<size_t>(w));
   });
 }
 
 }  // namespace
+
+StrokeMethod stroke_method(const Mask& lines, const PlaneF* depth, float width_px, float width_ref_depth) {
+  const size_t line_pixels = line_pixel_count(lines);
+  if (line_pixels == 0) return StrokeMethod::Nothing;
+  const bool scaled = width_ref_depth > 0 && depth;
+  return !scaled && stamp_is_cheaper(lines, line_pixels, width_px) ? StrokeMethod::Stamp : StrokeMethod::Transform;
+}
+
+RowStamper::RowStamper(const Mask& lines, float width_px)
+    : lines_(lines), disc_(disc_of(width_px)), r_(reach_px(width_px)) {}
+
+void RowStamper::stamp(int y0, int y1, std::vector<float>& rows, int& x0, int& x1) const {
+  const int w = lines_.width, h = lines_.height;
+  int lo = w, hi = -1;
+  for (int y = std::max(0, y0 - r_); y < std::min(h, y1 + r_); ++y) {
+    int first, last;
+    nonzero_extent(lines_.row(y), w, first, last);
+    lo = std::min(lo, first);
+    hi = std::max(hi, last);
+  }
+  if (hi < lo) {
+    x0 = x1 = 0;
+    return;
+  }
+  x0 = std::max(0, lo - r_);
+  x1 = std::min(w, hi + r_ + 1);
+  const size_t stride = static_cast<size_t>(x1 - x0);
+  rows.assign(stride * static_cast<size_t>(y1 - y0), 0.f);
+  stamp_band(lines_, disc_, r_, y0, y1, x0, rows.data(), stride);
+}
 
 Status stroke(const Mask& lines, const PlaneF* depth, float width_px, float width_ref_depth, PlaneF& out) {
   const int w = lines.width, h = lines.height;

@@ -7,28 +7,36 @@ namespace inkwell::filters {
 
 namespace {
 
-bool cpu_has_avx2() {
-#if INKWELL_HAS_AVX2_PATH
+// The widest instruction set the CPU supports among those compiled in.
+VectorIsa widest_supported() {
+#if INKWELL_HAS_WIDE_PATHS
   __builtin_cpu_init();  // this runs from a static initializer, possibly before libgcc's own
-  return __builtin_cpu_supports("avx2");
-#else
-  return false;
+  if (__builtin_cpu_supports("avx2")) return VectorIsa::Avx2;
 #endif
+  return VectorIsa::Baseline;
 }
 
 }  // namespace
 
 namespace detail {
 // Decided once, at load: the widest the CPU supports.
-std::atomic<int> g_avx2_on{cpu_has_avx2() ? 1 : 0};
+std::atomic<int> g_vector_isa{static_cast<int>(widest_supported())};
 }  // namespace detail
 
-const char* to_string(VectorIsa isa) { return isa == VectorIsa::Avx2 ? "avx2" : "baseline"; }
+const char* to_string(VectorIsa isa) {
+  switch (isa) {
+    case VectorIsa::Avx2: return "avx2";
+    case VectorIsa::Baseline: break;
+  }
+  return "baseline";
+}
 
-VectorIsa vector_isa() { return detail::avx2_on() ? VectorIsa::Avx2 : VectorIsa::Baseline; }
+VectorIsa vector_isa() { return static_cast<VectorIsa>(detail::vector_isa_level()); }
 
 VectorIsa set_vector_isa(VectorIsa isa) {
-  detail::g_avx2_on.store(isa == VectorIsa::Avx2 && cpu_has_avx2() ? 1 : 0, std::memory_order_relaxed);
+  const VectorIsa widest = widest_supported();
+  detail::g_vector_isa.store(static_cast<int>(static_cast<int>(isa) <= static_cast<int>(widest) ? isa : VectorIsa::Baseline),
+                             std::memory_order_relaxed);
   return vector_isa();
 }
 

@@ -156,3 +156,32 @@ TEST(ColorizeStack, EqualsSuccessiveColorizeOverBitForBit) {
   PlaneF small(3, 3, 1, 0.f);
   EXPECT_FALSE(colorize_stack({{&small, {0, 0, 0}}}, stacked).ok());  // wrong size: refused
 }
+
+// colorize_rect is colorize_over of a coverage that is zero outside the rectangle, bit for bit,
+// with the rectangle's rows `stride` apart (wider than the rectangle here); rectangles outside
+// the image are refused with their size and place named.
+TEST(ColorizeRect, EqualsColorizeOverOfTheZeroPaddedCoverage) {
+  const int w = 300, h = 9, x0 = 17, y0 = 2, rw = 270, rh = 5;  // wider than one 256-pixel span
+  const size_t stride = rw + 3;
+  PlaneF start(w, h, 4);
+  for (size_t i = 0; i < start.data.size(); ++i) start.data[i] = static_cast<float>((i * 7919) % 1000) / 1000.f;
+  std::vector<float> rect(stride * rh, -7.f);  // the padding beyond each row must not be read
+  PlaneF full(w, h, 1, 0.f);
+  for (int y = 0; y < rh; ++y)
+    for (int x = 0; x < rw; ++x) {
+      const size_t k = static_cast<size_t>(x * 13 + y * 7) % 11;
+      const float c = k < 6 ? 0.f : k == 10 ? 1.5f : static_cast<float>(k) / 9.f;
+      rect[static_cast<size_t>(y) * stride + x] = c;
+      full.at(x0 + x, y0 + y) = c;
+    }
+  const float rgb[3] = {0.2f, 0.5f, 0.9f};
+  PlaneF expected = start, painted = start;
+  ASSERT_TRUE(colorize_over(full, rgb, expected).ok());
+  ASSERT_TRUE(colorize_rect({rect.data(), stride, x0, y0, rw, rh}, rgb, painted).ok());
+  EXPECT_EQ(painted.data, expected.data);
+  EXPECT_NE(painted.data, start.data);
+  const Status s = colorize_rect({rect.data(), stride, x0 + 20, y0, rw, rh}, rgb, painted);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("270x5 at (37, 2)"), std::string::npos) << s.message();
+  EXPECT_EQ(painted.data, expected.data);  // refused: untouched
+}

@@ -195,6 +195,28 @@ TEST(Run, InkKeepsTheMasksThatAreRead) {
   EXPECT_GT(*std::max_element(coverage.data.begin(), coverage.data.end()), 0.f);  // the square's outline
 }
 
+// The ink image is painted band by band while it is styled when no type's mask is read, and from
+// whole styled planes when one is: the same image bit for bit either way.
+TEST(Run, InkImageIsTheSameWhetherTypeMasksAreReadOrNot) {
+  gbuffer::GBuffer gb = test::square_gbuffer(64, 64);
+  RunInputs in;
+  in.gbuffers["frame"] = &gb;
+  Graph g = test::memory_graph();
+  g.outputs["ink_image"] = {"ink", "image"};
+  g.outputs["sil"] = {"ink", "silhouette"};
+  auto banded = compile(g, {"ink_image"});
+  auto planes = compile(g, {"ink_image", "sil"});
+  ASSERT_TRUE(banded.ok() && planes.ok());
+  auto a = run(*banded, in);
+  auto b = run(*planes, in);
+  ASSERT_TRUE(a.ok() && b.ok());
+  const PlaneF& image = *a->outputs.at("ink_image").plane;
+  EXPECT_GT(*std::max_element(image.data.begin(), image.data.end()), 0.f);  // there is ink
+  EXPECT_EQ(b->outputs.at("ink_image").plane->data, image.data);
+  const PlaneF& sil = *b->outputs.at("sil").plane;
+  EXPECT_GT(*std::max_element(sil.data.begin(), sil.data.end()), 0.f);
+}
+
 TEST(Run, MissingCallerGBufferIsAUsageError) {
   auto plan = compile(test::memory_graph());
   ASSERT_TRUE(plan.ok());

@@ -8,7 +8,10 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "filters_test_util.h"
@@ -16,6 +19,7 @@
 using inkwell::Mask;
 using inkwell::PlaneF;
 using inkwell::filters::detect_ink;
+using inkwell::filters::detect_ink_in_bands;
 using inkwell::filters::EdgeType;
 using inkwell::filters::GBufferFormat;
 using inkwell::filters::InkMasks;
@@ -814,5 +818,58 @@ TEST(InkOutputs, StyledSinkSeesEachTypeLowestPriorityFirst) {
   const inkwell::Status s = detect_ink(gb, failed, InkParams{},
                                        [](EdgeType, PlaneF&) { return inkwell::Status::internal_error("sink says no"); });
   EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("sink says no"), std::string::npos) << s.message();
+}
+
+// detect_ink_in_bands hands over the same styling as detect_ink's planes: assembling its rows
+// gives each styled plane bit for bit (so nothing outside a block is ink), every band sees its
+// types lowest priority first, and lines and coverage are detect_ink's. Stamped widths and the
+// distance-transform ones (wide or depth-scaled strokes) both.
+TEST(InkOutputs, BandsGiveTheStyledPlanesRowByRow) {
+  const GBuffer gb = inkwell::test::smooth_scene();
+  for (const auto& [width, ref_depth] : std::vector<std::pair<float, float>>{{2.f, 0.f}, {40.f, 0.f}, {2.f, 5.f}}) {
+    SCOPED_TRACE("width " + std::to_string(width) + ", ref depth " + std::to_string(ref_depth));
+    InkParams p;
+    p.width_px = width;
+    p.width_ref_depth = ref_depth;
+    InkMasks plain, banded;
+    ASSERT_TRUE(detect_ink(gb, plain, p).ok());
+    PlaneF assembled[inkwell::filters::kEdgeTypeCount];
+    std::map<int, std::vector<int>> order;  // band's first row -> types in call order
+    std::mutex mutex;
+    const inkwell::filters::StyledRowsSink sink = [&](const inkwell::filters::StyledRows& r) {
+      std::lock_guard<std::mutex> lock(mutex);
+      EXPECT_TRUE(r.x0 >= 0 && r.x0 < r.x1 && r.x1 <= gb.width && r.y0 >= 0 && r.y0 < r.y1 && r.y1 <= gb.height);
+      EXPECT_GE(r.stride, static_cast<size_t>(r.x1 - r.x0));
+      PlaneF& a = assembled[static_cast<int>(r.type)];
+      if (a.empty()) a = PlaneF(gb.width, gb.height, 1, 0.f);
+      for (int y = r.y0; y < r.y1; ++y)
+        for (int x = r.x0; x < r.x1; ++x) {
+          EXPECT_EQ(a.at(x, y), 0.f) << "pixel " << x << "," << y << " handed over twice";
+          a.at(x, y) = r.coverage[static_cast<size_t>(y - r.y0) * r.stride + static_cast<size_t>(x - r.x0)];
+        }
+      order[r.y0].push_back(static_cast<int>(r.type));
+      return inkwell::Status{};
+    };
+    ASSERT_TRUE(detect_ink_in_bands(gb, banded, p, sink).ok());
+    size_t typed = 0;
+    for (int t = 0; t < inkwell::filters::kEdgeTypeCount; ++t) {
+      if (plain.styled[t].empty()) continue;
+      ++typed;
+      const PlaneF& a = assembled[t].empty() ? PlaneF(gb.width, gb.height, 1, 0.f) : assembled[t];
+      EXPECT_EQ(a.data, plain.styled[t].data) << "type " << t;
+      EXPECT_TRUE(banded.styled[t].empty());
+      EXPECT_EQ(banded.lines[t].data, plain.lines[t].data) << "type " << t;
+    }
+    EXPECT_GE(typed, 3u);
+    EXPECT_EQ(banded.coverage.data, plain.coverage.data);
+    EXPECT_EQ(banded.notes, plain.notes);
+    for (const auto& [y0, types] : order) EXPECT_TRUE(std::is_sorted(types.rbegin(), types.rend())) << "band at " << y0;
+  }
+  // A failing sink stops it with its error.
+  InkMasks failed;
+  const inkwell::Status s = detect_ink_in_bands(gb, failed, InkParams{}, [](const inkwell::filters::StyledRows&) {
+    return inkwell::Status::internal_error("sink says no");
+  });
   EXPECT_NE(s.message().find("sink says no"), std::string::npos) << s.message();
 }

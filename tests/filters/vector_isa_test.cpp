@@ -3,7 +3,7 @@
 // remainder, for every kernel and spans that take both crease paths (one-tap halves, Sobel 5's).
 // This guards the lanes, tails and strides. It would not see a one-ulp change in a filter sum
 // (the classifiers' margins keep such a change from flipping a pixel, by design): that the sums
-// round alike rests on the build (ISO C++, so GCC does not contract; AVX2 has no FMA).
+// round alike rests on the build (-ffp-contract=off, no reassociation).
 #include "filters_test_util.h"
 
 #include <inkwell/filters/vector_isa.h>
@@ -21,16 +21,18 @@ using inkwell::filters::InkParams;
 using inkwell::filters::KernelKind;
 using inkwell::filters::VectorIsa;
 
-// Restores the instruction set in use when a test ends.
+// The wide instruction sets this CPU and build have, restoring the one in use when a test ends.
 class VectorIsaTest : public ::testing::Test {
  protected:
   void SetUp() override {
     before_ = inkwell::filters::vector_isa();
-    if (inkwell::filters::set_vector_isa(VectorIsa::Avx2) != VectorIsa::Avx2)
-      GTEST_SKIP() << "this CPU (or this build) has no AVX2: only the baseline loops run here";
+    if (inkwell::filters::set_vector_isa(VectorIsa::Avx2) == VectorIsa::Avx2) wide_.push_back(VectorIsa::Avx2);
+    inkwell::filters::set_vector_isa(before_);
+    if (wide_.empty()) GTEST_SKIP() << "this CPU (or this build) has no AVX2: only the baseline loops run here";
   }
   void TearDown() override { inkwell::filters::set_vector_isa(before_); }
   VectorIsa before_ = VectorIsa::Baseline;
+  std::vector<VectorIsa> wide_;
 };
 
 bool same_bits(const PlaneF& a, const PlaneF& b) {
@@ -68,16 +70,19 @@ InkMasks run_with(VectorIsa isa, const inkwell::gbuffer::GBuffer& gb, const InkP
   return m;
 }
 
-void expect_same_ink(const inkwell::gbuffer::GBuffer& gb, const InkParams& p) {
-  std::string base_msg, avx2_msg;
+void expect_same_ink(const std::vector<VectorIsa>& wide, const inkwell::gbuffer::GBuffer& gb, const InkParams& p) {
+  std::string base_msg, wide_msg;
   const InkMasks base = run_with(VectorIsa::Baseline, gb, p, base_msg);
-  const InkMasks avx2 = run_with(VectorIsa::Avx2, gb, p, avx2_msg);
-  EXPECT_EQ(base_msg, avx2_msg);
-  for (int t = 0; t < inkwell::filters::kEdgeTypeCount; ++t) {
-    EXPECT_TRUE(same_bits(base.lines[t], avx2.lines[t])) << "lines of type " << t;
-    EXPECT_TRUE(same_bits(base.styled[t], avx2.styled[t])) << "styled type " << t;
+  for (VectorIsa isa : wide) {
+    SCOPED_TRACE(inkwell::filters::to_string(isa));
+    const InkMasks m = run_with(isa, gb, p, wide_msg);
+    EXPECT_EQ(base_msg, wide_msg);
+    for (int t = 0; t < inkwell::filters::kEdgeTypeCount; ++t) {
+      EXPECT_TRUE(same_bits(base.lines[t], m.lines[t])) << "lines of type " << t;
+      EXPECT_TRUE(same_bits(base.styled[t], m.styled[t])) << "styled type " << t;
+    }
+    EXPECT_TRUE(same_bits(base.coverage, m.coverage));
   }
-  EXPECT_TRUE(same_bits(base.coverage, avx2.coverage));
 }
 
 TEST_F(VectorIsaTest, SameInkOnTheSmoothScene) {
@@ -86,7 +91,7 @@ TEST_F(VectorIsaTest, SameInkOnTheSmoothScene) {
     InkParams p;
     p.kernel = k;
     SCOPED_TRACE(inkwell::filters::to_string(k));
-    expect_same_ink(gb, p);
+    expect_same_ink(wide_, gb, p);
   }
 }
 
@@ -102,7 +107,7 @@ TEST_F(VectorIsaTest, SameInkOnRandomFacetsOfOddWidths) {
         p.crease_deg = 40;
         SCOPED_TRACE(std::to_string(w) + " px wide, " + inkwell::filters::to_string(k) + ", span " +
                      std::to_string(span));
-        expect_same_ink(gb, p);
+        expect_same_ink(wide_, gb, p);
         InkMasks m;
         ASSERT_TRUE(inkwell::filters::detect_ink(gb, m, p).ok());
         for (const auto& l : m.lines) lines += inkwell::test::count_ones(l);
@@ -115,16 +120,19 @@ TEST_F(VectorIsaTest, SameErrorsOnNonFiniteInput) {
   gb.planes[inkwell::gbuffer::kNormal].at(33, 21, 1) = std::numeric_limits<float>::quiet_NaN();
   gb.planes[inkwell::gbuffer::kNormal].at(12, 30, 2) = 3e38f;  // finite; its smoothing overflows
   gb.planes[inkwell::gbuffer::kDepth].at(40, 9) = 1e-39f;      // 1/z overflows
-  std::string base_msg, avx2_msg;
-  run_with(VectorIsa::Baseline, gb, InkParams{}, base_msg);
-  run_with(VectorIsa::Avx2, gb, InkParams{}, avx2_msg);
-  EXPECT_FALSE(base_msg.empty());
-  EXPECT_EQ(base_msg, avx2_msg);
-  InkParams crease_only = inkwell::test::ink_only({inkwell::filters::EdgeType::Crease});
-  run_with(VectorIsa::Baseline, gb, crease_only, base_msg);
-  run_with(VectorIsa::Avx2, gb, crease_only, avx2_msg);
-  EXPECT_NE(base_msg.find("normal"), std::string::npos) << base_msg;
-  EXPECT_EQ(base_msg, avx2_msg);
+  const InkParams crease_only = inkwell::test::ink_only({inkwell::filters::EdgeType::Crease});
+  for (const InkParams& p : {InkParams{}, crease_only}) {
+    std::string base_msg, wide_msg;
+    run_with(VectorIsa::Baseline, gb, p, base_msg);
+    EXPECT_FALSE(base_msg.empty());
+    for (VectorIsa isa : wide_) {
+      run_with(isa, gb, p, wide_msg);
+      EXPECT_EQ(base_msg, wide_msg) << inkwell::filters::to_string(isa);
+    }
+  }
+  std::string crease_msg;
+  run_with(VectorIsa::Baseline, gb, crease_only, crease_msg);
+  EXPECT_NE(crease_msg.find("normal"), std::string::npos) << crease_msg;
 }
 
 TEST(VectorIsa, NamesAndFallback) {

@@ -41,4 +41,15 @@ struct ColorLayer {
 /// the image: chunks of it stay in cache while every layer is applied, instead of a pass per layer.
 Status colorize_stack(const std::vector<ColorLayer>& layers, PlaneF& image);
 
+/// A rectangle of coverage: columns [x0, x0 + width) of rows [y0, y0 + height), pixel (x, y) at
+/// coverage[(y - y0) * stride + (x - x0)] (filters::StyledRows).
+struct CoverageRect {
+  const float* coverage = nullptr;
+  size_t stride = 0;
+  int x0 = 0, y0 = 0, width = 0, height = 0;
+};
+/// colorize_over of a coverage that is zero outside `rect`, bit for bit, touching only the
+/// rectangle. Serial: for sinks that run per band of rows, in parallel with other bands.
+Status colorize_rect(const CoverageRect& rect, const float rgb[3], PlaneF& image);
+
 }  // namespace inkwell::compositor

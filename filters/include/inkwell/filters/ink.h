@@ -70,7 +70,7 @@ struct InkMasks {
   /// Centre lines per edge type (1 px, {0,1}); empty when the type is off or cannot be computed.
   PlaneF lines[kEdgeTypeCount];
   /// Styled coverage per type (width and anti-aliasing applied), same emptiness as lines (or
-  /// empty where a StyledSink released it).
+  /// empty where a StyledSink released it; always empty from detect_ink_in_bands).
   PlaneF styled[kEdgeTypeCount];
   PlaneF coverage;  ///< styled union of all types; empty when InkParams::keep_coverage is false
   std::vector<std::string> notes;  ///< e.g. "border: off (no camera intrinsics)"
@@ -100,5 +100,26 @@ using StyledSink = std::function<Status(EdgeType type, PlaneF& styled)>;
 /// of kernels.h) run fused with their classification in bands of rows that stay in cache
 /// (filters/src/band_filter.h); then O(pixels) priority and one stroke per enabled type.
 Status detect_ink(const gbuffer::GBuffer& gb, InkMasks& out, const InkParams& p = {}, const StyledSink& sink = {});
+
+/// Rows [y0, y1) of one type's styled mask, columns [x0, x1) (x0 < x1): the only columns of
+/// those rows where it can be nonzero. Pixel (x, y) at coverage[(y - y0) * stride + (x - x0)].
+/// Valid during the call only.
+struct StyledRows {
+  EdgeType type = EdgeType::Silhouette;
+  int y0 = 0, y1 = 0, x0 = 0, x1 = 0;
+  size_t stride = 0;
+  const float* coverage = nullptr;
+};
+/// Called with the styled types band of rows by band of rows: for each band, its types lowest
+/// priority first (StyledSink's order), skipping types with no ink there. Calls for different
+/// bands run concurrently (TBB), so a sink must only touch rows [y0, y1) of what it shares.
+using StyledRowsSink = std::function<Status(const StyledRows& rows)>;
+
+/// detect_ink, handing the styled types to `sink` as rows instead of whole planes: a consumer
+/// that paints them (ink_lines' image) then never holds a styled plane, and paints each band of
+/// rows while it is in cache. The same lines and coverage as detect_ink, bit for bit;
+/// out.styled is left empty (lines and coverage follow keep_lines / keep_coverage).
+Status detect_ink_in_bands(const gbuffer::GBuffer& gb, InkMasks& out, const InkParams& p,
+                           const StyledRowsSink& sink);
 
 }  // namespace inkwell::filters
