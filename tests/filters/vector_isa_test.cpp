@@ -36,8 +36,10 @@ class VectorIsaTest : public ::testing::Test {
 };
 
 bool same_bits(const PlaneF& a, const PlaneF& b) {
-  return a.width == b.width && a.height == b.height && a.channels == b.channels &&
-         std::memcmp(a.data.data(), b.data.data(), a.data.size() * sizeof(float)) == 0;
+  // memcmp, not ==: NaN and the sign of zero count. An empty plane's data() may be null, which
+  // memcmp must not see.
+  return a.width == b.width && a.height == b.height && a.channels == b.channels && a.data.size() == b.data.size() &&
+         (a.data.empty() || std::memcmp(a.data.data(), b.data.data(), a.data.size() * sizeof(float)) == 0);
 }
 
 // Random facets: depth steps and normals turning by up to ~90 deg, with background holes, so that
