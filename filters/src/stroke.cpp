@@ -145,17 +145,17 @@ void RowStamper::stamp(int y0, int y1, std::vector<float>& rows, int& x0, int& x
 
 Status stroke(const Mask& lines, const PlaneF* depth, float width_px, float width_ref_depth, PlaneF& out) {
   const int w = lines.width, h = lines.height;
-  const size_t line_pixels = line_pixel_count(lines);
-  if (line_pixels == 0) {
+  const StrokeMethod method = stroke_method(lines, depth, width_px, width_ref_depth);
+  if (method == StrokeMethod::Nothing) {
     out = PlaneF(w, h, 1, 0.f);  // no line: nothing to measure distances to
     return {};
   }
   try {
-    const bool scaled = width_ref_depth > 0 && depth;
-    if (!scaled && stamp_is_cheaper(lines, line_pixels, width_px)) {
+    if (method == StrokeMethod::Stamp) {
       stamp_discs(lines, width_px, out);
       return {};
     }
+    const bool scaled = width_ref_depth > 0 && depth;
     cv::Mat not_line(h, w, CV_8U);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) not_line.at<unsigned char>(y, x) = lines.at(x, y) ? 0 : 255;
