@@ -35,6 +35,13 @@ if(TARGET inkwell_gl)
   target_compile_definitions(inkwell_bench_fur PRIVATE INKWELL_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   inkwell_target_defaults(inkwell_bench_fur)
 endif()
+# gl::render_toon per step, cel and Gooch, on samples/scenes/trio.json at 960x540.
+if(TARGET inkwell_gl)
+  add_executable(inkwell_bench_toon toon_bench.cpp)
+  target_link_libraries(inkwell_bench_toon PRIVATE inkwell::gl inkwell::scene)
+  target_compile_definitions(inkwell_bench_toon PRIVATE INKWELL_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  inkwell_target_defaults(inkwell_bench_toon)
+endif()
 # The ink pass in memory vs the memory floor (memcpy of the bytes it reads and writes), one EXR.
 add_executable(inkwell_bench_ink_floor ink_floor_bench.cpp)
 target_link_libraries(inkwell_bench_ink_floor PRIVATE inkwell::compositor inkwell::filters inkwell::gbuffer)

@@ -20,7 +20,4 @@ target_include_directories(inkwell_fur PUBLIC
 target_include_directories(inkwell_fur PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 target_include_directories(inkwell_fur SYSTEM PRIVATE ${INKWELL_GLM_INCLUDE_DIR})
 target_link_libraries(inkwell_fur PUBLIC inkwell_gbuffer PRIVATE TBB::tbb OpenImageIO::OpenImageIO)
-inkwell_target_defaults(inkwell_fur)
-# Bit-reproducible textures on every platform: no fused multiply-add contraction (GCC and Clang
-# contract a * b + c where the target has FMA, and the rounding then differs by machine).
-target_compile_options(inkwell_fur PRIVATE -ffp-contract=off)
+inkwell_target_defaults(inkwell_fur)  # -ffp-contract=off among them: bit-reproducible textures

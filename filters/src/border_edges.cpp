@@ -4,8 +4,7 @@
 // its contour; a surface that simply ends (a tube's rim) does not.
 #include "band_filter.h"
 #include "ink_internal.h"
-
-#include <cmath>
+#include "ink_rules.h"
 
 namespace inkwell::filters::detail {
 
@@ -23,16 +22,13 @@ Mask split_borders(Mask& silhouette, const PlaneF& normal, const PlaneF& object_
       for (int n = 0; n < 4 && !same_object_behind; ++n) {
         if (nx[n] < 0 || ny[n] < 0 || nx[n] >= w || ny[n] >= h) continue;
         const size_t j = static_cast<size_t>(ny[n]) * w + nx[n];
-        same_object_behind = object_id.data[j] == object_id.data[i] && depth.data[j] > depth.data[i] * 1.0001f;
+        same_object_behind =
+            rules::ink_continues_behind(object_id.data[i], depth.data[i], object_id.data[j], depth.data[j]);
       }
       if (!same_object_behind) return;
-      const double vx = (x + 0.5 - k.cx) / k.fx, vy = -(y + 0.5 - k.cy) / k.fy, vz = -1.0;
       const float* n = &normal.data[i * 3];
-      const double len_n = std::sqrt(double(n[0]) * n[0] + double(n[1]) * n[1] + double(n[2]) * n[2]);
-      const double len_v = std::sqrt(vx * vx + vy * vy + vz * vz);
-      if (!(len_n > 0)) return;
-      const double ndotv = std::fabs(n[0] * vx + n[1] * vy + n[2] * vz) / (len_n * len_v);
-      if (ndotv >= facing) {
+      if (rules::ink_faces_camera(n[0], n[1], n[2], rules::ink_view_ray_x(x, k.cx, k.fx),
+                                  rules::ink_view_ray_y(y, k.cy, k.fy), -1.0, facing)) {
         border.data[i] = 1;
         silhouette.data[i] = 0;
       }

@@ -3,6 +3,7 @@
 // the nearer pixel of a jump fires: a one-pixel line on the occluding side.
 #include "band_filter.h"
 #include "ink_internal.h"
+#include "ink_rules.h"
 #include "vector_isa_dispatch.h"
 
 #include <algorithm>
@@ -23,14 +24,13 @@ INKWELL_ALWAYS_INLINE void inverse_depth_body(const float* z, const std::uint8_t
 INKWELL_VECTOR_DISPATCH(void, inverse_depth_row, inverse_depth_body,
                         (const float* z, const std::uint8_t* v, int w, float* o), (z, v, w, o))
 
-// cand[x] = 1 where dxx or dyy is below -depth_rel / z: a necessary condition of a kept pixel
-// (see `kept` below), tested vectorised so that the exact test runs on candidates only.
+// cand[x] = 1 where dxx or dyy is past the threshold: a necessary condition of a kept pixel
+// (rules::ink_depth_kept), tested vectorised so that the exact test runs on candidates only.
 INKWELL_ALWAYS_INLINE void candidates_body(const float* dxx, const float* dyy, const float* inv, float depth_rel, int w,
                                            std::int32_t* cand) {
-  for (int x = 0; x < w; ++x) {
-    const float t = -depth_rel * inv[x];
-    cand[x] = (dxx[x] < t) | (dyy[x] < t);
-  }
+  for (int x = 0; x < w; ++x)
+    cand[x] = int(rules::ink_past_threshold(dxx[x], inv[x], depth_rel)) |
+              int(rules::ink_past_threshold(dyy[x], inv[x], depth_rel));
 }
 INKWELL_VECTOR_DISPATCH(void, candidates_row, candidates_body,
                         (const float* dxx, const float* dyy, const float* inv, float depth_rel, int w,
@@ -100,38 +100,32 @@ Status depth_jumps(const PlaneF& depth, const Mask& valid, const Mask& footprint
       if (y >= y0 && y < y1) note_non_finite(o, n, static_cast<size_t>(y) * n, f[kDyy]);
     }
 
-    // Thin to the jump itself: a wide kernel (Sobel 5) reads the jump on two pixels of the near
-    // side; the one touching it has the larger central difference |1/z(x+1) - 1/z(x-1)|. A pixel is
-    // dropped only when a firing neighbour along the axis is larger by a clear relative margin, so
-    // float rounding (depths scaled by 1000, say) cannot flip a near-tie.
+    // The rules (ink_rules.glsl): near side of a jump along an axis, then kept unless a near-side
+    // neighbour along the axis has a clearly larger central difference (a wide kernel such as
+    // Sobel 5 reads the jump on two pixels of the near side; the one touching it is kept).
     auto inv_at = [&](int x, int y) { return inv_row(y)[std::clamp(x, 0, w - 1)]; };
     auto central = [&](int x, int y, int dx, int dy) {
-      return std::fabs(inv_at(x + dx, y + dy) - inv_at(x - dx, y - dy));
+      return rules::ink_central(inv_at(x + dx, y + dy), inv_at(x - dx, y - dy));
     };
     auto d2_at = [&](int x, int y, int dx) {
       return dx ? dxx[static_cast<size_t>(y - y0) * n + x] : dyy[static_cast<size_t>(y - d0) * n + x];
     };
-    // On the near side of a jump, inside the tested area (D2 < 0 by a margin; within r of the image edge the
-    // replicated border makes D2 of a plane non-zero, so there is no test along that axis).
     auto near_side = [&](int x, int y, int dx) {
-      const int pos = dx ? x : y, len = dx ? w : h;
-      const float iv = inv_at(x, y);
-      // A 0.1 % kink, not merely D2 < 0: on planes D2 is 0 up to float rounding (~1e-7 relative),
-      // whose sign must not decide anything (mirroring or scaling the image would flip it).
-      return footprint.at(x, y) && iv > 0 && pos >= r && pos < len - r && d2_at(x, y, dx) < -1e-3f * iv;
+      return rules::ink_near_side(footprint.at(x, y) != 0, dx ? x : y, dx ? w : h, r, d2_at(x, y, dx), inv_at(x, y));
     };
-    // Kept: past the threshold, and no near-side neighbour along the axis has a clearly larger
-    // central difference. The neighbour test does not depend on depth_rel, so raising the
-    // threshold can only remove pixels (monotonic).
     auto kept = [&](int x, int y, int dx, int dy) {
-      if (!near_side(x, y, dx) || !(d2_at(x, y, dx) < -depth_rel * inv_at(x, y))) return false;
-      const float mine = central(x, y, dx, dy) * 1.01f;
-      for (int s = -1; s <= 1; s += 2) {
-        const int nx = x + s * dx, ny = y + s * dy;
+      const bool near = near_side(x, y, dx);
+      if (!near) return false;
+      bool neighbour_near[2] = {false, false};
+      float neighbour_central[2] = {0, 0};
+      for (int s = 0; s < 2; ++s) {
+        const int nx = x + (2 * s - 1) * dx, ny = y + (2 * s - 1) * dy;
         if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-        if (near_side(nx, ny, dx) && central(nx, ny, dx, dy) > mine) return false;
+        neighbour_near[s] = near_side(nx, ny, dx);
+        neighbour_central[s] = central(nx, ny, dx, dy);
       }
-      return true;
+      return rules::ink_depth_kept(near, d2_at(x, y, dx), inv_at(x, y), depth_rel, central(x, y, dx, dy),
+                                   neighbour_near[0], neighbour_central[0], neighbour_near[1], neighbour_central[1]);
     };
     std::int32_t* cand = scratch<std::int32_t>(0, n);
     for (int y = y0; y < y1; ++y) {

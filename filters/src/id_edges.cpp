@@ -2,6 +2,7 @@
 // they are compared, never filtered); the nearer pixel of the pair carries the line.
 #include "band_filter.h"
 #include "ink_internal.h"
+#include "ink_rules.h"
 #include "vector_isa_dispatch.h"
 
 #include <algorithm>
@@ -27,10 +28,10 @@ template <bool kDepth>
 INKWELL_ALWAYS_INLINE void id_row(IdRows up, IdRows mid, IdRows down, int w, std::int32_t* out) {
   // int, not bool, throughout: byte-sized bools keep GCC 12 from vectorising the float compares.
   auto nearer = [](const IdRows& a, int i, const IdRows& b, int j) -> int {
-    return kDepth ? a.depth[i] <= b.depth[j] : 1;
+    return kDepth ? rules::ink_first_is_nearer(a.depth[i], b.depth[j]) : 1;
   };
   auto differ = [](const IdRows& a, int i, const IdRows& b, int j) -> int {
-    return a.valid[i] & b.valid[j] & int(a.id[i] != b.id[j]);
+    return rules::ink_ids_differ(a.valid[i], b.valid[j], a.id[i], b.id[j]);
   };
   auto at = [&](int x, int left, int right) {
     const int line = (differ(mid, x, mid, right) & nearer(mid, x, mid, right)) |

@@ -1,5 +1,6 @@
 // detect_ink: validity, the five edge classifiers, priorities, styling.
 #include <inkwell/filters/ink.h>
+#include <inkwell/filters/ink_plan.h>
 
 #include "band_filter.h"
 #include "ink_internal.h"
@@ -197,33 +198,28 @@ Status find_centre_lines_of(const gbuffer::GBuffer& gb, const InkParams& p, Cent
   const SeparableKernel k = kernel_weights(p.kernel);
   Mask* lines = c.lines;
 
-  // 1. Centre lines per type.
+  // 1. Centre lines per type, as planned (ink_plan.h).
+  const InkPlan plan = plan_ink(p, ink_inputs_of(gb, planes));
+  c.notes = plan.notes;
   // The 3x3 footprint serves the background boundary and every radius-1 kernel.
-  const bool need_box1 = p.silhouette || p.border || (p.crease && k.radius() * p.crease_span_px == 1);
+  const bool need_box1 = plan.depth_jumps || (p.crease && k.radius() * p.crease_span_px == 1);
   const Mask box1 = need_box1 ? detail::erode_box(valid, 1) : Mask();
   auto footprint_of = [&](int radius) { return radius == 1 ? box1 : detail::erode_box(valid, radius); };
-  if (p.silhouette || p.border) {
+  if (plan.depth_jumps) {
     Mask& sil = lines[idx(EdgeType::Silhouette)];
     sil = detail::background_boundary(valid, box1);
     INKWELL_TRY(detail::depth_jumps(*depth, valid, footprint_of(k.radius()), k, p.depth_rel, sil).with_context("ink"));
-    const bool border_ok = p.border && normal && object && gb.intrinsics.known() &&
-                           gb.normal_space == gbuffer::NormalSpace::View;
-    if (border_ok) {
+    if (plan.run(EdgeType::Border))
       lines[idx(EdgeType::Border)] = detail::split_borders(sil, *normal, *object, *depth, gb.intrinsics, p.border_facing);
-    } else if (p.border) {
-      c.notes.push_back("border: off (needs view-space normals, camera intrinsics and object ids: pass a camera)");
-    }
-    if (!p.silhouette) sil = Mask();
+    if (!plan.run(EdgeType::Silhouette)) sil = Mask();
   }
-  if (p.crease) {
+  if (plan.run(EdgeType::Crease)) {
     INKWELL_TRY(detail::normal_creases(*normal, valid, footprint_of(k.radius() * p.crease_span_px), k,
                                        p.crease_span_px, p.crease_deg, lines[idx(EdgeType::Crease)])
                     .with_context("ink"));
   }
-  if (material) lines[idx(EdgeType::Material)] = detail::id_changes(*material, depth, valid);
-  else if (p.material) c.notes.push_back("material: off (no material id plane)");
-  if (p.object && object) lines[idx(EdgeType::Object)] = detail::id_changes(*object, depth, valid);
-  else if (p.object) c.notes.push_back("object: off (no object id plane)");
+  if (plan.run(EdgeType::Material)) lines[idx(EdgeType::Material)] = detail::id_changes(*material, depth, valid);
+  if (plan.run(EdgeType::Object)) lines[idx(EdgeType::Object)] = detail::id_changes(*object, depth, valid);
 
   // 2. One type per pixel, in priority order (silhouette > border > crease > material > object).
   std::vector<std::uint8_t*> present;

@@ -8,8 +8,11 @@
 // filters (+ half, - half, smoothing) are computed once into cache-sized rows, the column
 // halves and the band test follow row by row, and only the line mask is written. The
 // filters see the normals zeroed off the surface, as a separate masked copy would give.
+#include <inkwell/filters/ink_plan.h>
+
 #include "band_filter.h"
 #include "ink_internal.h"
+#include "ink_rules.h"
 #include "vector_isa_dispatch.h"
 
 #include <array>
@@ -20,10 +23,6 @@
 namespace inkwell::filters::detail {
 
 namespace {
-// 1 - cos below this is float rounding, not a turn (a 1e-12 turn is an angle of 1.4e-6 rad);
-// the GLSL twin (gl/shaders/ink_classify.frag) uses the same cut.
-constexpr double kTurnNoise = 1e-12;
-
 // The checks in separable_filter's order: the masked input, then + and - halves along x, along y.
 enum Check { kInput, kPlusX, kMinusX, kPlusY, kMinusY, kChecks };
 
@@ -58,18 +57,11 @@ void masked_padded_row(const PlaneF& normal, const Mask& valid, int y, int pad, 
     }
 }
 
-// The band test along one axis at pixel x, in double (the products of floats are exact there),
-// without the square root: for cos(t) >= 0 the test is A.B < 0 or (A.B)^2 < cos^2 |A|^2 |B|^2, for
-// cos(t) < 0 it is A.B < 0 and (A.B)^2 > cos^2 |A|^2 |B|^2. A zero side (cannot happen inside a
-// valid footprint of unit normals) compares as no crease. This is the reference decision.
+// The band test along one axis at pixel x: the reference decision (rules::ink_crease_band, in
+// double). a and b are planar rows, channel c of pixel x at [c * stride + x].
 bool turned_exact(const float* a, const float* b, size_t stride, int x, double c2, bool acute) {
-  const double ax = a[x], ay = a[stride + x], az = a[2 * stride + x], bx = b[x], by = b[stride + x],
-               bz = b[2 * stride + x];
-  const double dot = ax * bx + ay * by + az * bz;
-  const double la = ax * ax + ay * ay + az * az, lb = bx * bx + by * by + bz * bz;
-  const double far = c2 * la * lb, dot2 = dot * dot;
-  const bool turned = acute ? (dot < 0) | (dot2 < far) : (dot < 0) & (dot2 > far);
-  return (la > 0) & (lb > 0) & turned;
+  return rules::ink_crease_band(a[x], a[stride + x], a[2 * stride + x], b[x], b[stride + x], b[2 * stride + x], c2,
+                                acute);
 }
 
 // Margin, relative to |A|^2 |B|^2, outside which the float test decides as the double one: the
@@ -175,10 +167,10 @@ Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footp
   const size_t n = static_cast<size_t>(w) * 3;
   const DerivativeHalves halves = derivative_halves(k, span);
   const std::vector<Tap> smooth = taps_of(k.smoothing), plus = taps_of(halves.plus), minus = taps_of(halves.minus);
-  const double cos_t = std::cos(static_cast<double>(crease_deg) * 3.14159265358979323846 / 180.0);
+  const double cos_t = crease_cos(crease_deg);
 
-  // Turn between adjacent pixels along an axis, 1 - cos (0 where either is not surface): the
-  // crease sits where it peaks, which thins the span-wide band to one pixel.
+  // Turn between adjacent pixels along an axis (rules::ink_turn; 0 where either is not surface):
+  // the crease sits where it peaks, which thins the span-wide band to one pixel.
   auto turn = [&](int x, int y, int dx, int dy) -> double {
     const int x1 = x + dx, y1 = y + dy;
     if (x1 >= w || y1 >= h || x < 0 || y < 0) return 0;
@@ -186,20 +178,10 @@ Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footp
     if (!valid.data[p] || !valid.data[q]) return 0;
     const float* a = &normal.data[p * 3];
     const float* b = &normal.data[q * 3];
-    const double dot = double(a[0]) * b[0] + double(a[1]) * b[1] + double(a[2]) * b[2];
-    const double la = double(a[0]) * a[0] + double(a[1]) * a[1] + double(a[2]) * a[2];
-    const double lb = double(b[0]) * b[0] + double(b[1]) * b[1] + double(b[2]) * b[2];
-    // Turns below kTurnNoise are rounding (normals a float ulp apart give ~1e-16): they count
-    // as 0, so that no peak is chosen between noise values beside a real crease.
-    const double t = la > 0 && lb > 0 ? 1 - dot / std::sqrt(la * lb) : 0;
-    return t > kTurnNoise ? t : 0;
+    return rules::ink_turn(a[0], a[1], a[2], b[0], b[1], b[2]);
   };
-  // Thin the band to the adjacent pair where the turn peaks; both pixels of that pair carry
-  // the line (the crease lies between them), so a mirrored or transposed G-buffer gives
-  // exactly the mirrored or transposed line.
   auto peak = [&](int px, int py, int dx, int dy) {  // pair (px, px + dx): is its turn a local maximum?
-    const double t = turn(px, py, dx, dy);
-    return t > 0 && t >= turn(px - dx, py - dy, dx, dy) && t >= turn(px + dx, py + dy, dx, dy);
+    return rules::ink_turn_peaks(turn(px, py, dx, dy), turn(px - dx, py - dy, dx, dy), turn(px + dx, py + dy, dx, dy));
   };
 
   // One row's decision from the two sides along x (ax, bx) and along y (ay, by): planar rows,

@@ -11,6 +11,7 @@
 // for wide strokes on dense lines, where stamping would cost more.
 #include "band_filter.h"
 #include "ink_internal.h"
+#include "ink_rules.h"
 
 #include <tbb/parallel_reduce.h>
 
@@ -26,7 +27,7 @@ namespace inkwell::filters::detail {
 
 namespace {
 
-int reach_px(float width_px) { return static_cast<int>(std::ceil(width_px * 0.5f + 0.5f)); }
+int reach_px(float width_px) { return static_cast<int>(std::ceil(rules::ink_reach(width_px))); }
 
 // A plain function, so that the byte loop vectorises (w is a local the loads cannot alias).
 size_t count_nonzero(const std::uint8_t* l, int w) {
@@ -54,12 +55,11 @@ bool stamp_is_cheaper(const Mask& lines, size_t line_pixels, float width_px) {
 // transform (sqrt of the integer squared offset, in float).
 std::vector<float> disc_of(float width_px) {
   const int r = reach_px(width_px);
-  const float reach = width_px * 0.5f + 0.5f;
   std::vector<float> disc(static_cast<size_t>(2 * r + 1) * (2 * r + 1));
   for (int dy = -r; dy <= r; ++dy)
     for (int dx = -r; dx <= r; ++dx)
       disc[static_cast<size_t>(dy + r) * (2 * r + 1) + (dx + r)] =
-          std::clamp(reach - std::sqrt(static_cast<float>(dx * dx + dy * dy)), 0.f, 1.f);
+          rules::ink_coverage(width_px, std::sqrt(static_cast<float>(dx * dx + dy * dy)));
   return disc;
 }
 
@@ -175,8 +175,7 @@ Status stroke(const Mask& lines, const PlaneF* depth, float width_px, float widt
         for (int x = 0; x < w; ++x) {
           if (!lines.at(x, y)) continue;
           const float z = depth->at(x, y);
-          const float wz = z > 0 ? width_px * width_ref_depth / z : width_px;
-          width_of_label[static_cast<size_t>(labels.at<int>(y, x))] = std::clamp(wz, 0.5f, 64.f);
+          width_of_label[static_cast<size_t>(labels.at<int>(y, x))] = rules::ink_scaled_width(width_px, width_ref_depth, z);
         }
     }
     out = PlaneF(w, h, 1, 0.f);
@@ -184,7 +183,7 @@ Status stroke(const Mask& lines, const PlaneF* depth, float width_px, float widt
       for (int x = 0; x < w; ++x) {
         const float d = dist.at<float>(y, x);
         const float wl = scaled ? width_of_label[static_cast<size_t>(labels.at<int>(y, x))] : width_px;
-        out.at(x, y) = std::clamp(wl * 0.5f + 0.5f - d, 0.f, 1.f);
+        out.at(x, y) = rules::ink_coverage(wl, d);
       }
     });
   } catch (const cv::Exception& e) {

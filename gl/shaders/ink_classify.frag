@@ -1,27 +1,18 @@
 #version 330 core
-// Where the context offers doubles (llvmpipe, desktop GPUs), the crease turn is computed as the
-// CPU computes it, 1 - A.B / sqrt(|A|^2 |B|^2) in double, bit for bit on IEEE hardware: its
-// peaks are often decided between turns of 1e-16 (normals one float ulp apart), which no float
-// formula reproduces. Without (softpipe) a float formula accurate to ~1e-7 relative is used.
-#ifdef GL_ARB_gpu_shader_fp64
-#extension GL_ARB_gpu_shader_fp64 : enable
-#define INK_REAL double
-#else
-#define INK_REAL float
-#endif
 // ink pass 4: one edge type per pixel (0 none, 1 silhouette, 2 border, 3 crease, 4 material,
-// 5 object: the first that fires, detect_ink's priority), with the rules of filters/src:
+// 5 object: the first that fires, detect_ink's priority). The rules and their constants are
+// filters/shaders/ink_rules.glsl (inserted after the #version line, as for every ink pass);
+// this pass fetches their inputs:
 //  silhouette  valid pixel with an invalid 8-neighbour inside the image (bit 32 of pass 3), or a
-//              kept depth jump:
-//              near side (footprint, 1/z > 0, >= r px from the image edge along the axis,
-//              D2 < -1e-3 / z), D2 < -depth_rel / z, and no near-side neighbour along the axis
-//              with a central difference |1/z(+1) - 1/z(-1)| above 1.01 x this pixel's
-//  border      a silhouette whose object continues behind it (same id on a 4-neighbour farther
-//              than z * 1.0001) and whose surface faces the camera (|N.V| >= facing)
-//  crease      in the band of pass 3 and on the adjacent pair where the turn 1 - cos between
-//              neighbouring normals peaks (both pixels of that pair)
-//  ids         a valid 4-neighbour with another id; the nearer pixel (z <= the other's; the
-//              left / upper one of the pair without depth) carries the line
+//              depth jump kept along x or y (ink_depth_kept; footprint = bit 1 of pass 3)
+//  border      a silhouette whose object continues behind it on a 4-neighbour and whose
+//              surface faces the camera
+//  crease      in the band of pass 3 and on the adjacent pair where the turn peaks (both pixels)
+//  ids         a valid 4-neighbour with another id; the nearer pixel carries the line
+// Where the context offers doubles (llvmpipe, desktop GPUs) the border and crease rules run in
+// double as on the CPU, bit for bit on IEEE hardware: the crease peaks are often decided between
+// turns of 1e-16 (normals one float ulp apart), which no float formula reproduces. Without
+// (softpipe) the turn is ink_turn_float, accurate to ~1e-7 relative.
 // o_value.r = type + 8 x (overflow bits of pass 3 >> 3): one channel to read back.
 uniform sampler2D u_surface;  // normal xyz, valid
 uniform sampler2D u_depth;    // 1/z, z, object id, material id
@@ -30,7 +21,13 @@ uniform int u_r;
 uniform float u_depth_rel;
 uniform int u_sil_or_border, u_silhouette, u_border_ok, u_crease, u_material, u_object, u_has_depth;
 uniform float u_facing;
-uniform vec4 u_camera;        // fx, fy, cx, cy (pixels, rows from the top)
+#ifdef INK_HAVE_DOUBLE
+uniform dvec4 u_camera_d;     // fx, fy, cx, cy (pixels, rows from the top), as the CPU has them
+#define INK_CAMERA u_camera_d
+#else
+uniform vec4 u_camera;
+#define INK_CAMERA u_camera
+#endif
 uniform int u_flip_rows;      // 1: texel row 0 is the image's bottom row
 out vec4 o_value;
 
@@ -42,28 +39,27 @@ float inv_clamped(ivec2 q) { return texelFetch(u_depth, clamp(q, ivec2(0), g_siz
 int bits_at(ivec2 q) { return int(texelFetch(u_y, q, 0).z + 0.5); }
 
 // --- depth jumps ---------------------------------------------------------------------------
-bool near_side(ivec2 q, int axis) {
+float d2_at(ivec2 q, int axis) {
   vec4 y = texelFetch(u_y, q, 0);
-  float inv = texelFetch(u_depth, q, 0).r;
-  int pos = axis == 0 ? q.x : q.y, len = axis == 0 ? g_size.x : g_size.y;
-  float d2 = axis == 0 ? y.x : y.y;
-  return (int(y.z + 0.5) & 1) != 0 && inv > 0.0 && pos >= u_r && pos < len - u_r && d2 < -1e-3 * inv;
+  return axis == 0 ? y.x : y.y;
 }
 
-float central(ivec2 q, ivec2 dir) { return abs(inv_clamped(q + dir) - inv_clamped(q - dir)); }
+bool near_side(ivec2 q, int axis) {
+  int pos = axis == 0 ? q.x : q.y, len = axis == 0 ? g_size.x : g_size.y;
+  return ink_near_side((bits_at(q) & 1) != 0, pos, len, u_r, d2_at(q, axis), texelFetch(u_depth, q, 0).r);
+}
+
+float central(ivec2 q, ivec2 dir) { return ink_central(inv_clamped(q + dir), inv_clamped(q - dir)); }
 
 bool kept(ivec2 p, int axis) {
   ivec2 dir = axis == 0 ? ivec2(1, 0) : ivec2(0, 1);
-  if (!near_side(p, axis)) return false;
-  vec4 y = texelFetch(u_y, p, 0);
-  float d2 = axis == 0 ? y.x : y.y;
-  if (!(d2 < -u_depth_rel * texelFetch(u_depth, p, 0).r)) return false;
-  float mine = central(p, dir) * 1.01;
-  for (int s = -1; s <= 1; s += 2) {
-    ivec2 q = p + s * dir;
-    if (inside(q) && near_side(q, axis) && central(q, dir) > mine) return false;
-  }
-  return true;
+  bool near = near_side(p, axis);
+  if (!near) return false;
+  bool before_near = inside(p - dir) && near_side(p - dir, axis);
+  bool after_near = inside(p + dir) && near_side(p + dir, axis);
+  return ink_depth_kept(near, d2_at(p, axis), texelFetch(u_depth, p, 0).r, u_depth_rel, central(p, dir),
+                        before_near, before_near ? central(p - dir, dir) : 0.0,
+                        after_near, after_near ? central(p + dir, dir) : 0.0);
 }
 
 // --- border --------------------------------------------------------------------------------
@@ -75,66 +71,36 @@ bool is_border(ivec2 p) {
     ivec2 q = p + offs[k];
     if (!inside(q)) continue;
     vec4 e = texelFetch(u_depth, q, 0);
-    if (e.z == d.z && e.y > d.y * 1.0001) behind = true;
+    if (ink_continues_behind(d.z, d.y, e.z, e.y)) behind = true;
   }
   if (!behind) return false;
-  float row = u_flip_rows == 1 ? float(g_size.y - 1 - p.y) : float(p.y);
-  vec3 v = vec3((float(p.x) + 0.5 - u_camera.z) / u_camera.x, -(row + 0.5 - u_camera.w) / u_camera.y, -1.0);
+  int row = u_flip_rows == 1 ? g_size.y - 1 - p.y : p.y;
   vec3 n = texelFetch(u_surface, p, 0).rgb;
-  float len_n = length(n);
-  if (!(len_n > 0.0)) return false;
-  return abs(dot(n, v)) / (len_n * length(v)) >= u_facing;
+  return ink_faces_camera(INK_REAL(n.x), INK_REAL(n.y), INK_REAL(n.z), ink_view_ray_x(p.x, INK_CAMERA.z, INK_CAMERA.x),
+                          ink_view_ray_y(row, INK_CAMERA.w, INK_CAMERA.y), INK_D(-1.0), u_facing);
 }
 
 // --- creases -------------------------------------------------------------------------------
-// 2^-k for a largest component of exponent k (exact, from the bits: GLSL 330 has no ldexp), so
-// that scaling a normal cannot turn it by a rounding (float path).
-float pow2_scale(vec3 v) {
-  vec3 m3 = abs(v);
-  float m = max(m3.x, max(m3.y, m3.z));
-  int e = (floatBitsToInt(m) >> 23) & 255;
-  return e == 0 ? 1.0 : intBitsToFloat(clamp(254 - e, 1, 254) << 23);
-}
-
 // 1 - cos of the angle between the normals of q and q + dir (0 off the image or the surface).
-#ifdef GL_ARB_gpu_shader_fp64
+#ifdef INK_HAVE_DOUBLE
 INK_REAL turn(ivec2 q, ivec2 dir) {
   ivec2 q1 = q + dir;
   if (!inside(q) || !inside(q1)) return 0.0lf;
   vec4 sa = texelFetch(u_surface, q, 0), sb = texelFetch(u_surface, q1, 0);
   if (sa.a < 0.5 || sb.a < 0.5) return 0.0lf;
-  dvec3 a = dvec3(sa.rgb), b = dvec3(sb.rgb);
-  // Summed left to right like normal_edges.cpp (products of floats are exact in double).
-  double d = a.x * b.x + a.y * b.y + a.z * b.z;
-  double la = a.x * a.x + a.y * a.y + a.z * a.z;
-  double lb = b.x * b.x + b.y * b.y + b.z * b.z;
-  double t = la > 0.0 && lb > 0.0 ? 1.0lf - d / sqrt(la * lb) : 0.0lf;
-  return t > 1e-12lf ? t : 0.0lf;  // kTurnNoise of normal_edges.cpp: rounding is no turn
+  return ink_turn(INK_REAL(sa.r), INK_REAL(sa.g), INK_REAL(sa.b), INK_REAL(sb.r), INK_REAL(sb.g), INK_REAL(sb.b));
 }
 #else
-// In float 1 - cos cancels for small angles, so nearly parallel normals use sin^2 / (1 + cos)
-// with sin from |a x (a - b)| (a - b is exact for close vectors): relative accuracy ~1e-7 down
-// to turns of 1e-15. Equal normals give exactly 0.
 float turn(ivec2 q, ivec2 dir) {
   ivec2 q1 = q + dir;
   if (!inside(q) || !inside(q1)) return 0.0;
   vec4 sa = texelFetch(u_surface, q, 0), sb = texelFetch(u_surface, q1, 0);
   if (sa.a < 0.5 || sb.a < 0.5) return 0.0;
-  vec3 a = sa.rgb * pow2_scale(sa.rgb), b = sb.rgb * pow2_scale(sb.rgb);
-  float la = dot(a, a), lb = dot(b, b);
-  if (!(la > 0.0 && lb > 0.0)) return 0.0;
-  float c = dot(a, b) / (sqrt(la) * sqrt(lb));
-  if (c < 0.5) return 1.0 - c;
-  vec3 x = cross(a, a - b);
-  float t = dot(x, x) / (la * lb) / (1.0 + c);
-  return t > 1e-12 ? t : 0.0;  // kTurnNoise of normal_edges.cpp: rounding is no turn
+  return ink_turn_float(sa.rgb, sb.rgb);
 }
 #endif
 
-bool peak(ivec2 q, ivec2 dir) {
-  INK_REAL t = turn(q, dir);
-  return t > 0.0 && t >= turn(q - dir, dir) && t >= turn(q + dir, dir);
-}
+bool peak(ivec2 q, ivec2 dir) { return ink_turn_peaks(turn(q, dir), turn(q - dir, dir), turn(q + dir, dir)); }
 
 bool is_crease(ivec2 p, int bits) {
   for (int axis = 0; axis < 2; ++axis) {
@@ -156,8 +122,9 @@ bvec2 id_lines(ivec2 p) {
     if (!inside(q) || !valid_at(q)) continue;
     vec4 e = texelFetch(u_depth, q, 0);
     // k < 2: p is the first pixel of the pair (i in id_changes), else q is.
-    bool mine = k < 2 ? (u_has_depth == 0 || d.y <= e.y) : (u_has_depth == 1 && !(e.y <= d.y));
-    if (mine) hit = bvec2(hit.x || e.w != d.w, hit.y || e.z != d.z);
+    int first_nearer = u_has_depth == 0 ? 1 : (k < 2 ? ink_first_is_nearer(d.y, e.y) : ink_first_is_nearer(e.y, d.y));
+    bool mine = k < 2 ? first_nearer == 1 : first_nearer == 0;
+    if (mine) hit = bvec2(hit.x || ink_ids_differ(1, 1, d.w, e.w) == 1, hit.y || ink_ids_differ(1, 1, d.z, e.z) == 1);
   }
   return hit;
 }

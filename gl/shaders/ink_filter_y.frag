@@ -8,8 +8,9 @@
 //             8 the depth filter gave a non-finite value here (detect_ink fails: overflow)
 //            16 the normal filter gave a non-finite value here
 //            32 every pixel of the 3x3 box (inside the image) is surface: no background 8-neighbour
-// The cosine test is scale-free, so A and B are scaled by a power of two first (float has no
-// room for |A|^2 |B|^2 of long normals; the CPU uses double).
+// The crease band is ink_crease_band (filters/shaders/ink_rules.glsl) in double where the context
+// has doubles, as on the CPU; without, the same test in float on A and B scaled by a power of two
+// (float has no room for |A|^2 |B|^2 of long normals).
 uniform sampler2D u_x_depth;   // pass 2 outputs
 uniform sampler2D u_x_plus;
 uniform sampler2D u_x_minus;
@@ -20,7 +21,10 @@ uniform float u_smooth_n[5];
 uniform float u_smooth[5];
 uniform float u_plus[33];
 uniform float u_minus[33];
-uniform float u_cos;           // cos(crease_deg)
+uniform float u_cos;           // cos(crease_deg) (float path)
+#ifdef INK_HAVE_DOUBLE
+uniform double u_cos2_d;       // cos(crease_deg)^2, as the CPU computes it
+#endif
 uniform int u_do_depth, u_do_normal;
 out vec4 o_value;
 
@@ -28,21 +32,14 @@ ivec2 at(ivec2 p, int dy, ivec2 size) { return ivec2(p.x, clamp(p.y + dy, 0, siz
 
 bool finite3(vec3 v) { return !any(isnan(v)) && !any(isinf(v)); }
 
-// 2^-k for a largest component of exponent k (exact: scaling must not turn the vector).
-float pow2_scale(vec3 v) {
-  vec3 m3 = abs(v);
-  float m = max(m3.x, max(m3.y, m3.z));
-  int e = (floatBitsToInt(m) >> 23) & 255;
-  return e == 0 ? 1.0 : intBitsToFloat(clamp(254 - e, 1, 254) << 23);
-}
-
+#ifdef INK_HAVE_DOUBLE
 bool crease_between(vec3 a, vec3 b) {
-  a *= pow2_scale(a);
-  b *= pow2_scale(b);
-  float la = dot(a, a), lb = dot(b, b);
-  if (!(la > 0.0 && lb > 0.0)) return false;
-  return dot(a, b) < u_cos * sqrt(la) * sqrt(lb);
+  return ink_crease_band(INK_REAL(a.x), INK_REAL(a.y), INK_REAL(a.z), INK_REAL(b.x), INK_REAL(b.y), INK_REAL(b.z),
+                         u_cos2_d, u_cos >= 0.0);
 }
+#else
+bool crease_between(vec3 a, vec3 b) { return ink_crease_band_float(a, b, u_cos); }
+#endif
 
 void main() {
   ivec2 size = textureSize(u_x_depth, 0);

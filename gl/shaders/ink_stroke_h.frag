@@ -1,10 +1,10 @@
 #version 330 core
 // ink pass 6: the row half of the distance transform and the coverage of each type's stroke,
-// clamp(w/2 + 1/2 - d, 0, 1) (filters/src/stroke.cpp). Constant width: d is the exact
+// ink_coverage(w, d) (filters/shaders/ink_rules.glsl). Constant width: d is the exact
 // Euclidean distance to the nearest line pixel. Depth-scaled width: w is the width of that
-// nearest pixel, w_ref * ref_depth / z clamped to [0.5, 64] (w_ref where z <= 0); of equally
-// near pixels in different columns the widest wins, in one column the upper one (the CPU's
-// chamfer labels break such ties in their scan order, so these pixels may differ).
+// nearest pixel, ink_scaled_width; of equally near pixels in different columns the widest wins,
+// in one column the upper one (the CPU's chamfer labels break such ties in their scan order, so
+// these pixels may differ).
 //   o_s123 = (styled types 1..3, 0);  o_s45 = (styled types 4, 5, coverage = max of the five, 0)
 // (no value in alpha: glReadPixels in a core profile reads R, G or B alone, never A)
 uniform sampler2D u_dy14;   // pass 5
@@ -19,11 +19,7 @@ layout(location = 1) out vec4 o_s45;
 
 const float kNone = 65536.0;
 
-float width_at(ivec2 q) {
-  float z = texelFetch(u_depth, q, 0).g;
-  float w = z > 0.0 ? u_width * u_ref_depth / z : u_width;
-  return clamp(w, 0.5, 64.0);
-}
+float width_at(ivec2 q) { return ink_scaled_width(u_width, u_ref_depth, texelFetch(u_depth, q, 0).g); }
 
 // One type's candidate at column offset i (local arrays are avoided: softpipe mis-executes
 // their dynamic indexing).
@@ -39,7 +35,7 @@ void consider(float dy, int i, int x, int y, inout float best, inout float width
 }
 
 float coverage_of(float best, float width) {
-  return best < 1e30 ? clamp(width * 0.5 + 0.5 - sqrt(best), 0.0, 1.0) : 0.0;
+  return best < 1e30 ? ink_coverage(width, sqrt(best)) : 0.0;
 }
 
 // Constant width: only the nearest squared distance matters, so the four types of u_dy14 are

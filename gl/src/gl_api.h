@@ -86,6 +86,9 @@
   X(PFNGLPOLYGONOFFSETPROC, PolygonOffset)                                       \
   X(PFNGLBLENDFUNCPROC, BlendFunc)                                               \
   X(PFNGLUNIFORM2FVPROC, Uniform2fv)                                             \
+  /* ink_gl_passes.cpp: the rules' doubles (GL_ARB_gpu_shader_fp64 programs only) */ \
+  X(PFNGLUNIFORM1DPROC, Uniform1d)                                               \
+  X(PFNGLUNIFORM4DPROC, Uniform4d)                                               \
   /* fur_pass.cpp: the shell stack (2D array texture, mipmapped) */              \
   X(PFNGLTEXIMAGE3DPROC, TexImage3D)                                             \
   X(PFNGLGENERATEMIPMAPPROC, GenerateMipmap)

@@ -67,7 +67,7 @@ struct Staged {
 
 // GPUs flush denormals to zero (llvmpipe too), the CPU does not: a valid depth of 1e-38, or
 // 1/z of a depth above 8.5e37, would read 0 on the GPU only. Every decision detect_ink makes on
-// depth is scale-free (1/z relative to itself, z_j > 1.0001 z_i, z_i <= z_j, w ref / z), and
+// depth is scale-free (1/z relative to itself, z_j > z_i kInkBehindMargin, z_i <= z_j, w ref / z), and
 // multiplying by a power of two is exact, so depths far from 1 are moved to the middle of the
 // float range first (s = 1 for every ordinary scene: [2^-60, 2^60] is left alone).
 void scale_depths(Staged& s) {
@@ -176,19 +176,13 @@ Status detect_ink_gl(Context& ctx, const gbuffer::GBuffer& source, filters::InkM
   }
   filters::InkMasks m;
   Staged staged;
-  InkPlan plan;
+  filters::InkPlan plan;
   try {
     stage(gb, pl, staged);
     INKWELL_TRY(check_filter_inputs(gb, pl, p, staged.valid));
-    InkInputsPresent present;
-    present.depth = pl.depth != nullptr;
-    present.normal = pl.normal != nullptr;
-    present.object = pl.object != nullptr;
-    present.material = pl.material != nullptr;
-    present.intrinsics = gb.intrinsics.known();
-    present.view_normals = gb.normal_space == gbuffer::NormalSpace::View;
+    filters::InkInputs present = filters::ink_inputs_of(gb, pl);
     present.min_depth = staged.min_depth;
-    plan = make_ink_plan(p, present);
+    plan = filters::plan_ink(p, present);
   } catch (const std::bad_alloc&) {
     return Status::input_error("ink: out of memory staging a " + std::to_string(w) + "x" + std::to_string(h) +
                                " G-buffer for OpenGL");
@@ -228,7 +222,7 @@ Status detect_ink_gl(Context& ctx, const gbuffer::GBuffer& source, filters::InkM
       cls.resize(static_cast<size_t>(w) * h);
       if (p.keep_coverage) m.coverage = PlaneF(w, h, 1);
       for (int type = 0; type < filters::kEdgeTypeCount; ++type) {
-        if (!plan.type_on(type)) continue;
+        if (!plan.runs[type]) continue;
         if (p.keep_lines) m.lines[type] = PlaneF(w, h, 1);
         m.styled[type] = PlaneF(w, h, 1);
       }
@@ -239,7 +233,7 @@ Status detect_ink_gl(Context& ctx, const gbuffer::GBuffer& source, filters::InkM
     read(gl, cache.ink.fbo[kFboClassify], 0, GL_RED, w, h, cls.data());
     const GLenum channel[3] = {GL_RED, GL_GREEN, GL_BLUE};
     for (int type = 0; type < filters::kEdgeTypeCount; ++type) {
-      if (plan.type_on(type))
+      if (plan.runs[type])
         read(gl, cache.ink.fbo[kFboStrokeH], type < 3 ? 0 : 1, channel[type % 3], w, h, m.styled[type].data.data());
     }
     if (p.keep_coverage) read(gl, cache.ink.fbo[kFboStrokeH], 1, GL_BLUE, w, h, m.coverage.data.data());
@@ -255,7 +249,7 @@ Status detect_ink_gl(Context& ctx, const gbuffer::GBuffer& source, filters::InkM
     }
   }
   for (int type = 0; type < filters::kEdgeTypeCount; ++type) {
-    if (!plan.type_on(type) || !p.keep_lines) continue;
+    if (!plan.runs[type] || !p.keep_lines) continue;
     const int code = type + 1;
     float* lines = m.lines[type].data.data();
     for (size_t i = 0; i < cls.size(); ++i) lines[i] = (static_cast<int>(cls[i] + 0.5f) & 7) == code ? 1.f : 0.f;

@@ -1,5 +1,5 @@
-// Private pieces of the GL ink detector (ink_gl.h), shared by its three files:
-//   ink_gl_plan.cpp     what detect_ink would compute for these params and inputs (types, notes)
+// Private pieces of the GL ink detector (ink_gl.h), shared by its files (the plan, which types
+// run and what is noted, is filters::plan_ink, the CPU's own):
 //   ink_gl_passes.cpp   the passes themselves, into PassCache::ink
 //   ink_gl_state.cpp    the guard that saves and restores the host's GL state
 //   ink_gl.cpp          detect_ink_gl: CPU preparation, upload, passes, readback
@@ -10,6 +10,7 @@
 #include "pass_cache.h"
 
 #include <inkwell/filters/ink.h>
+#include <inkwell/filters/ink_plan.h>
 #include <inkwell/gbuffer/gbuffer.h>
 #include <inkwell/gbuffer/status.h>
 
@@ -42,25 +43,6 @@ struct InkSources {
   filters::DepthRange range;      // packed
 };
 
-/// detect_ink's decisions before any pixel: which types run, which planes they use, the notes
-/// (same text and order as filters/src/ink.cpp), and the stroke search radius.
-struct InkPlan {
-  bool sil_or_border = false, silhouette = false, border_ok = false, crease = false;
-  bool material = false, object = false;  // the type runs (on, and its id plane exists)
-  bool has_depth = false;                 // depth orders id pairs and scales widths
-  bool scaled = false;                    // width_ref_depth > 0 with depth
-  int stroke_radius = 1;                  // R of ink_stroke_v.frag
-  std::vector<std::string> notes;
-  bool type_on(int t) const;  ///< lines[t] is a plane (not empty) in detect_ink's output
-};
-
-struct InkInputsPresent {
-  bool depth = false, normal = false, object = false, material = false;
-  bool intrinsics = false, view_normals = false;
-  float min_depth = 0;  ///< > 0: nearest surface depth (stroke radius of scaled widths)
-};
-InkPlan make_ink_plan(const filters::InkParams& p, const InkInputsPresent& in);
-
 /// Saves the GL state ink_gl.h lists on construction and restores it on destruction.
 class GlStateGuard {
  public:
@@ -85,7 +67,7 @@ Status ensure_ink_targets(const GlApi& gl, PassCache& cache, int w, int h);
 
 /// Passes 1-6 into cache.ink at w x h. The caller holds a GlStateGuard. Needs ensure_ink_targets.
 Status run_ink_passes(const GlApi& gl, PassCache& cache, const InkSources& src, const filters::InkParams& p,
-                      const InkPlan& plan, const gbuffer::Intrinsics& k, bool flip_rows, int w, int h);
+                      const filters::InkPlan& plan, const gbuffer::Intrinsics& k, bool flip_rows, int w, int h);
 
 /// Pass 7: styled masks into `texture` (attached to kFboOut for the draw only).
 Status compose_ink(const GlApi& gl, PassCache& cache, GLuint texture, int mode, const float colors[][3], int w,

@@ -4,6 +4,7 @@
 #include "ink_gl_internal.h"
 #include "shaders.h"
 
+#include <inkwell/filters/ink_plan.h>
 #include <inkwell/filters/kernels.h>
 
 #include <cmath>
@@ -31,17 +32,12 @@ const PassSpec kPasses[] = {
     {"compose", kFboOut, {}},
 };
 
+// Every ink pass gets the shared rules (filters::ink_rules_glsl) right after its #version line.
 Status program(const GlApi& gl, PassCache& cache, const char* name, GLuint& out) {
   const std::string key = std::string("ink.") + name;
-  auto it = cache.programs.find(key);
-  if (it == cache.programs.end()) {
-    const std::string frag = std::string("ink_") + name + ".frag";
-    Program prog(gl);
-    INKWELL_TRY(prog.build(frag.c_str(), shader_source("fullscreen.vert"), shader_source(frag.c_str())));
-    it = cache.programs.emplace(key, prog.release()).first;
-  }
-  out = it->second;
-  return {};
+  const std::string frag = std::string("ink_") + name + ".frag";
+  return cached_program(gl, cache, key.c_str(), "fullscreen.vert", frag.c_str(),
+                        std::string(filters::ink_rules_glsl()) + "\n", out);
 }
 
 Status attach(const GlApi& gl, GLuint fbo, const std::vector<GLuint>& textures) {
@@ -69,6 +65,14 @@ struct Uniforms {
   GLint at(const char* n) const { return gl->GetUniformLocation(prog, n); }
   void i(const char* n, int v) const { gl->Uniform1i(at(n), v); }
   void f(const char* n, float v) const { gl->Uniform1f(at(n), v); }
+  // Doubles exist only in programs compiled with GL_ARB_gpu_shader_fp64 (absent: location -1,
+  // and the entry point may not be callable at all on such a context).
+  void d(const char* n, double v) const {
+    if (const GLint l = at(n); l >= 0) gl->Uniform1d(l, v);
+  }
+  void d4(const char* n, double x, double y, double z, double w) const {
+    if (const GLint l = at(n); l >= 0) gl->Uniform4d(l, x, y, z, w);
+  }
   void fv(const char* n, const std::vector<float>& v) const {
     if (!v.empty()) gl->Uniform1fv(at(n), static_cast<GLsizei>(v.size()), v.data());
   }
@@ -129,7 +133,7 @@ Status ensure_ink_targets(const GlApi& gl, PassCache& cache, int w, int h) {
 }
 
 Status run_ink_passes(const GlApi& gl, PassCache& cache, const InkSources& src, const filters::InkParams& p,
-                      const InkPlan& plan, const gbuffer::Intrinsics& k, bool flip_rows, int w, int h) {
+                      const filters::InkPlan& plan, const gbuffer::Intrinsics& k, bool flip_rows, int w, int h) {
   const InkPassCache& c = cache.ink;
   GLuint prog[6];
   for (int i = 0; i < 6; ++i) INKWELL_TRY(program(gl, cache, kPasses[i].name, prog[i]));
@@ -144,8 +148,8 @@ Status run_ink_passes(const GlApi& gl, PassCache& cache, const InkSources& src, 
   for (float s : smooth_n) sum += s;
   for (float& s : smooth_n) s /= sum;
   const filters::DerivativeHalves halves = filters::derivative_halves(kern, p.crease_span_px);
-  const bool do_depth = plan.sil_or_border;
-  const bool do_normal = plan.crease;
+  const bool do_depth = plan.depth_jumps;
+  const bool do_normal = plan.run(filters::EdgeType::Crease);
 
   // 1. prepare
   Uniforms u = begin(gl, cache, kFboPrepare, prog[0]);
@@ -181,7 +185,9 @@ Status run_ink_passes(const GlApi& gl, PassCache& cache, const InkSources& src, 
       u.tex("u_x_plus", 1, c.tex[kX1]);
       u.tex("u_x_minus", 2, c.tex[kX2]);
       u.tex("u_x_smooth", 3, c.tex[kX3]);
-      u.f("u_cos", static_cast<float>(std::cos(static_cast<double>(p.crease_deg) * 3.14159265358979323846 / 180.0)));
+      const double cos_t = filters::crease_cos(p.crease_deg);
+      u.f("u_cos", static_cast<float>(cos_t));
+      u.d("u_cos2_d", cos_t * cos_t);
     }
     u.i("u_r", kern.radius());
     u.i("u_span", p.crease_span_px);
@@ -202,16 +208,18 @@ Status run_ink_passes(const GlApi& gl, PassCache& cache, const InkSources& src, 
   u.tex("u_y", 2, c.tex[kY]);
   u.i("u_r", kern.radius());
   u.f("u_depth_rel", p.depth_rel);
-  u.i("u_sil_or_border", plan.sil_or_border ? 1 : 0);
-  u.i("u_silhouette", plan.silhouette ? 1 : 0);
-  u.i("u_border_ok", plan.border_ok ? 1 : 0);
-  u.i("u_crease", plan.crease ? 1 : 0);
-  u.i("u_material", plan.material ? 1 : 0);
-  u.i("u_object", plan.object ? 1 : 0);
-  u.i("u_has_depth", plan.has_depth ? 1 : 0);
+  using filters::EdgeType;
+  u.i("u_sil_or_border", plan.depth_jumps ? 1 : 0);
+  u.i("u_silhouette", plan.run(EdgeType::Silhouette) ? 1 : 0);
+  u.i("u_border_ok", plan.run(EdgeType::Border) ? 1 : 0);
+  u.i("u_crease", plan.run(EdgeType::Crease) ? 1 : 0);
+  u.i("u_material", plan.run(EdgeType::Material) ? 1 : 0);
+  u.i("u_object", plan.run(EdgeType::Object) ? 1 : 0);
+  u.i("u_has_depth", plan.depth_orders ? 1 : 0);
   u.f("u_facing", p.border_facing);
   gl.Uniform4f(gl.GetUniformLocation(prog[3], "u_camera"), static_cast<float>(k.fx), static_cast<float>(k.fy),
                static_cast<float>(k.cx), static_cast<float>(k.cy));
+  u.d4("u_camera_d", k.fx, k.fy, k.cx, k.cy);
   u.i("u_flip_rows", flip_rows ? 1 : 0);
   draw(gl);
 
@@ -227,7 +235,7 @@ Status run_ink_passes(const GlApi& gl, PassCache& cache, const InkSources& src, 
   u.i("u_radius", plan.stroke_radius);
   u.f("u_width", p.width_px);
   u.f("u_ref_depth", p.width_ref_depth);
-  u.i("u_scaled", plan.scaled ? 1 : 0);
+  u.i("u_scaled", plan.scaled_width ? 1 : 0);
   draw(gl);
   if (const std::string e = ink_gl_error(gl, "the ink passes"); !e.empty()) return Status::internal_error(e);
   return {};

@@ -123,7 +123,7 @@ Status detect_ink_textures(Context& ctx, const InkTextureInputs& in, const filte
   INKWELL_TRY(check_texture(gl, "output", ink_texture_out, Kind::Any, w, h));
 
   const bool packed = in.packed != 0;
-  InkInputsPresent present;
+  filters::InkInputs present;
   present.depth = in.depth || packed;
   present.normal = in.normal || packed;
   present.object = in.object_id != 0;
@@ -131,7 +131,7 @@ Status detect_ink_textures(Context& ctx, const InkTextureInputs& in, const filte
   present.intrinsics = in.intrinsics.known();
   present.view_normals = in.normal_space == gbuffer::NormalSpace::View;
   present.min_depth = in.min_depth > 0 ? in.min_depth : packed ? in.packed_range.near_depth : 0;
-  InkPlan plan = make_ink_plan(p, present);
+  filters::InkPlan plan = filters::plan_ink(p, present);
 
   InkSources src;
   src.depth = in.depth;

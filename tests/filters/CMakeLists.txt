@@ -2,7 +2,7 @@
 # (ctest -L filters, ctest -L golden ...). OpenImageIO reaches the golden and sweep
 # tests only: they read Blender's files directly, not through inkwell::gbuffer.
 inkwell_add_gtest(inkwell_filters_unit_tests LABELS filters unit
-  SOURCES kernels_test.cpp sobel_test.cpp ink_test.cpp vector_isa_test.cpp
+  SOURCES kernels_test.cpp sobel_test.cpp ink_test.cpp ink_rules_test.cpp vector_isa_test.cpp
   LIBS inkwell::filters)
 inkwell_add_gtest(inkwell_filters_error_tests LABELS filters error
   SOURCES error_test.cpp

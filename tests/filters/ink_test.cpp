@@ -142,7 +142,7 @@ TEST(InkSilhouette, ThresholdComparesTheRelativeSecondDifference) {
 
 // Centre lines are 1 px for every kernel (ink.h). Sobel5's second difference [1, 0, -2, 0, 1]
 // reads a - 2a + b = -a/11 on column 6 as well as on column 7 (its taps at x-2, x, x+2 straddle
-// the step from both), so a 10 % step gives a 2 px line. Fails on the current detector.
+// the step from both), so a 10 % step would give a 2 px line without the thinning.
 TEST(InkSilhouette, Sobel5StepLineIsOnePixelWide) {
   InkParams p = ink_only({EdgeType::Silhouette});
   p.kernel = KernelKind::Sobel5;
@@ -211,11 +211,10 @@ TEST(InkSilhouette, TiltedPlaneInteriorGetsNoInk) {
 
 // The whole image, border rows included: "the grazing ground planes get no lines" (ink.h).
 // With the replicated border, D2 on the last row is inv[H-2] - 2 inv[H-1] + inv[H-1] =
-// -(slope of 1/z), relative 1 / (23 + 2.5 + 0.1 (x - 16)) ~ 0.04 > 0.01: the detector draws a
-// false silhouette along the bottom image edge (and along the right edge near the top, where
-// inv[W-2] - inv[W-1] reads 0.1 / (y + 4) > 0.01 for y <= 5). Fails on the current detector: 38
-// pixels for the 3-tap kernels, exactly those 32 + 6; 87 for Sobel5 (its taps reach the border from
-// two rows and two columns).
+// -(slope of 1/z), relative 1 / (23 + 2.5 + 0.1 (x - 16)) ~ 0.04 > 0.01: a detector that tested
+// D2 within r of the image edge would draw a false silhouette along the bottom image edge (and
+// along the right edge near the top, where inv[W-2] - inv[W-1] reads 0.1 / (y + 4) > 0.01 for
+// y <= 5); Sobel5's taps reach the border from two rows and two columns.
 TEST(InkSilhouette, GrazingPlaneGetsNoInkAtTheImageBorder) {
   for (KernelKind kind : inkwell::test::all_kinds()) {
     SCOPED_TRACE(inkwell::filters::to_string(kind));
@@ -549,10 +548,10 @@ TEST(InkBorder, BorderWithoutSilhouette) {
 // One valid pixel at (4, 4) of a 9x9 buffer: it is the only line pixel (background boundary).
 // Width 2: coverage clamp(1 + 1/2 - d): centre d = 0 -> 1; 4-neighbours d = 1 -> 0.5 exactly;
 // diagonals d = sqrt 2 -> 1.5 - 1.41421356 = 0.08578644; d >= 1.5 (2, sqrt 5, ...) -> 0.
-// Fails on the current detector: the diagonals read 0.100006 (d = 1.4). cv::distanceTransform
-// with a label output does not support DIST_MASK_PRECISE and silently uses the 5x5 chamfer mask
-// (distances 1, 1.4, 2.1969 instead of 1, 1.41421, 2.23607), so stroke.cpp's "exact Euclidean
-// distances" are off by up to 1.7 %, enough to move coverage by 0.014 at width 2.
+// A chamfer distance would read the diagonals as 0.100006 (d = 1.4): cv::distanceTransform with a
+// label output does not support DIST_MASK_PRECISE and silently uses the 5x5 chamfer mask
+// (distances 1, 1.4, 2.1969 instead of 1, 1.41421, 2.23607), enough to move coverage by 0.014 at
+// width 2; constant widths must use exact distances.
 TEST(InkStroke, SinglePixelLineWidthTwo) {
   Mask valid(9, 9, 1, 0);
   valid.at(4, 4) = 1;
@@ -749,10 +748,9 @@ TEST(Ink, SemanticsFollowTheParams) {
             (V{"depth", "material_id"}));
 }
 
-// detect_ink with only silhouette on never reads the normal plane (UnneededPlanesAreNotRead), yet
-// ink_semantics lists it: `add(kNormal, p.crease)` adds an optional plane whenever `available`
-// has it (or is empty) even with crease and border off. Same for all types off (lists depth and
-// normal). Fails on the current detector.
+// detect_ink with only silhouette on never reads the normal plane (UnneededPlanesAreNotRead), so
+// ink_semantics must not list it either, even when `available` has it (or is empty); the same
+// for all types off.
 TEST(Ink, SemanticsDoNotListPlanesThatAreNotRead) {
   using V = std::vector<std::string>;
   EXPECT_EQ(inkwell::filters::ink_semantics(ink_only({EdgeType::Silhouette}), V{"depth", "normal"}), (V{"depth"}));

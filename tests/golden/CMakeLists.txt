@@ -10,3 +10,13 @@ add_test(NAME golden.ink_f1.normal_depth_only
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/score_scenes.py $<TARGET_FILE:inkwell> --mode noids)
 set_tests_properties(golden.ink_f1.with_ids golden.ink_f1.normal_depth_only PROPERTIES
                      LABELS "golden;filters" SKIP_RETURN_CODE 77 TIMEOUT 600 ENVIRONMENT "${INKWELL_TEST_ENV}")
+
+# Every composite output stays what the recorded build wrote (same_outputs.py; pixels hashed):
+# one test per scene so that ctest -j runs them side by side. "sample" and "render" need no
+# shared data.
+foreach(scene sample render bunny far mechanical open suzanne_trio suzanne_trio_1080p)
+  add_test(NAME golden.same_outputs.${scene}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/same_outputs.py $<TARGET_FILE:inkwell> --scene ${scene})
+  set_tests_properties(golden.same_outputs.${scene} PROPERTIES LABELS "golden;compositor" SKIP_RETURN_CODE 77
+                       TIMEOUT 600 ENVIRONMENT "${INKWELL_TEST_ENV}")
+endforeach()

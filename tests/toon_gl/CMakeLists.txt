@@ -8,8 +8,7 @@ if(TARGET inkwell_gl)
   inkwell_add_gtest(inkwell_render_toon_node_tests LABELS gl toon compositor
     SOURCES render_toon_node_test.cpp render_silhouettes_node_test.cpp
     LIBS inkwell::compositor inkwell::gl inkwell::scene)
-  # softpipe is ~15x slower: everything but the 960x540 timing run of samples/scenes/trio.json.
-  add_test(NAME toon_gl_softpipe COMMAND inkwell_toon_gl_tests --gtest_filter=-ToonPass.TrioTimings)
+  add_test(NAME toon_gl_softpipe COMMAND inkwell_toon_gl_tests)
   set_tests_properties(toon_gl_softpipe PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=softpipe"
                        LABELS "gl;toon;softpipe" TIMEOUT 600)
 endif()

@@ -170,33 +170,3 @@ TEST(ToonPass, SceneSunIsTheDefaultLight) {
   EXPECT_NEAR(d.light_world[2], 1 / std::sqrt(3.0), 1e-12);
   EXPECT_TRUE(inkwell::test::has_note(d.gbuffer, "no sun light"));
 }
-
-TEST(ToonPass, TrioTimings) {
-  auto loaded = scene::load_scene(inkwell::test::source_dir() + "/samples/scenes/trio.json");
-  ASSERT_TRUE(loaded.ok()) << loaded.status().message();
-  const scene::Scene& s = *loaded;
-  ASSERT_TRUE(s.camera.has_value());
-  const scene::RenderCamera cam = scene::resized(*s.camera, 960, 540);
-  gl::Context* ctx = inkwell::test::test_context();
-  ASSERT_NE(ctx, nullptr);
-  for (gl::ToonShading sh : {gl::ToonShading::Cel, gl::ToonShading::Gooch}) {
-    gl::ToonPassParams p;
-    p.shading = sh;
-    p.gooch.highlight = true;
-    gl::ToonResult r;
-    gl::ToonPassTimings t;
-    ASSERT_TRUE(gl::render_toon(*ctx, s, cam, p, r, &t).ok());  // warm-up: program build
-    double best = 1e300;
-    for (int i = 0; i < 5; ++i) {
-      ASSERT_TRUE(gl::render_toon(*ctx, s, cam, p, r, &t).ok());
-      const double total = t.upload_ms + t.draw_ms + t.readback_ms + t.decode_ms;
-      if (total < best) best = total;
-      std::printf("[toon timing] %s trio 960x540 %zu tris: upload %.2f draw %.2f readback %.2f decode %.2f ms\n",
-                  gl::to_string(sh), t.triangles, t.upload_ms, t.draw_ms, t.readback_ms, t.decode_ms);
-    }
-    std::printf("[toon timing] %s best total %.2f ms (%s)\n", gl::to_string(sh), best, ctx->renderer().c_str());
-    size_t covered = 0;
-    for (auto v : r.gbuffer.valid.data) covered += v;
-    EXPECT_GT(covered, 960u * 540u / 4);
-  }
-}

@@ -1,0 +1,46 @@
+// What the ink does before it touches a pixel, decided once for both backends (detect_ink and
+// the GLSL passes of inkwell::gl): which edge types run, what the user is told about the ones
+// that cannot, and how far a stroke reaches. The per-pixel rules the types then apply, with
+// their constants, are one text for both backends too: ink_rules_glsl().
+#pragma once
+
+#include <inkwell/filters/ink.h>
+
+#include <string>
+#include <vector>
+
+namespace inkwell::filters {
+
+/// What the G-buffer (or the host's textures) offers the ink.
+struct InkInputs {
+  bool depth = false, normal = false, object = false, material = false;  // planes present
+  bool intrinsics = false;    // camera intrinsics known (borders need the view ray)
+  bool view_normals = false;  // normals are in view space (borders compare N with the ray)
+  float min_depth = 0;        // > 0: the nearest surface depth, scene units (bounds scaled widths); 0 = unknown
+};
+
+/// The decisions of plan_ink.
+struct InkPlan {
+  bool runs[kEdgeTypeCount] = {};  // type t is computed: on, and what it needs is there
+  bool depth_jumps = false;        // silhouette or border on: the depth jumps are found (a border is a split silhouette)
+  bool depth_orders = false;       // depth orders the pixels of an id pair and scales widths
+  bool scaled_width = false;       // width_ref_depth > 0 and depth present
+  int stroke_radius = 1;           // px: no styled pixel lies farther from its line pixel
+  std::vector<std::string> notes;  // why an asked-for type does not run, in a fixed order
+  bool run(EdgeType t) const { return runs[static_cast<int>(t)]; }
+};
+
+/// The plan for params p on inputs in. O(1).
+InkPlan plan_ink(const InkParams& p, const InkInputs& in);
+
+/// The inputs a G-buffer offers (the planes as find_ink_planes finds them for p). O(1).
+InkInputs ink_inputs_of(const gbuffer::GBuffer& gb, const InkPlanes& planes);
+
+/// cos(crease_deg) in double: the crease band's threshold on both backends. O(1).
+double crease_cos(float crease_deg);
+
+/// filters/shaders/ink_rules.glsl: the rules of every edge type and their constants, in the common
+/// subset of GLSL 330 and C++, for a GLSL pass to insert after its #version line.
+const char* ink_rules_glsl();
+
+}  // namespace inkwell::filters
