@@ -20,21 +20,11 @@ constexpr EdgeType kTypes[] = {EdgeType::Silhouette, EdgeType::Border, EdgeType:
 
 std::string color_key(EdgeType t) { return std::string(filters::to_string(t)) + "_color"; }
 
+// The struct's fields come from its descriptor; `ids` (a node-only switch) gates the id types.
 filters::InkParams ink_params(const ParamSet& p) {
-  filters::InkParams ip;
-  filters::parse_kernel_kind(p.text("kernel"), ip.kernel);
-  filters::parse_gbuffer_format(p.text("format"), ip.format);
-  ip.silhouette = p.flag("silhouette");
-  ip.border = p.flag("border");
-  ip.crease = p.flag("crease");
-  ip.material = p.flag("material") && p.flag("ids");
-  ip.object = p.flag("object") && p.flag("ids");
-  ip.depth_rel = static_cast<float>(p.number("depth_rel"));
-  ip.crease_deg = static_cast<float>(p.number("crease_deg"));
-  ip.crease_span_px = static_cast<int>(p.number("crease_span_px"));
-  ip.border_facing = static_cast<float>(p.number("border_facing"));
-  ip.width_px = static_cast<float>(p.number("width_px"));
-  ip.width_ref_depth = static_cast<float>(p.number("width_ref_depth"));
+  filters::InkParams ip = fill_params(p, filters::ink_fields());
+  ip.material = ip.material && p.flag("ids");
+  ip.object = ip.object && p.flag("ids");
   return ip;
 }
 
@@ -113,31 +103,20 @@ void add_ink_nodes(std::map<std::string, NodeType>& types) {
   for (EdgeType t : kTypes) {
     ink.outputs.push_back({filters::to_string(t), ValueType::Mask, std::string(filters::to_string(t)) + " ink"});
   }
-  ink.params = {
-      string_param("kernel", "sobel3", "edge kernel", {"sobel3", "sobel5", "scharr3", "prewitt3"}),
-      string_param("format", "float32", "G-buffer format the filter sees: float32, or the packed rgba16 / rgba8 "
-                                        "(normal in RGB, high depth bits in alpha)", {"float32", "rgba16", "rgba8"}),
-      string_param("backend", "cpu", "where the lines are computed: cpu (OpenCV), or gl (GLSL on an offscreen "
-                                     "OpenGL context; same lines, see tests/gl_ink/README.md)", {"cpu", "gl"}),
-      string_param("preset", "custom", "colours: toon = all black; gooch = silhouettes black, creases white; "
-                                       "custom = the *_color params",
-                   {"custom", "toon", "gooch"}),
-      bool_param("silhouette", true, "depth jumps and surface/background edges (reads depth)"),
-      bool_param("border", true, "borders of open surfaces (needs a camera and object ids)"),
-      bool_param("crease", true, "normal edges (reads normal)"),
-      bool_param("material", true, "material id changes (reads material_id when present)"),
-      bool_param("object", true, "object id changes (reads object_id when present)"),
-      bool_param("ids", true, "use id passes at all (false = the lecture's normal + depth only)"),
-      number_param("depth_rel", 0.01, 0, 10, "relative 2nd difference of 1/z that is a depth jump; (0, 10]", true),
-      number_param("crease_deg", 60, 0, 180, "angle between the normals either side that is a crease, degrees",
-                   true, true),
-      number_param("crease_span_px", 2, 1, 8, "pixels from the centre where each side's normal is sampled"),
-      number_param("border_facing", 0.5, 0, 1, "|N.V| at or above which a same-object jump is a border"),
-      number_param("width_px", 2, 0.5, 64, "line width in pixels (anti-aliased by coverage)"),
-      number_param("width_ref_depth", 0, 0, 1e30, "> 0: width scales by width_ref_depth / depth; 0 = constant"),
+  // InkParams' fields (filters::ink_fields()), with the node's own beside them: where the lines
+  // are computed, their colours, and whether id passes are read at all.
+  ink.params = param_specs(filters::ink_fields());
+  const auto after = [&](const char* key, std::vector<ParamSpec> specs) {
+    auto at = std::find_if(ink.params.begin(), ink.params.end(), [&](const ParamSpec& s) { return s.key == key; });
+    ink.params.insert(at + 1, specs.begin(), specs.end());
   };
-  for (auto& spec : ink.params)
-    if (spec.key == "crease_span_px") spec.type = ParamType::Integer;
+  after("format", {string_param("backend", "cpu", "where the lines are computed: cpu (OpenCV), or gl (GLSL on an "
+                                                  "offscreen OpenGL context; same lines, see tests/gl_ink/README.md)",
+                                {"cpu", "gl"}),
+                   string_param("preset", "custom", "colours: toon = all black; gooch = silhouettes black, creases "
+                                                    "white; custom = the *_color params",
+                                {"custom", "toon", "gooch"})});
+  after("object", {bool_param("ids", true, "use id passes at all (false = the lecture's normal + depth only)")});
   for (EdgeType t : kTypes) ink.params.push_back(color_param(color_key(t), {0, 0, 0}, "linear RGB >= 0"));
   ink.validate = [](const ParamSet& p) { return filters::validate(ink_params(p)); };
   ink.needs = [](const ParamSet& p, const std::string&) {

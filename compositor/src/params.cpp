@@ -137,6 +137,33 @@ Expected<ParamValue> parse_param_text(const ParamSpec& s, const std::string& tex
   return bad();
 }
 
+ParamSpec field_spec(const char* key, gbuffer::FieldType type, const gbuffer::FieldRange& range, const char* unit,
+                     const char* doc, const std::vector<gbuffer::FieldChoice>& choices, ParamValue default_value) {
+  using gbuffer::FieldType;
+  ParamSpec s;
+  s.key = key;
+  s.default_value = std::move(default_value);
+  s.doc = doc;
+  if (*unit) s.doc += std::string(", ") + unit;
+  switch (type) {
+    case FieldType::Number: s.type = ParamType::Number; break;
+    case FieldType::Integer: s.type = ParamType::Integer; break;
+    case FieldType::Bool: s.type = ParamType::Bool; break;
+    case FieldType::Choice: s.type = ParamType::String; break;
+    case FieldType::Color: s.type = ParamType::Color; break;
+    case FieldType::Text: s.type = ParamType::String; break;
+  }
+  if (type == FieldType::Number || type == FieldType::Integer || type == FieldType::Color) {
+    s.min = range.min;
+    s.max = range.max;
+    s.min_exclusive = range.min_open;
+    s.max_exclusive = range.max_open;
+    if (type != FieldType::Color && (std::isfinite(range.min) || std::isfinite(range.max))) s.doc += "; " + range.text();
+  }
+  for (const auto& c : choices) s.choices.emplace_back(c.name);
+  return s;
+}
+
 const ParamValue& ParamSet::get(const std::string& key) const {
   auto it = m_values.find(key);
   INKWELL_CHECK(it != m_values.end(), "parameter '" + key + "' was not resolved");

@@ -16,17 +16,6 @@ namespace inkwell::filters {
 
 namespace {
 
-std::string value_text(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-bool known_kernel(KernelKind k) {
-  KernelKind parsed;
-  return parse_kernel_kind(to_string(k), parsed);
-}
-
 // A plane the params need: present, width x height, `channels` channels, sized consistently.
 Status check_plane(const gbuffer::GBuffer& gb, const PlaneF* plane, const char* semantic, int channels) {
   if (!plane->same_size(gb.width, gb.height) || plane->channels != channels ||
@@ -124,32 +113,7 @@ const char* to_string(EdgeType type) {
   return "?";
 }
 
-Status validate(const InkParams& p) {
-  if (!known_kernel(p.kernel)) {
-    return Status::usage_error("ink: kernel = " + std::to_string(static_cast<int>(p.kernel)) +
-                               " is not one of sobel3, sobel5, scharr3, prewitt3");
-  }
-  // Written as !(inside) so that NaN is rejected too.
-  if (!(p.depth_rel > 0 && p.depth_rel <= 10)) {
-    return Status::usage_error("ink: depth_rel = " + value_text(p.depth_rel) + " is outside (0, 10]");
-  }
-  if (!(p.crease_deg > 0 && p.crease_deg < 180)) {
-    return Status::usage_error("ink: crease_deg = " + value_text(p.crease_deg) + " is outside (0, 180)");
-  }
-  if (!(p.crease_span_px >= 1 && p.crease_span_px <= 8)) {
-    return Status::usage_error("ink: crease_span_px = " + std::to_string(p.crease_span_px) + " is outside [1, 8]");
-  }
-  if (!(p.border_facing >= 0 && p.border_facing <= 1)) {
-    return Status::usage_error("ink: border_facing = " + value_text(p.border_facing) + " is outside [0, 1]");
-  }
-  if (!(p.width_px >= 0.5f && p.width_px <= 64)) {
-    return Status::usage_error("ink: width_px = " + value_text(p.width_px) + " is outside [0.5, 64]");
-  }
-  if (!(p.width_ref_depth >= 0 && p.width_ref_depth < 1e30f)) {
-    return Status::usage_error("ink: width_ref_depth = " + value_text(p.width_ref_depth) + " is outside [0, 1e30)");
-  }
-  return {};
-}
+Status validate(const InkParams& p) { return gbuffer::validate_fields(p, ink_fields(), "ink: "); }
 
 std::vector<std::string> ink_semantics(const InkParams& p, const std::vector<std::string>& available) {
   std::vector<std::string> out;

@@ -7,6 +7,7 @@
 // or out-of-range value.
 #pragma once
 
+#include <inkwell/gbuffer/fields.h>
 #include <inkwell/gbuffer/status.h>
 
 #include <limits>
@@ -21,7 +22,7 @@ enum class ParamType { Number, Integer, Bool, String, Color };
 const char* to_string(ParamType type);
 
 /// Number/Integer -> double, Bool -> bool, String -> std::string, Color -> 3 doubles.
-using ParamValue = std::variant<double, bool, std::string, std::vector<double>>;
+using ParamValue = gbuffer::FieldValue;
 
 /// Human-readable form, as a user would type it (for messages and --help).
 std::string format_param(const ParamValue& value);
@@ -54,11 +55,34 @@ class ParamSet {
   bool flag(const std::string& key) const;
   const std::string& text(const std::string& key) const;
   const std::vector<double>& color(const std::string& key) const;
+  const ParamValue& value(const std::string& key) const { return get(key); }
   const std::map<std::string, ParamValue>& values() const { return m_values; }
 
  private:
   const ParamValue& get(const std::string& key) const;
   std::map<std::string, ParamValue> m_values;
 };
+
+/// The spec of one descriptor field (gbuffer/fields.h): its key and type (Choice and Text are
+/// strings), the default read from `defaults`, the range, the choices, and the doc line
+/// "<doc>[, <unit>][; <range>]" that `inkwell nodes` prints.
+ParamSpec field_spec(const char* key, gbuffer::FieldType type, const gbuffer::FieldRange& range, const char* unit,
+                     const char* doc, const std::vector<gbuffer::FieldChoice>& choices, ParamValue default_value);
+
+/// The specs of every field of `table`, in its order; defaults from `defaults`.
+template <class S>
+std::vector<ParamSpec> param_specs(const gbuffer::FieldTable<S>& table, const S& defaults = S{}) {
+  std::vector<ParamSpec> out;
+  for (const auto& f : table)
+    out.push_back(field_spec(f.key, f.type, f.range, f.unit, f.doc, f.choices, f.get(defaults)));
+  return out;
+}
+
+/// `s` with every field of `table` set from `p` (compile() resolved and checked each key).
+template <class S>
+S fill_params(const ParamSet& p, const gbuffer::FieldTable<S>& table, S s = S{}) {
+  for (const auto& f : table) f.set(s, p.value(f.key));
+  return s;
+}
 
 }  // namespace inkwell::compositor
