@@ -105,8 +105,9 @@ int real_main(int argc, char** argv) {
   comp->add_option("input", req.input, "G-buffer EXR (a frame pattern like shot.####.exr with --frames)")->required();
   comp->add_option("-o,--out", req.output, "output image: .png .tif .tiff .exr")->required();
   comp->add_option("--graph", req.graph_file, "graph JSON (default: read -> ink -> over the beauty)");
-  comp->add_option("--output", req.output_name, "which graph output to write (default graph: image, ink, "
-                                                "silhouette, crease, beauty)");
+  comp->add_option("--output", req.output_name, "which graph output to write: a name, \"a,b\" or \"all\" (EXR "
+                                                "layers); default graph: image, ink, ink.silhouette, "
+                                                "ink.border, ink.crease, ink.material, ink.object, beauty");
   comp->add_option("--preset", req.preset, "pass-name preset: blender, arnold, nuke, generic (default: auto)");
   comp->add_option("--ch", req.channels, "channel override, oiiotool style: normal=Layer.N, depth=Z (repeatable)");
   comp->add_option("--camera", req.camera, "camera.json: brings world-space normals into view space");

@@ -180,11 +180,9 @@ Expected<Plan> compile(const Graph& g, const std::vector<std::string>& requested
       plan.consumers[src] += 1;
       if (step.type->input(port)->type != ValueType::GBuffer || !step.type->needs) continue;
       PlanStep& producer = plan.steps[step_of[src.node]];
-      for (const auto& s : step.type->needs(step.params, port)) {
-        const bool optional = !s.empty() && s[0] == '?';
-        auto& list = optional ? producer.optional_semantics : producer.semantics;
-        const std::string name = optional ? s.substr(1) : s;
-        if (std::find(list.begin(), list.end(), name) == list.end()) list.push_back(name);
+      for (const PlaneNeed& need : step.type->needs(step.params, port)) {
+        auto& list = need.optional ? producer.optional_semantics : producer.semantics;
+        if (std::find(list.begin(), list.end(), need.semantic) == list.end()) list.push_back(need.semantic);
       }
     }
   }

@@ -52,9 +52,9 @@ Expected<std::string> info_text(const std::string& path, const std::string& pres
   for (const auto& step : plan->steps) {
     for (const auto& [port, src] : step.inputs) {
       if (step.type->input(port)->type != ValueType::GBuffer || !step.type->needs) continue;
-      for (const auto& need : step.type->needs(step.params, port)) {
-        const bool optional = !need.empty() && need[0] == '?';
-        const std::string sem = optional ? need.substr(1) : need;
+      for (const PlaneNeed& need : step.type->needs(step.params, port)) {
+        const bool optional = need.optional;
+        const std::string& sem = need.semantic;
         const bool found = mapping->channels.count(sem) != 0;
         os << "  " << step.node << " (" << step.type->name << ") " << (optional ? "uses " : "needs ") << sem
            << ": " << (found ? "found" : optional ? "absent (those lines are skipped)" : "MISSING") << "\n";

@@ -121,13 +121,14 @@ void add_ink_nodes(std::map<std::string, NodeType>& types) {
   ink.validate = [](const ParamSet& p) { return filters::validate(ink_params(p)); };
   ink.needs = [](const ParamSet& p, const std::string&) {
     const filters::InkParams ip = ink_params(p);
-    // Required planes are what detect_ink cannot do without; the rest ("?") are read when
+    // Required planes are what detect_ink cannot do without; the rest are optional, read when
     // the source has them, so a G-buffer without ids still inks.
-    std::vector<std::string> needs;
-    if (ip.silhouette || ip.border) needs.push_back(gbuffer::kDepth);
-    if (ip.crease) needs.push_back(gbuffer::kNormal);
+    std::vector<PlaneNeed> needs;
+    if (ip.silhouette || ip.border) needs.push_back({gbuffer::kDepth});
+    if (ip.crease) needs.push_back({gbuffer::kNormal});
     for (const auto& s : filters::ink_semantics(ip)) {
-      if (std::find(needs.begin(), needs.end(), s) == needs.end()) needs.push_back("?" + s);
+      const bool required = std::any_of(needs.begin(), needs.end(), [&](const PlaneNeed& n) { return n.semantic == s; });
+      if (!required) needs.push_back({s, true});
     }
     return needs;
   };

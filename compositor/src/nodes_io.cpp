@@ -130,7 +130,7 @@ void add_io_nodes(std::map<std::string, NodeType>& types) {
   pass.inputs = {{"gbuffer", ValueType::GBuffer, "source G-buffer"}};
   pass.outputs = {{"image", ValueType::Image, "RGBA, linear, premultiplied"}};
   pass.params = {string_param("name", "color", "which plane", {"color"})};
-  pass.needs = [](const ParamSet& p, const std::string&) { return std::vector<std::string>{p.text("name")}; };
+  pass.needs = [](const ParamSet& p, const std::string&) { return std::vector<PlaneNeed>{{p.text("name")}}; };
   pass.run = run_pass;
   types[pass.name] = pass;
 }

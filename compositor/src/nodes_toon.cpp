@@ -59,7 +59,7 @@ NodeType relight_node(const char* name, const char* doc) {
   t.outputs = {{"image", ValueType::Image, "shaded colour, premultiplied, alpha 0 on background"}};
   t.params = {vector_param("to_light", {-0.4, 0.5, 0.77}, "direction toward the light in the normals' space, non-zero"),
               color_param("base_color", {0.8, 0.8, 0.8}, "k_d, scene-linear RGB >= 0")};
-  t.needs = [](const ParamSet&, const std::string&) { return std::vector<std::string>{gbuffer::kNormal}; };
+  t.needs = [](const ParamSet&, const std::string&) { return std::vector<PlaneNeed>{{gbuffer::kNormal}}; };
   return t;
 }
 

@@ -3,7 +3,7 @@
 // includes this file for the CPU classifiers, and every GLSL ink pass gets the same text right
 // after its #version line. The backends only schedule: they fetch the values and call these.
 // Scalars only (no swizzles, no vectors), so that the CPU's vectorised loops can inline them.
-//   INK_REAL   double on the CPU and where GLSL has doubles, else float (the GLSL fallback)
+//   INK_REAL   double on the CPU and where GLSL has doubles (GL_ARB_gpu_shader_fp64), else float
 //   INK_D(x)   a literal of type INK_REAL
 //   INK_FN     inline (and always inlined) on the CPU, nothing in GLSL
 #ifndef INK_FN
@@ -140,7 +140,7 @@ INK_FN float ink_reach(float width) { return width * 0.5f + 0.5f; }
 INK_FN float ink_coverage(float width, float d) { return clamp(ink_reach(width) - d, 0.0f, 1.0f); }
 
 #ifdef INK_GLSL_FLOAT
-// --- the float schedule of the crease rules (GLSL without doubles: softpipe) -------------------
+// --- the float schedule of the crease rules (a GLSL context without doubles) ------------------
 // 2^-k for a largest component of exponent k (exact, from the bits: GLSL 330 has no ldexp), so
 // that scaling a normal cannot turn it by a rounding; float has no room for |A|^2 |B|^2 of long
 // normals otherwise.

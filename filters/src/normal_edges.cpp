@@ -163,7 +163,7 @@ void note_non_finite_planar(const float* v, size_t stride, int w, int y, FirstNo
 
 Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footprint, const SeparableKernel& k,
                       int span, float crease_deg, Mask& out) {
-  const int w = normal.width, h = normal.height, r = k.radius(), rs = r * span;
+  const int w = normal.width, h = normal.height, r = k.radius(), reach = r * span;  // px the derivative halves read
   const size_t n = static_cast<size_t>(w) * 3;
   const DerivativeHalves halves = derivative_halves(k, span);
   const std::vector<Tap> smooth = taps_of(k.smoothing), plus = taps_of(halves.plus), minus = taps_of(halves.minus);
@@ -187,7 +187,7 @@ Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footp
   // One row's decision from the two sides along x (ax, bx) and along y (ay, by): planar rows,
   // channel c of pixel x at [c * stride + x].
   auto decide_row = [&](int y, const float* ax, const float* bx, size_t sx, const float* ay, const float* by,
-                        size_t sy, std::array<FirstNonFinite, kChecks>& f, RowScratch& rs_) {
+                        size_t sy, std::array<FirstNonFinite, kChecks>& f, RowScratch& work) {
     const size_t base = static_cast<size_t>(y) * n;
     const float* in = normal.row(y);
     if (any_non_finite(in, n)) {  // only surface normals enter the filters
@@ -199,16 +199,16 @@ Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footp
     }
     // The filter outputs are searched for a non-finite value only where the band test could
     // not prove them finite.
-    if (band_test(ax, bx, sx, footprint.row(y), w, cos_t, rs_.band_x, rs_.bands)) {
+    if (band_test(ax, bx, sx, footprint.row(y), w, cos_t, work.band_x, work.bands)) {
       note_non_finite_planar(ax, sx, w, y, f[kPlusX]);
       note_non_finite_planar(bx, sx, w, y, f[kMinusX]);
     }
-    if (band_test(ay, by, sy, footprint.row(y), w, cos_t, rs_.band_y, rs_.bands)) {
+    if (band_test(ay, by, sy, footprint.row(y), w, cos_t, work.band_y, work.bands)) {
       note_non_finite_planar(ay, sy, w, y, f[kPlusY]);
       note_non_finite_planar(by, sy, w, y, f[kMinusY]);
     }
-    const std::uint8_t* band_x = rs_.band_x;
-    const std::uint8_t* band_y = rs_.band_y;
+    const std::uint8_t* band_x = work.band_x;
+    const std::uint8_t* band_y = work.band_y;
     std::uint8_t* o = out.row(y);
     for (int x = 0; x < w; ++x) {
       if (!(band_x[x] | band_y[x])) continue;
@@ -228,10 +228,10 @@ Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footp
   out = Mask(w, h, 1, 0);
   std::vector<std::array<FirstNonFinite, kChecks>> bad(static_cast<size_t>(band_count(h, kBandRows)));
   for_each_band(h, kBandRows, [&](int band, int y0, int y1) {
-    // Image rows feeding the band: the y-axis halves reach rs rows, the x-axis smoothing r rows.
-    const int s0 = std::max(0, y0 - rs), s1 = std::min(h, y1 + rs);
+    // Image rows feeding the band: the y-axis halves read `reach` rows, the x-axis smoothing r rows.
+    const int s0 = std::max(0, y0 - reach), s1 = std::min(h, y1 + reach);
     const int p0 = std::max(0, y0 - r), p1 = std::min(h, y1 + r);
-    const size_t stride = static_cast<size_t>(w + 2 * rs);
+    const size_t stride = static_cast<size_t>(w + 2 * reach);
     auto rows_of = [h](const float* rows, int first, size_t row_size) {
       return [rows, first, h, row_size](int yy) {
         return &rows[static_cast<size_t>(std::clamp(yy, 0, h - 1) - first) * row_size];
@@ -249,15 +249,15 @@ Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footp
       for (int y = s0; y < s1; ++y) {
         // Rows the y smoothing reads are kept; the others only feed the x smoothing.
         float* row = y >= p0 && y < p1 ? &masked[static_cast<size_t>(y - p0) * 3 * stride] : padded;
-        masked_padded_row(normal, valid, y, rs, row);
+        masked_padded_row(normal, valid, y, reach, row);
         for (int c = 0; c < 3; ++c)
-          row_taps(row + static_cast<size_t>(c) * stride + rs, 1, static_cast<size_t>(w), smooth,
+          row_taps(row + static_cast<size_t>(c) * stride + reach, 1, static_cast<size_t>(w), smooth,
                    &across[static_cast<size_t>(y - s0) * n + static_cast<size_t>(c) * w]);
       }
       const auto across_row = rows_of(across, s0, n);
       for (int y = y0; y < y1; ++y) {
         column_taps(rows_of(masked, p0, 3 * stride), y, 3 * stride, smooth, smooth_y);
-        const float* centre = smooth_y + rs;
+        const float* centre = smooth_y + reach;
         decide_row(y, centre + plus[0].offset, centre + minus[0].offset, stride, across_row(y + plus[0].offset),
                    across_row(y + minus[0].offset), static_cast<size_t>(w), f, row_scratch);
       }
@@ -268,9 +268,9 @@ Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footp
     float* xminus = scratch<float>(3, static_cast<size_t>(p1 - p0) * n);
     float *ax = scratch<float>(4, n), *bx = scratch<float>(5, n), *ay = scratch<float>(6, n), *by = scratch<float>(7, n);
     for (int y = s0; y < s1; ++y) {
-      masked_padded_row(normal, valid, y, rs, padded);
+      masked_padded_row(normal, valid, y, reach, padded);
       for (int c = 0; c < 3; ++c) {
-        const float* src = padded + static_cast<size_t>(c) * stride + rs;
+        const float* src = padded + static_cast<size_t>(c) * stride + reach;
         const size_t at = static_cast<size_t>(c) * w;
         row_taps(src, 1, static_cast<size_t>(w), smooth, &across[static_cast<size_t>(y - s0) * n + at]);
         if (y >= p0 && y < p1) {

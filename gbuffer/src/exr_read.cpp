@@ -86,13 +86,19 @@ int strip_rows(const OIIO::ImageSpec& s) {
   return s.get_string_attribute("compression") == "dwab" ? 256 : 64;
 }
 
+// The display window: the pixels of the G-buffer, in the file's pixel coordinates.
+struct Window {
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
 // Reads channels [cb, ce) of one part in their file types (one decompression of each chunk
 // for all of them) and scatters the display-window rows into the targets. Scanline parts go
 // strip by strip; tiled parts in one read.
 Status read_channels(const std::string& path, OIIO::ImageInput& in, int part, const OIIO::ImageSpec& s, int cb,
-                     int ce, const std::map<int, std::vector<Target>>& targets, int ox, int oy, int w, int h) {
-  const int x0 = std::max(s.x, ox), x1 = std::min(s.x + s.width, ox + w);
-  const int y0 = std::max(s.y, oy), y1 = std::min(s.y + s.height, oy + h);
+                     int ce, const std::map<int, std::vector<Target>>& targets, const Window& display) {
+  const int ox = display.x, oy = display.y;
+  const int x0 = std::max(s.x, ox), x1 = std::min(s.x + s.width, ox + display.width);
+  const int y0 = std::max(s.y, oy), y1 = std::min(s.y + s.height, oy + display.height);
   if (x0 >= x1 || y0 >= y1) return {};
   std::vector<size_t> offset(ce - cb + 1, 0);  // byte offset of each channel inside a native pixel
   for (int c = cb; c < ce; ++c) offset[c - cb + 1] = offset[c - cb] + s.channelformat(c).size();
@@ -241,8 +247,8 @@ Status decode_planes(const std::string& path, const ReadParams& p, detail::OpenE
   for (const auto& [part, chans] : targets) {
     const OIIO::ImageSpec& s = exr.parts[part].spec;
     if (s.width == 0 || s.height == 0) continue;
-    INKWELL_TRY(read_channels(path, *exr.input, part, s, chans.begin()->first, chans.rbegin()->first + 1, chans, ox,
-                              oy, w, h));
+    INKWELL_TRY(read_channels(path, *exr.input, part, s, chans.begin()->first, chans.rbegin()->first + 1, chans,
+                              Window{ox, oy, w, h}));
   }
 
   // Coverage of the part that decides validity (depth, else normal, else color, else all parts read).

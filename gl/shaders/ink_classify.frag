@@ -11,8 +11,8 @@
 //  ids         a valid 4-neighbour with another id; the nearer pixel carries the line
 // Where the context offers doubles (llvmpipe, desktop GPUs) the border and crease rules run in
 // double as on the CPU, bit for bit on IEEE hardware: the crease peaks are often decided between
-// turns of 1e-16 (normals one float ulp apart), which no float formula reproduces. Without
-// (softpipe) the turn is ink_turn_float, accurate to ~1e-7 relative.
+// turns of 1e-16 (normals one float ulp apart), which no float formula reproduces. Without, the
+// turn is ink_turn_float, accurate to ~1e-7 relative.
 // o_value.r = type + 8 x (overflow bits of pass 3 >> 3): one channel to read back.
 uniform sampler2D u_surface;  // normal xyz, valid
 uniform sampler2D u_depth;    // 1/z, z, object id, material id

@@ -2,8 +2,9 @@
 // planes it reads) and the one call it makes. A node wraps one op; the math
 // lives in the modules (filters::detect_ink, compositor::over, ...).
 //
-// Built-in types: read_exr, gbuffer_input, pass, ink_lines, over, multiply, mix, cel_shade,
-// gooch_shade.
+// Built-in types (`inkwell nodes` lists them with ports and parameters): read_exr,
+// gbuffer_input, pass, ink_lines, over, multiply, mix, cel_shade, gooch_shade, render_toon,
+// render_silhouettes, render_fur.
 // A renderer can register its own with register_node_type().
 #pragma once
 
@@ -19,6 +20,14 @@
 namespace inkwell::compositor {
 
 struct RunInputs;
+
+/// A G-buffer plane a node reads (a gbuffer semantic, e.g. "normal"); an optional one is read
+/// when the source has it (ids: a file without them still inks).
+struct PlaneNeed {
+  std::string semantic;
+  bool optional = false;
+  bool operator==(const PlaneNeed& o) const { return semantic == o.semantic && optional == o.optional; }
+};
 
 struct PortSpec {
   std::string name;
@@ -56,9 +65,8 @@ struct NodeType {
   std::vector<ParamSpec> params;
   /// Checks across fields, after each field passed its own spec. May be empty.
   std::function<Status(const ParamSet&)> validate;
-  /// The G-buffer semantics this node reads from its gbuffer input `port`; a name written
-  /// "?name" is optional (read when present). May be empty.
-  std::function<std::vector<std::string>(const ParamSet&, const std::string& port)> needs;
+  /// The G-buffer planes this node reads from its gbuffer input `port`. May be empty.
+  std::function<std::vector<PlaneNeed>(const ParamSet&, const std::string& port)> needs;
   std::function<Status(NodeContext&)> run;
 
   const PortSpec* input(const std::string& port) const;

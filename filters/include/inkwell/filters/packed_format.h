@@ -1,55 +1,14 @@
-// Packed G-buffer formats: what a real-time G-buffer pass writes into one render
-// target ("normal in RGB, the high bits of depth in alpha"), and what the ink
-// filter sees after decoding it.
-//
-// Formats:
-//   float32  no packing: RGBA = normal xyz, planar depth, bit-exact (identity).
-//   rgba16   RGB = normal, A = encoded depth, each as a 16-bit unorm (N = 65535).
-//   rgba8    the same with 8 bits per channel (N = 255; texels hold 0..255).
-//
-// Normal (per component): clamp to [-1, 1], code = round((n + 1) / 2 * N), decode
-// n' = 2 code / N - 1. Quantization error |n' - n| <= 1/N (half a step of 2/N).
-// Decoding then renormalises the vector (what a shader's normalize() does;
-// UnpackParams::renormalize = false gives the raw decode), but only if its length
-// is > sqrt(3)/N: 0 is not a code (N is odd), a zero normal decodes to (1, 1, 1)/N,
-// and a vector that short cannot be told from zero, so it is left as decoded
-// (within 1/N of zero) instead of gaining a direction. For a unit input the
-// renormalised component error is <= (1 + sqrt 3) h / (1 - sqrt 3 h), h = 1/N
-// (2.75/255 for rgba8, 2.73/65535 for rgba16).
-//
-// Depth (planar depth z, scene units, over a range [near, far] that travels with
-// the packed data): 1/z is encoded linearly, like a (reversed-Z) window depth:
-//     d = (1/z - 1/far) / (1/near - 1/far)      near -> 1, far -> 0
-//     code = round(d * N),   1/z' = 1/far + (code / N) (1/near - 1/far),   z' in [near, far]
-// Why 1/z: it is what a perspective depth buffer holds, so the alpha channel
-// really is "the high bits of depth" and this module predicts what a renderer's
-// buffer gives the ink filter; 1/z is affine in screen x, y, so a plane stays a
-// linear ramp of codes (uniform steps, no curvature added by the encoding); and
-// the precision goes where perspective puts the pixels (near). The cost is a
-// relative error that grows with z: |z' - z| / z = |1/z - 1/z'| / (1/z')
-//     <= h_u / max(1/far, 1/z - h_u),   h_u = (1/near - 1/far) / (2 N),
-// at most (far/near - 1) / (2 N), reached at far. A log encoding would give a
-// constant ln(far/near) / (2 N) instead; it is not what a renderer writes.
-// Known limit: on a wide range rgba8 is too coarse for relative thresholds (the
-// `far` scene, data range 1978..60099: up to 5.8 % at far, above ink's 5 %).
-// Codes are rounded to nearest, not truncated (truncating the top bits of a wider
-// depth would double the worst error and bias every depth one way).
-// Range: DepthRange{0, 0} means min / max of the valid depths (exact at both ends);
-// a given range clamps valid depths outside it (counted in clamped_depths).
-// near == far is allowed (every valid depth decodes to near).
-//
-// Invariants:
-// - Validity travels in PackedGBuffer::valid, copied bit-exactly (an empty mask =
-//   every pixel is surface). It is never inferred from texel values: a zero normal
-//   encodes to mid-grey (128 / 32768), and a valid texel may be all zeros.
-// - Background texels are cleared to 0 in all four channels (they carry nothing);
-//   decoding writes normal (0, 0, 0) and depth 0 on background.
-// - An absent normal or depth plane packs as zeros and unpacks as absent.
-// - Decoded values are finite; rgba decoding is monotonic: depth order is kept
-//   (non-strictly). All arithmetic of the depth codec is double precision.
-// - Packed formats need every valid depth > 0 and finite, every valid normal
-//   component finite (Input error naming the first pixel otherwise); float32 copies
-//   whatever it is given.
+// Packed G-buffer formats: what a real-time G-buffer pass writes into one render target
+// ("normal in RGB, the high bits of depth in alpha"), and what the ink filter sees after
+// decoding it. float32 is the identity; rgba16 / rgba8 store each channel as a unorm of
+// N = 65535 / 255 steps: normal code = round((n + 1) / 2 N), decoded 2 code / N - 1 and
+// renormalised unless within sqrt(3)/N of zero; depth as 1/z linear over [near, far]
+// (near -> 1, far -> 0), as a reversed-Z depth buffer holds it, rounded to nearest.
+// The error bounds and why 1/z: docs/gbuffer.md ("Packed formats").
+// Invariants: validity travels in PackedGBuffer::valid, never inferred from texels; background
+// texels are 0 and decode to normal 0 and depth 0; decoded values are finite and depth order is
+// kept; the depth codec computes in double. Packed formats need every valid depth > 0 and
+// finite and every valid normal finite (Input error naming the first pixel).
 #pragma once
 
 #include <inkwell/gbuffer/gbuffer.h>

@@ -1,29 +1,14 @@
-// The GLSL twin of filters::detect_ink, for planes (detect_ink_gl) and for a renderer's own
-// textures (detect_ink_textures), with one implementation: detect_ink_gl uploads the planes,
-// runs the same passes as detect_ink_textures and reads the masks back.
-//
-// Semantics are the CPU's (filters/include/inkwell/filters/ink.h): the same params and
-// validate(), the packed formats through filters::quantize_through on the CPU before upload,
-// the same notes, priority and thinning rules, the taps of filters::kernel_weights /
-// derivative_halves as uniforms, replicate border (clamped texel fetches == GL_CLAMP_TO_EDGE).
-// Background and invalid pixels are zeroed before any filter (GLSL gives 0 * NaN = NaN where
-// the CPU skips zero taps), no NaN reaches an output, and detect_ink_gl rescales depths far from
-// 1 by a power of two (exact) so that no GPU flushes a denormal 1/z to zero (host textures are
-// read as they are: keep depths within [2^-60, 2^60]). The tap sums run in the CPU's order
-// (filters/src/band_filter.h); results agree with the CPU up to the rounding of the band test
-// (float here, double there) and of any fused multiply-add a driver makes: a test sitting
-// within ~1e-6 relative of its threshold may go the other way. The crease peak is computed in double where the
-// context has GL_ARB_gpu_shader_fp64 (llvmpipe and softpipe have it; measured bit-identical to
-// the CPU's), else by a float formula (crease lines may then differ where the CPU decides
-// between turns of 1e-16). tests/gl_ink/README.md states the measured tolerances.
-// Stroke: constant widths use the exact Euclidean distance to the nearest line pixel (two
-// bounded 1D passes, radius ceil(w/2 + 1/2)), as OpenCV's precise transform; depth-scaled widths
-// (width_ref_depth > 0) take the width of the Euclidean-nearest line pixel where the CPU uses a
-// 5x5 chamfer with labels, so pixels on the rim of a stroke differ by up to ~0.05, and ties
-// between equally near lines of different widths more (README).
-// Passes: prepare, filter x, filter y, classify, stroke v, stroke h (+ compose for a texture
-// output), through R32F/RGBA32F framebuffer objects the context keeps for calls of the same size.
-// GLSL 330 core: runs on llvmpipe and softpipe (3.3).
+// The GLSL backend of filters::detect_ink, for planes (detect_ink_gl: upload, passes, read back)
+// and for a renderer's own textures (detect_ink_textures: the same passes, no copy).
+// Semantics are the CPU's: the same params, validate() and plan (filters::plan_ink), the rules
+// and constants of filters/shaders/ink_rules.glsl (in double where the context has
+// GL_ARB_gpu_shader_fp64), the taps of filters::kernel_weights as uniforms, replicated borders
+// (GL_CLAMP_TO_EDGE). No NaN reaches an output; detect_ink_gl rescales depths far from 1 by a
+// power of two (exact) so that no GPU flushes a denormal 1/z (host textures: keep depths within
+// [2^-60, 2^60]). Differences from the CPU: a driver's fused multiply-add may move a test that
+// sits within ~1e-6 of its threshold; depth-scaled strokes take the width of the Euclidean-nearest
+// line pixel where the CPU uses a 5x5 chamfer (stroke rims differ by up to ~0.05).
+// tests/gl_ink/README.md states the measured tolerances.
 #pragma once
 
 #include <inkwell/filters/ink.h>

@@ -1,5 +1,5 @@
 // Silhouettes of a mesh scene by every method class of the lecture, one call, selected by
-// SilhouetteParams::method, so that they can be compared on one scene (README table):
+// SilhouetteParams::method, so that they can be compared on one scene (bench/silhouette_bench.cpp):
 //  - SurfaceAngle (class 1): |V.N| < surface_angle per fragment (the toon pass's test,
 //    gl::render_toon); inks whole flat faces seen at a grazing angle (the method's known flaw).
 //  - ImageSpace (class 3): the pass's own G-buffer (gl::render_gbuffer, float32, view normals,
@@ -66,8 +66,8 @@ struct SilhouetteParams {
   // camera by about that fraction of their distance, [0, 0.1]. The depth pre-pass triangles also
   // get glPolygonOffset(-(width_px / 2 + 1), 0) (slope only, away from the camera), so a wide
   // quad is not eaten by the sloped face it lies on; the relative bias covers faces seen head-on
-  // (slope 0, where line and face depths tie). Measured F1 vs Freestyle, suzanne_trio: 0.990 at
-  // 0, 0.988 at 1e-4, 0.983 at 1e-3, 0.922 at 5e-2 (larger: edges just behind a surface show).
+  // (slope 0, where line and face depths tie). Larger biases let edges just behind a surface show
+  // (F1 against Freestyle per bias: bench/silhouette_bench.cpp).
   float line_depth_bias = 1e-4f;
   // BackfaceBias: glPolygonOffset(offset_factor, offset_units) of the back faces toward the
   // camera. factor: multiples of the face's window-depth slope per pixel, [0, 1000]; the line is
