@@ -29,6 +29,7 @@
 namespace {
 
 namespace gl = inkwell::gl;
+namespace gbuffer = inkwell::gbuffer;
 namespace scene = inkwell::scene;
 
 double median(std::vector<double> v) {
@@ -119,7 +120,7 @@ int main(int argc, char** argv) {
               "cov_err", "RMSE_same", "draw_ms", "total_ms", "floor_ms", "draw/fl");
   const int sizes[2][2] = {{960, 540}, {1920, 1080}};
   for (const auto& wh : sizes) {
-    const scene::RenderCamera cam = scene::resized(*s->camera, wh[0], wh[1]);
+    const gbuffer::Camera cam = gbuffer::resized(*s->camera, wh[0], wh[1]);
     gl::FurPassParams base;
     base.gbuffer = false;
     gl::FurPassParams refp = base;

@@ -26,6 +26,7 @@
 
 namespace {
 
+namespace gbuffer = inkwell::gbuffer;
 namespace scene = inkwell::scene;
 
 double median(std::vector<double> v) {
@@ -34,7 +35,7 @@ double median(std::vector<double> v) {
 }
 
 // 12 UV spheres of 24x24 quads (~13k triangles) on a ground quad, seen by a look-at camera.
-scene::Scene procedural(scene::RenderCamera& cam) {
+scene::Scene procedural(gbuffer::Camera& cam) {
   scene::Scene s;
   const double pi = 3.14159265358979323846;
   const int n = 24;
@@ -62,7 +63,7 @@ scene::Scene procedural(scene::RenderCamera& cam) {
   ground.object_id = {1, 1};
   ground.material_id = {1, 1};
   s.meshes.push_back({"ground", std::move(ground), scene::identity()});
-  cam = *scene::look_at_camera({0, 3, 4}, {0, 0.5, -6}, {0, 1, 0}, 40, 960, 540, 0.1, 200);
+  cam = *gbuffer::look_at_camera({0, 3, 4}, {0, 0.5, -6}, {0, 1, 0}, 40, 960, 540, 0.1, 200);
   return s;
 }
 
@@ -76,11 +77,11 @@ int main(int argc, char** argv) {
   }
   const std::filesystem::path dir = std::filesystem::path(root) / "scenes" / "suzanne_trio";
   scene::Scene sc;
-  scene::RenderCamera cam;
+  gbuffer::Camera cam;
   std::string what;
   if (!root.empty() && std::filesystem::exists(dir / "scene.json")) {
     auto s = scene::load_scene((dir / "scene.json").string());
-    auto c = scene::load_render_camera((dir / "camera.json").string());
+    auto c = gbuffer::load_camera_json((dir / "camera.json").string(), gbuffer::CameraUse::Render);
     if (!s || !c) {
       std::fprintf(stderr, "%s\n", (!s ? s.status() : c.status()).message().c_str());
       return 3;
@@ -105,7 +106,7 @@ int main(int argc, char** argv) {
               "decode_ms", "total_ms", "(min)");
   constexpr int kRuns = 10;
   for (const auto& [w, h] : {std::pair{960, 540}, std::pair{1920, 1080}}) {
-    const scene::RenderCamera c = scene::resized(cam, w, h);
+    const gbuffer::Camera c = gbuffer::resized(cam, w, h);
     for (auto f : {inkwell::filters::GBufferFormat::Float32, inkwell::filters::GBufferFormat::Rgba16,
                    inkwell::filters::GBufferFormat::Rgba8}) {
       inkwell::gl::GBufferPassParams p;

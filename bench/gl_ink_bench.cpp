@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%s: %s\n", scene, gb.status().message().c_str());
       continue;
     }
-    auto cam = inkwell::gbuffer::load_camera_json(dir + "/camera.json");
+    auto cam = inkwell::gbuffer::load_camera_json(dir + "/camera.json", inkwell::gbuffer::CameraUse::Normals);
     if (cam) (void)inkwell::gbuffer::normals_to_view(*gb, *cam);
     inkwell::filters::InkMasks cpu, gpu;
     std::vector<double> c_ms, g_ms, prep, up, passes, down;

@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
     return 3;
   }
   if (argc > 2) {
-    auto cam = gb::load_camera_json(argv[2]);
+    auto cam = gb::load_camera_json(argv[2], gb::CameraUse::Normals);
     if (!cam || !gb::normals_to_view(*g, *cam).ok()) {
       std::fprintf(stderr, "%s: cannot bring normals to view space\n", argv[2]);
       return 3;

@@ -30,6 +30,7 @@
 namespace {
 
 namespace gl = inkwell::gl;
+namespace gbuffer = inkwell::gbuffer;
 namespace scene = inkwell::scene;
 using M = gl::SilhouetteMethod;
 
@@ -75,7 +76,7 @@ int main(int argc, char** argv) {
       std::printf("%-14s skipped: reference is %dx%d, not 960x540\n", name.c_str(), ref->width, ref->height);
       continue;
     }
-    const scene::RenderCamera cam = scene::resized(*s->camera, 960, 540);
+    const gbuffer::Camera cam = gbuffer::resized(*s->camera, 960, 540);
     table.push_back({name, {}});
     for (M m : methods) {
       gl::SilhouetteParams p;

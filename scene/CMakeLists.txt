@@ -1,5 +1,5 @@
-# inkwell::scene — meshes (OpenMesh: OBJ with o/usemtl groups, PLY, OFF, STL), scene JSON,
-# render cameras. OpenMesh and nlohmann-json are PRIVATE: no consumer sees them.
+# inkwell::scene — meshes (OpenMesh: OBJ with o/usemtl groups, PLY, OFF, STL), scene JSON
+# (cameras are gbuffer::Camera). OpenMesh and nlohmann-json are PRIVATE: no consumer sees them.
 file(GLOB INKWELL_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(inkwell_scene ${INKWELL_SCENE_SOURCES})
 add_library(inkwell::scene ALIAS inkwell_scene)

@@ -65,7 +65,7 @@ Expected<std::string> info_text(const std::string& path, const std::string& pres
     os << "camera: none given; normals are used in the file's space (Blender's Normal pass is world space). "
           "Crease angles do not depend on it; border lines need view-space normals: pass --camera camera.json.\n";
   } else {
-    auto cam = gbuffer::load_camera_json(camera);
+    auto cam = gbuffer::load_camera_json(camera, gbuffer::CameraUse::Normals);
     if (!cam) return cam.status();
     os << "camera: " << camera << " (normals rotated world -> view)";
     if (cam->width && (cam->width != info->width || cam->height != info->height)) {

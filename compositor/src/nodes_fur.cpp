@@ -63,7 +63,7 @@ Status run_render_fur(NodeContext& ctx) {
   if (!context) return context.status();
   const std::string& file = ctx.params->text("file");
   scene::Scene loaded;
-  scene::RenderCamera camera;
+  gbuffer::Camera camera;
   INKWELL_TRY(load_scene_source(ctx, loaded, camera));
   gl::FurResult res;
   gl::FurTimings t;

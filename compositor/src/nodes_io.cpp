@@ -48,7 +48,7 @@ Status run_read_exr(NodeContext& ctx) {
   for (const auto& n : gb->notes) ctx.notes.push_back(n);
   const bool wants_normal = gb->has(gbuffer::kNormal);
   if (!p.text("camera").empty()) {
-    auto cam = gbuffer::load_camera_json(p.text("camera"));
+    auto cam = gbuffer::load_camera_json(p.text("camera"), gbuffer::CameraUse::Normals);
     if (!cam) return cam.status();
     if (wants_normal) {
       INKWELL_TRY(gbuffer::normals_to_view(*gb, *cam));

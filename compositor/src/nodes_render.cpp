@@ -33,17 +33,6 @@ gl::ToonPassParams toon_params(const ParamSet& p) {
   return t;
 }
 
-// World normals -> view space with the render camera (borders and view-dependent nodes need it).
-Status to_view(gbuffer::GBuffer& gb, const scene::RenderCamera& cam) {
-  gbuffer::Camera c;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) c.view_rotation[i][j] = cam.view[i][j];
-  c.width = cam.width;
-  c.height = cam.height;
-  c.fx = cam.fx, c.fy = cam.fy, c.cx = cam.cx, c.cy = cam.cy;
-  c.source = cam.source;
-  return gbuffer::normals_to_view(gb, c);
-}
 #endif
 
 Status run_render_toon(NodeContext& ctx) {
@@ -53,13 +42,13 @@ Status run_render_toon(NodeContext& ctx) {
   if (!context) return context.status();
   const std::string& file = p.text("file");
   scene::Scene loaded;
-  scene::RenderCamera camera;
+  gbuffer::Camera camera;
   INKWELL_TRY(load_scene_source(ctx, loaded, camera));
   gl::ToonResult res;
   INKWELL_TRY(gl::render_toon(**context, loaded, camera, toon_params(p), res).with_context(file));
   auto gb = std::make_shared<gbuffer::GBuffer>(std::move(res.gbuffer));
   gb->planes[gbuffer::kColor] = res.color;
-  if (p.flag("view_normals")) INKWELL_TRY(to_view(*gb, camera).with_context(file));
+  if (p.flag("view_normals")) INKWELL_TRY(gbuffer::normals_to_view(*gb, camera).with_context(file));
   ctx.notes.push_back("render_toon: " + file + " (" + std::to_string(camera.width) + "x" + std::to_string(camera.height) +
                       ", camera " + camera.source + ", " + (*context)->renderer() + ")");
   for (const auto& n : gb->notes) ctx.notes.push_back(n);

@@ -41,7 +41,7 @@ Status run_render_silhouettes(NodeContext& ctx) {
   if (!context) return context.status();
   const std::string& file = p.text("file");
   scene::Scene loaded;
-  scene::RenderCamera camera;
+  gbuffer::Camera camera;
   INKWELL_TRY(load_scene_source(ctx, loaded, camera));
   gl::SilhouetteResult res;
   INKWELL_TRY(gl::render_silhouettes(**context, loaded, camera, sp, res).with_context(file));

@@ -1,4 +1,4 @@
-// render_file: scene + camera -> gl::render_gbuffer -> Blender-layout EXR + camera.json.
+// render_file: scene + camera -> gl::render_gbuffer -> gbuffer::write_gbuffer (EXR + camera.json).
 // The GL part is compiled only with INKWELL_HAVE_GL (compositor/CMakeLists.txt); without it
 // the verb answers with an Input error and everything else in the compositor works.
 #include <inkwell/compositor/render.h>
@@ -10,18 +10,12 @@
 #include <inkwell/gl/gbuffer_pass.h>
 #endif
 
-#include <nlohmann/json.hpp>
-
-#include <unistd.h>
-
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <new>
@@ -31,7 +25,7 @@ namespace inkwell::compositor {
 
 namespace {
 
-constexpr int kMaxSide = 16384;        // RenderCamera's limit
+constexpr int kMaxSide = 16384;        // gbuffer::validate(Camera)'s limit
 
 std::string lower_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -62,7 +56,7 @@ std::string sidecar_path(const RenderRequest& r) {
 // A camera framing the bounding box of every finite world-space vertex: seen from +Z, raised
 // 17 degrees and turned 19 degrees about +Y (+Y up, the usual mesh-file convention), 40 degree
 // vertical field of view, the bounding sphere filling the narrower field.
-Expected<scene::RenderCamera> default_camera(const scene::Scene& s, int w, int h, std::string& note) {
+Expected<gbuffer::Camera> default_camera(const scene::Scene& s, int w, int h, std::string& note) {
   std::array<double, 3> lo{}, hi{};
   bool any = false;
   for (const scene::MeshInstance& inst : s.meshes) {
@@ -91,7 +85,7 @@ Expected<scene::RenderCamera> default_camera(const scene::Scene& s, int w, int h
   const std::array<double, 3> dir{std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)};
   const std::array<double, 3> eye{c[0] + dist * dir[0], c[1] + dist * dir[1], c[2] + dist * dir[2]};
   const double near_clip = std::max((dist - r) * 0.5, dist * 1e-4), far_clip = (dist + r) * 1.5;
-  auto cam = scene::look_at_camera(eye, c, {0, 1, 0}, kDefaultFovY, w, h, near_clip, far_clip);
+  auto cam = gbuffer::look_at_camera(eye, c, {0, 1, 0}, kDefaultFovY, w, h, near_clip, far_clip);
   if (!cam) return cam.status();
   cam->source = "default look-at";
   note = "camera: none given, so a default look-at frames the bounding box (centre " + num(c[0]) + " " + num(c[1]) +
@@ -99,68 +93,6 @@ Expected<scene::RenderCamera> default_camera(const scene::Scene& s, int w, int h
          ") from +Z, raised 17 deg, turned 19 deg about +Y, +Y up, 40 deg vertical fov, clip " + num(near_clip) +
          " .. " + num(far_clip);
   return *cam;
-}
-
-using Json = nlohmann::ordered_json;
-
-Json matrix_json(const scene::Mat4& m) {
-  Json rows = Json::array();
-  for (const auto& row : m) rows.push_back(Json(std::vector<double>(row.begin(), row.end())));
-  return rows;
-}
-
-scene::Mat4 rigid_inverse(const scene::Mat4& m) {
-  scene::Mat4 r = scene::identity();
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r[i][j] = m[j][i];
-  for (int i = 0; i < 3; ++i) r[i][3] = -(r[i][0] * m[0][3] + r[i][1] * m[1][3] + r[i][2] * m[2][3]);
-  return r;
-}
-
-// Blender's camera.json keys (what gbuffer::load_camera_json and scene::load_render_camera read),
-// plus how the passes were made.
-Json camera_json(const scene::RenderCamera& c, const RenderRequest& r, const std::string& renderer,
-                 const std::vector<std::string>& notes) {
-  Json j;
-  j["resolution"] = {c.width, c.height};
-  j["intrinsics_px"] = {{"fx", c.fx}, {"fy", c.fy}, {"cx", c.cx}, {"cy", c.cy},
-                        {"note", "pinhole, pixel centres at (col+0.5, row+0.5), row 0 = top row of the EXR"}};
-  j["clip_start"] = c.near_clip;
-  j["clip_end"] = c.far_clip;
-  j["camera_to_world"] = matrix_json(rigid_inverse(c.view));
-  j["view_matrix"] = matrix_json(c.view);
-  j["matrix_layout"] = "row-major: element [i][j] is row i, column j; transforms column vectors";
-  j["camera_space"] = "camera looks down its local -Z, +Y up, +X right; view_matrix = inverse(camera_to_world)";
-  j["passes"] = {
-      {"file", std::filesystem::path(r.output).filename().string()},
-      {"ViewLayer.Combined.RGBA", "float32. Material base colour, unlit, premultiplied; alpha = coverage (0 or 1)"},
-      {"ViewLayer.Normal.XYZ", "float32. WORLD-space shading normal at the pixel centre, turned toward the viewer; "
-                               "(0,0,0) on background"},
-      {"ViewLayer.Depth.Z", "float32. Planar depth (-z in camera space, scene units) at the pixel centre, from the "
-                            "interpolated view-space z; background 1e10; not normalised by the clip range"},
-      {"ViewLayer.IndexOB.X", "float32. Object id of the pixel-centre hit, 0 = background"},
-      {"ViewLayer.IndexMA.X", "float32. Material id of the pixel-centre hit, 0 = background"}};
-  j["depth_convention"] = {{"kind", "planar"}, {"units", "scene"}, {"background", 1e10},
-                           {"near", c.near_clip}, {"far", c.far_clip},
-                           {"format", filters::to_string(r.format)}};
-  j["renderer"] = "inkwell render (OpenGL: " + renderer + "), 1 sample per pixel at the centre";
-  j["scene_file"] = r.scene;
-  j["camera_source"] = c.source;
-  j["notes"] = notes;
-  return j;
-}
-
-Status write_text_atomically(const std::string& path, const std::string& text, std::string& tmp) {
-  tmp = path + ".tmp-" + std::to_string(::getpid());
-  std::ofstream out(tmp, std::ios::binary);
-  if (!out) return Status::input_error(path + ": cannot write (folder missing or not writable)");
-  out << text;
-  out.close();
-  if (!out) {
-    std::remove(tmp.c_str());
-    return Status::input_error(path + ": write failed");
-  }
-  return {};
 }
 
 // Combined: the base colour of each pixel's material (premultiplied, alpha = coverage).
@@ -187,48 +119,16 @@ PlaneF combined(const gbuffer::GBuffer& gb, const scene::Scene& s, std::vector<s
 }
 
 Status write_outputs(const RenderRequest& r, const gbuffer::GBuffer& gb, const scene::Scene& s,
-                     const scene::RenderCamera& cam, const std::string& renderer, RenderReport& rep) {
-  std::vector<std::string> notes = rep.notes;
-  const PlaneF beauty = combined(gb, s, notes);
-  PlaneF nx(gb.width, gb.height), ny(gb.width, gb.height), nz(gb.width, gb.height);
-  const PlaneF& n = gb.planes.at(gbuffer::kNormal);
-  for (size_t i = 0; i < nx.data.size(); ++i) {
-    nx.data[i] = n.data[i * 3];
-    ny.data[i] = n.data[i * 3 + 1];
-    nz.data[i] = n.data[i * 3 + 2];
-  }
-  rep.notes = notes;
-  std::string tmp;
-  const std::string sidecar = sidecar_path(r);
-  INKWELL_TRY(write_text_atomically(sidecar, camera_json(cam, r, renderer, notes).dump(2) + "\n", tmp));
-  gbuffer::WriteParams wp;
-  wp.type = gbuffer::SampleType::Float;  // depth 1e10 and ids do not fit half
-  // The depth convention travels with the planes, also without the camera.json beside them.
-  std::ostringstream clip;
-  clip << cam.near_clip << " " << cam.far_clip;
-  wp.attributes = {{"inkwell/depth", "planar view depth (-z camera), scene units, background 1e10"},
-                   {"inkwell/clip_near_far", clip.str()},
-                   {"inkwell/format", filters::to_string(r.format)},
-                   {"inkwell/normal_space", "world"},
-                   {"inkwell/renderer", "inkwell render (OpenGL: " + renderer + "), 1 sample at the pixel centre"}};
-  const Status s_exr = gbuffer::write_exr_layers(r.output,
-                                                 {{"ViewLayer.Combined", &beauty},
-                                                  {"ViewLayer.Normal.X", &nx},
-                                                  {"ViewLayer.Normal.Y", &ny},
-                                                  {"ViewLayer.Normal.Z", &nz},
-                                                  {"ViewLayer.Depth.Z", &gb.planes.at(gbuffer::kDepth)},
-                                                  {"ViewLayer.IndexOB.X", &gb.planes.at(gbuffer::kObjectId)},
-                                                  {"ViewLayer.IndexMA.X", &gb.planes.at(gbuffer::kMaterialId)}},
-                                                 wp);
-  if (!s_exr.ok()) {
-    std::remove(tmp.c_str());
-    return s_exr;
-  }
-  if (std::rename(tmp.c_str(), sidecar.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    return Status::input_error(sidecar + ": cannot rename the temporary file into place");
-  }
-  rep.camera_output = sidecar;
+                     const gbuffer::Camera& cam, const std::string& renderer, RenderReport& rep) {
+  const PlaneF beauty = combined(gb, s, rep.notes);
+  gbuffer::GBufferFileInfo info;
+  info.camera_path = sidecar_path(r);
+  info.format = filters::to_string(r.format);
+  info.renderer = renderer;
+  info.scene_file = r.scene;
+  info.notes = rep.notes;
+  INKWELL_TRY(gbuffer::write_gbuffer(r.output, gb, beauty, cam, info));
+  rep.camera_output = info.camera_path;
   return {};
 }
 
@@ -286,12 +186,12 @@ std::string RenderReport::to_text() const {
 }
 
 #ifdef INKWELL_HAVE_GL
-Expected<scene::RenderCamera> render_camera(const scene::Scene& sc, const std::string& scene_file,
+Expected<gbuffer::Camera> render_camera(const scene::Scene& sc, const std::string& scene_file,
                                             const std::string& camera_json, int width, int height,
                                             std::vector<std::string>& notes) {
-  scene::RenderCamera cam;
+  gbuffer::Camera cam;
   if (!camera_json.empty()) {
-    auto c = scene::load_render_camera(camera_json);
+    auto c = gbuffer::load_camera_json(camera_json, gbuffer::CameraUse::Render);
     if (!c) return c.status();
     cam = *c;
   } else if (sc.camera) {
@@ -310,7 +210,7 @@ Expected<scene::RenderCamera> render_camera(const scene::Scene& sc, const std::s
                       " changes the aspect: fx and fy scale apart (the field of view is kept per axis)");
     }
     const std::string source = cam.source;
-    cam = scene::resized(cam, width, height);
+    cam = gbuffer::resized(cam, width, height);
     cam.source = source + ", resized";
   }
   return cam;
@@ -342,7 +242,7 @@ Status render_file(const RenderRequest& r, RenderReport* report) {
     rep.notes = sc.notes;
     auto chosen = render_camera(sc, r.scene, r.camera, r.width, r.height, rep.notes);
     if (!chosen) return chosen.status();
-    const scene::RenderCamera cam = *chosen;
+    const gbuffer::Camera cam = *chosen;
     rep.load_ms = ms_since(t0);
     rep.camera_source = cam.source;
     rep.width = cam.width;

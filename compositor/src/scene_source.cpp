@@ -20,7 +20,7 @@ Status check_scene_size(const ParamSet& p) {
   return {};
 }
 
-Status load_scene_source(NodeContext& ctx, scene::Scene& scene, scene::RenderCamera& camera) {
+Status load_scene_source(NodeContext& ctx, scene::Scene& scene, gbuffer::Camera& camera) {
 #ifdef INKWELL_HAVE_GL
   const ParamSet& p = *ctx.params;
   const std::string& file = p.text("file");

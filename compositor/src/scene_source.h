@@ -18,6 +18,6 @@ Status check_scene_size(const ParamSet& p);
 
 /// The scene of p's `file` and its camera (p's `camera` json, `width` x `height`), notes into
 /// ctx.notes. Errors name the file. Needs a build with inkwell::gl (render_camera).
-Status load_scene_source(NodeContext& ctx, scene::Scene& scene, scene::RenderCamera& camera);
+Status load_scene_source(NodeContext& ctx, scene::Scene& scene, gbuffer::Camera& camera);
 
 }  // namespace inkwell::compositor::detail

@@ -1,42 +1,15 @@
-// camera.json (Blender sidecar) -> Camera, and world -> view normals.
-#include <inkwell/gbuffer/camera.h>
+// Camera: validation, look-at, resizing, world -> view normals.
+#include "camera_math.h"
 
-#include <nlohmann/json.hpp>
-
+#include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <sstream>
 
 namespace inkwell::gbuffer {
 
-namespace {
+namespace detail {
 
-using Json = nlohmann::json;
-using Mat3 = std::array<std::array<double, 3>, 3>;
-
-constexpr double kOrthonormalTolerance = 1e-4;
-
-Status key_error(const std::string& path, const std::string& key, const std::string& what) {
-  return Status::input_error(path + ": key \"" + key + "\": " + what);
-}
-
-// Upper-left 3x3 of a 4x4 row-major matrix given as an array of 4 rows.
-Expected<Mat3> read_rotation(const std::string& path, const Json& j, const std::string& key) {
-  if (!j.is_array() || j.size() != 4) return key_error(path, key, "expected a 4x4 array of numbers");
-  Mat3 m{};
-  for (size_t r = 0; r < 4; ++r) {
-    if (!j[r].is_array() || j[r].size() != 4) return key_error(path, key, "expected a 4x4 array of numbers");
-    for (size_t c = 0; c < 4; ++c) {
-      if (!j[r][c].is_number()) return key_error(path, key, "expected a 4x4 array of numbers");
-      const double v = j[r][c].get<double>();
-      if (!std::isfinite(v)) return key_error(path, key, "holds a non-finite value");
-      if (r < 3 && c < 3) m[r][c] = v;
-    }
-  }
-  return m;
-}
-
-// R * R^T == I within tolerance, and det(R) == +1 (a mirror would flip normals).
-Status check_rotation(const std::string& path, const std::string& key, const Mat3& m) {
+double orthonormal_error(const Mat4& m) {
   double worst = 0;
   for (int i = 0; i < 3; ++i) {
     for (int k = 0; k < 3; ++k) {
@@ -45,81 +18,132 @@ Status check_rotation(const std::string& path, const std::string& key, const Mat
       worst = std::max(worst, std::abs(dot - (i == k ? 1.0 : 0.0)));
     }
   }
-  if (worst > kOrthonormalTolerance) {
-    return key_error(path, key, "rotation part is not orthonormal (max |R*R^T - I| = " + std::to_string(worst) +
-                                    ", tolerance 1e-4)");
-  }
-  const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-                     m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-                     m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-  if (det < 0) return key_error(path, key, "rotation part is a reflection (determinant < 0)");
-  return {};
+  return worst;
 }
 
-Status read_number(const std::string& path, const Json& obj, const std::string& parent, const char* key,
-                   double& out) {
-  if (!obj.contains(key)) return key_error(path, parent + "." + key, "missing");
-  if (!obj[key].is_number()) return key_error(path, parent + "." + key, "expected a number");
-  out = obj[key].get<double>();
-  return {};
+double rotation_determinant(const Mat4& m) {
+  return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+         m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
 }
 
-Status load_impl(const std::string& path, Camera& cam) {
-  std::ifstream in(path);
-  if (!in) return Status::input_error(path + ": cannot open camera file");
-  Json j = Json::parse(in, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) return Status::input_error(path + ": not valid JSON");
-  if (!j.is_object()) return Status::input_error(path + ": expected a JSON object");
-  cam.source = path;
+Mat4 rigid_inverse(const Mat4& m) {
+  Mat4 inv = identity();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) inv[i][j] = m[j][i];
+  }
+  for (int i = 0; i < 3; ++i) inv[i][3] = -(inv[i][0] * m[0][3] + inv[i][1] * m[1][3] + inv[i][2] * m[2][3]);
+  return inv;
+}
 
-  // Prefer view_matrix (world -> camera); else invert camera_to_world's rotation (transpose).
-  if (j.contains("view_matrix")) {
-    Expected<Mat3> m = read_rotation(path, j["view_matrix"], "view_matrix");
-    if (!m) return m.status();
-    INKWELL_TRY(check_rotation(path, "view_matrix", *m));
-    cam.view_rotation = *m;
-  } else if (j.contains("camera_to_world")) {
-    Expected<Mat3> m = read_rotation(path, j["camera_to_world"], "camera_to_world");
-    if (!m) return m.status();
-    INKWELL_TRY(check_rotation(path, "camera_to_world", *m));
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) cam.view_rotation[r][c] = (*m)[c][r];
-    }
-  } else {
-    return key_error(path, "view_matrix", "missing (and no camera_to_world either)");
-  }
+}  // namespace detail
 
-  if (j.contains("resolution")) {
-    const Json& r = j["resolution"];
-    if (!r.is_array() || r.size() != 2 || !r[0].is_number_integer() || !r[1].is_number_integer() ||
-        r[0].get<long long>() <= 0 || r[1].get<long long>() <= 0 || r[0].get<long long>() > (1 << 30) ||
-        r[1].get<long long>() > (1 << 30)) {
-      return key_error(path, "resolution", "expected [width, height], positive integers");
-    }
-    cam.width = r[0].get<int>();
-    cam.height = r[1].get<int>();
-  }
-  if (j.contains("intrinsics_px")) {
-    const Json& k = j["intrinsics_px"];
-    if (!k.is_object()) return key_error(path, "intrinsics_px", "expected an object {fx, fy, cx, cy}");
-    INKWELL_TRY(read_number(path, k, "intrinsics_px", "fx", cam.fx));
-    INKWELL_TRY(read_number(path, k, "intrinsics_px", "fy", cam.fy));
-    INKWELL_TRY(read_number(path, k, "intrinsics_px", "cx", cam.cx));
-    INKWELL_TRY(read_number(path, k, "intrinsics_px", "cy", cam.cy));
-  }
-  return {};
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kMaxSide = 16384;
+
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+using Vec3 = std::array<double, 3>;
+Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
 }  // namespace
 
-Expected<Camera> load_camera_json(const std::string& path) {
-  Camera cam;
-  try {
-    INKWELL_TRY(load_impl(path, cam));
-  } catch (const std::exception& e) {  // nlohmann type errors, bad_alloc
-    return Status::input_error(path + ": " + e.what());
+Mat4 identity() {
+  Mat4 m{};
+  for (int i = 0; i < 4; ++i) m[i][i] = 1;
+  return m;
+}
+
+Status validate(const Camera& c) {
+  auto bad = [](const std::string& m) { return Status::usage_error("Camera: " + m); };
+  const std::string sides = " is outside [1, " + std::to_string(kMaxSide) + "]";
+  if (c.width < 1 || c.width > kMaxSide) return bad("width = " + std::to_string(c.width) + sides);
+  if (c.height < 1 || c.height > kMaxSide) return bad("height = " + std::to_string(c.height) + sides);
+  if (!(c.fx > 0) || !std::isfinite(c.fx)) return bad("fx = " + num(c.fx) + " px must be finite and > 0");
+  if (!(c.fy > 0) || !std::isfinite(c.fy)) return bad("fy = " + num(c.fy) + " px must be finite and > 0");
+  if (!std::isfinite(c.cx)) return bad("cx = " + num(c.cx) + " px must be finite");
+  if (!std::isfinite(c.cy)) return bad("cy = " + num(c.cy) + " px must be finite");
+  if (!(c.near_clip > 0) || !std::isfinite(c.near_clip)) return bad("near_clip = " + num(c.near_clip) + " must be > 0");
+  if (!(c.far_clip > c.near_clip) || !std::isfinite(c.far_clip)) {
+    return bad("far_clip = " + num(c.far_clip) + " must be finite and > near_clip = " + num(c.near_clip));
   }
-  return cam;
+  for (const auto& row : c.view) {
+    for (double v : row) {
+      if (!std::isfinite(v)) return bad("view has a non-finite element");
+    }
+  }
+  if (c.view[3][0] != 0 || c.view[3][1] != 0 || c.view[3][2] != 0 || c.view[3][3] != 1) {
+    return bad("view's last row is (" + num(c.view[3][0]) + ", " + num(c.view[3][1]) + ", " + num(c.view[3][2]) +
+               ", " + num(c.view[3][3]) + "), expected (0, 0, 0, 1)");
+  }
+  const double err = detail::orthonormal_error(c.view), det = detail::rotation_determinant(c.view);
+  // 1e-4: Blender writes its matrices as float32 (about 1e-7); a scaled camera is far off.
+  if (err > 1e-4 || det < 0) {
+    return bad("view is not a rigid transform (rotation off orthonormal by " + num(err) + ", det " + num(det) + ")");
+  }
+  return {};
+}
+
+Expected<Camera> look_at_camera(const std::array<double, 3>& eye, const std::array<double, 3>& target,
+                                const std::array<double, 3>& up, double fov_y_deg, int width, int height,
+                                double near_clip, double far_clip) {
+  if (!(fov_y_deg > 0 && fov_y_deg < 180)) {
+    return Status::usage_error("look_at_camera: fov_y_deg = " + num(fov_y_deg) + " is outside (0, 180)");
+  }
+  Vec3 f = sub(target, eye);
+  const double fl = std::sqrt(dot(f, f));
+  if (!(fl > 0) || !std::isfinite(fl)) return Status::usage_error("look_at_camera: eye and target coincide (or are not finite)");
+  for (double& x : f) x /= fl;
+  Vec3 r = cross(f, up);
+  const double rl = std::sqrt(dot(r, r));
+  if (!(rl > 1e-9 * std::sqrt(dot(up, up))) || !std::isfinite(rl)) {
+    return Status::usage_error("look_at_camera: up is zero or parallel to the viewing direction");
+  }
+  for (double& x : r) x /= rl;
+  const Vec3 u = cross(r, f);
+  // Camera axes as rows: +X right, +Y up, +Z backwards (the camera looks down -Z).
+  Camera c;
+  c.width = width;
+  c.height = height;
+  const Vec3 axes[3] = {r, u, {-f[0], -f[1], -f[2]}};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) c.view[i][j] = axes[i][j];
+    c.view[i][3] = -dot(axes[i], eye);
+  }
+  c.fy = height / 2.0 / std::tan(fov_y_deg * kPi / 360.0);
+  c.fx = c.fy;
+  c.cx = width / 2.0;
+  c.cy = height / 2.0;
+  c.near_clip = near_clip;
+  c.far_clip = far_clip;
+  c.source = "look-at";
+  INKWELL_TRY(validate(c));
+  return c;
+}
+
+Camera resized(const Camera& c, int width, int height) {
+  INKWELL_CHECK(width >= 1 && height >= 1 && c.width >= 1 && c.height >= 1,
+                "resized: " + std::to_string(c.width) + "x" + std::to_string(c.height) + " -> " +
+                    std::to_string(width) + "x" + std::to_string(height));
+  Camera r = c;
+  const double sx = double(width) / c.width, sy = double(height) / c.height;
+  r.width = width;
+  r.height = height;
+  r.fx *= sx;
+  r.cx *= sx;
+  r.fy *= sy;
+  r.cy *= sy;
+  return r;
 }
 
 Status normals_to_view(GBuffer& gb, const Camera& camera) {
@@ -138,7 +162,7 @@ Status normals_to_view(GBuffer& gb, const Camera& camera) {
     return Status::usage_error(where + ": normal plane is not " + std::to_string(gb.width) + "x" +
                                std::to_string(gb.height) + "x3");
   }
-  const Mat3& r = camera.view_rotation;
+  const Mat4& r = camera.view;  // only the rotation: normals are directions
   float* n = normal->data.data();
   for (size_t i = 0; i < normal->pixel_count(); ++i, n += 3) {
     const double x = n[0], y = n[1], z = n[2];

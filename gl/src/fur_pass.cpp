@@ -310,7 +310,7 @@ class Pass {
 
 // The G-buffer planes from the alpha-tested draw (depth > 0 marks a hit).
 void decode_gbuffer(const std::vector<float>& surface, const std::vector<std::uint32_t>& object,
-                    const std::vector<std::uint32_t>& material, const scene::RenderCamera& cam,
+                    const std::vector<std::uint32_t>& material, const gbuffer::Camera& cam,
                     const FurPassParams& p, gbuffer::GBuffer& gb) {
   const int w = cam.width, h = cam.height;
   PlaneF normal(w, h, 3), depth(w, h, 1), obj(w, h, 1), mat(w, h, 1);
@@ -341,10 +341,10 @@ void decode_gbuffer(const std::vector<float>& surface, const std::vector<std::ui
 
 }  // namespace
 
-Status render_fur(Context& ctx, const scene::Scene& scene, const scene::RenderCamera& camera, const FurPassParams& p,
+Status render_fur(Context& ctx, const scene::Scene& scene, const gbuffer::Camera& camera, const FurPassParams& p,
                   FurResult& out, FurTimings* timings) {
   INKWELL_TRY(validate(p).with_context(kName));
-  INKWELL_TRY(scene::validate(camera).with_context(kName));
+  INKWELL_TRY(gbuffer::validate(camera).with_context(kName));
   INKWELL_TRY(detail::check_target_size(ctx, camera, kName));
   FurTimings t;
   try {

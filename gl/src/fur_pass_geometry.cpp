@@ -39,7 +39,7 @@ FurVertex vertex(const Vec3& p, const Vec3& n, double u, double v, std::uint32_t
   return fv;
 }
 
-Status flatten(const scene::MeshInstance& inst, size_t index, const scene::RenderCamera& cam, bool fins,
+Status flatten(const scene::MeshInstance& inst, size_t index, const gbuffer::Camera& cam, bool fins,
                double scale, FurGeometry& out) {
   const scene::TriangleMesh& mesh = inst.mesh;
   ViewMesh vm;
@@ -98,7 +98,7 @@ Status flatten(const scene::MeshInstance& inst, size_t index, const scene::Rende
 
 }  // namespace
 
-Status build_fur_geometry(const scene::Scene& s, const scene::RenderCamera& cam, bool fins, double texture_scale,
+Status build_fur_geometry(const scene::Scene& s, const gbuffer::Camera& cam, bool fins, double texture_scale,
                           FurGeometry& out) {
   out = FurGeometry{};
   for (size_t i = 0; i < s.meshes.size(); ++i) INKWELL_TRY(flatten(s.meshes[i], i, cam, fins, texture_scale, out));

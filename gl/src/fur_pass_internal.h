@@ -32,7 +32,7 @@ struct FurGeometry {
 
 /// Flattens every instance; `fins`: run toon::classify_edges per mesh and build the fins.
 /// texture_scale: tiles per world unit. Errors (Input, naming the mesh): see make_view_mesh.
-Status build_fur_geometry(const scene::Scene& s, const scene::RenderCamera& cam, bool fins, double texture_scale,
+Status build_fur_geometry(const scene::Scene& s, const gbuffer::Camera& cam, bool fins, double texture_scale,
                           FurGeometry& out);
 
 }  // namespace inkwell::gl::detail

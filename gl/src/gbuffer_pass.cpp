@@ -119,7 +119,7 @@ class Pass {
     return {};
   }
 
-  Status draw(GLuint program, const scene::RenderCamera& cam, const GBufferPassParams& p, size_t vertex_count) {
+  Status draw(GLuint program, const gbuffer::Camera& cam, const GBufferPassParams& p, size_t vertex_count) {
     const GLfloat zero_f[4] = {0, 0, 0, 0};
     const GLuint zero_u[4] = {0, 0, 0, 0};
     const GLfloat far_depth = 0;  // reversed: near / z, nothing is farther than 0
@@ -205,7 +205,7 @@ class Pass {
 };
 
 // Readback -> GBuffer: unpack_gbuffer for normal and depth, then ids, background and NaN guard.
-Status decode(Readback& r, const scene::RenderCamera& cam, const GBufferPassParams& p, gbuffer::GBuffer& gb,
+Status decode(Readback& r, const gbuffer::Camera& cam, const GBufferPassParams& p, gbuffer::GBuffer& gb,
               size_t& non_finite) {
   const int w = cam.width, h = cam.height;
   const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
@@ -254,7 +254,7 @@ Status decode(Readback& r, const scene::RenderCamera& cam, const GBufferPassPara
   return {};
 }
 
-void add_notes(const scene::RenderCamera& cam, const GBufferPassParams& p, const detail::SceneVertices& sv,
+void add_notes(const gbuffer::Camera& cam, const GBufferPassParams& p, const detail::SceneVertices& sv,
                size_t non_finite, gbuffer::GBuffer& gb) {
   std::vector<std::string>& notes = gb.notes;
   notes.push_back(std::string(kName) + ": depth = planar view depth (-z in camera space, scene units) at pixel "
@@ -306,13 +306,13 @@ Status validate(const GBufferPassParams& p) {
   return {};
 }
 
-Status render_gbuffer(Context& ctx, const scene::Scene& scene, const scene::RenderCamera& camera,
+Status render_gbuffer(Context& ctx, const scene::Scene& scene, const gbuffer::Camera& camera,
                       const GBufferPassParams& p, gbuffer::GBuffer& out, GBufferPassTimings* timings) {
   INKWELL_TRY(validate(p).with_context(kName));
   // The GL limit first: it is the environment's (Input), and on llvmpipe it equals
-  // RenderCamera's own 16384 bound, which scene::validate would report as a Usage error.
+  // the camera's own 16384 bound, which gbuffer::validate would report as a Usage error.
   INKWELL_TRY(detail::check_target_size(ctx, camera, kName));
-  INKWELL_TRY(scene::validate(camera).with_context(kName));  // rigid view, clip range, intrinsics
+  INKWELL_TRY(gbuffer::validate(camera).with_context(kName));  // rigid view, clip range, intrinsics
   GBufferPassTimings t;
   try {
     auto t0 = Clock::now();

@@ -44,11 +44,11 @@ using Mat4 = scene::Mat4;
 Mat4 multiply(const Mat4& a, const Mat4& b);
 
 /// The GL clip matrix of c (row-major) with pixel row 0 (the top) on GL's first row.
-Mat4 projection(const scene::RenderCamera& c);
+Mat4 projection(const gbuffer::Camera& c);
 
 /// Flattens every instance into view-space corners with output-space normals. Errors (Input):
 /// a non-finite or non-affine model matrix, id arrays of the wrong size, ids < 1 when `ids`.
-Status build_scene_vertices(const scene::Scene& s, const scene::RenderCamera& c, gbuffer::NormalSpace space,
+Status build_scene_vertices(const scene::Scene& s, const gbuffer::Camera& c, gbuffer::NormalSpace space,
                             bool ids, SceneVertices& out);
 
 /// Creates `vao` and `vbo` once (0 = not yet) with GBufferVertex's layout: attribute 0 the

@@ -102,7 +102,7 @@ Status check_ids(const std::string& where, const std::vector<std::int32_t>& ids,
   return {};
 }
 
-Status flatten(const scene::MeshInstance& inst, size_t index, const scene::RenderCamera& cam,
+Status flatten(const scene::MeshInstance& inst, size_t index, const gbuffer::Camera& cam,
                gbuffer::NormalSpace space, bool ids, SceneVertices& out) {
   const scene::TriangleMesh& mesh = inst.mesh;
   const std::string where = "mesh " + std::to_string(index) + (inst.name.empty() ? "" : " \"" + inst.name + "\"");
@@ -182,7 +182,7 @@ Mat4 multiply(const Mat4& a, const Mat4& b) {
   return r;
 }
 
-Mat4 projection(const scene::RenderCamera& c) {
+Mat4 projection(const gbuffer::Camera& c) {
   const double w = c.width, h = c.height, n = c.near_clip, f = c.far_clip;
   Mat4 p{};
   // x_pix = cx + fx x / d and y_pix = cy - fy y / d (d = -z, row 0 on top), mapped to NDC so
@@ -197,7 +197,7 @@ Mat4 projection(const scene::RenderCamera& c) {
   return p;
 }
 
-Status build_scene_vertices(const scene::Scene& s, const scene::RenderCamera& c, gbuffer::NormalSpace space,
+Status build_scene_vertices(const scene::Scene& s, const gbuffer::Camera& c, gbuffer::NormalSpace space,
                             bool ids, SceneVertices& out) {
   out = SceneVertices{};
   for (size_t i = 0; i < s.meshes.size(); ++i) INKWELL_TRY(flatten(s.meshes[i], i, c, space, ids, out));

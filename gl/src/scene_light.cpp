@@ -26,7 +26,7 @@ Dir3 world_to_view(const scene::Mat4& view, const Dir3& v) {
   return r;
 }
 
-Dir3 resolve_light(const scene::Scene& s, const scene::RenderCamera& cam, const std::optional<Dir3>& given,
+Dir3 resolve_light(const scene::Scene& s, const gbuffer::Camera& cam, const std::optional<Dir3>& given,
                    std::string& note) {
   if (given) {
     note = "light from the pass's params";

@@ -14,7 +14,7 @@ using Dir3 = std::array<double, 3>;
 
 /// Unit direction TOWARD the light, world space; `note` says where it came from. `given` must
 /// be finite and non-zero (the passes' validate() checks it).
-Dir3 resolve_light(const scene::Scene& s, const scene::RenderCamera& cam, const std::optional<Dir3>& given,
+Dir3 resolve_light(const scene::Scene& s, const gbuffer::Camera& cam, const std::optional<Dir3>& given,
                    std::string& note);
 
 /// R v and R^T v for the camera's rotation R (view is rigid, checked by scene::validate).

@@ -77,7 +77,7 @@ class Pass {
     return {};
   }
 
-  Status draw(const scene::RenderCamera& cam, const SilhouetteParams& p, const detail::SilGeometry& g, double n) {
+  Status draw(const gbuffer::Camera& cam, const SilhouetteParams& p, const detail::SilGeometry& g, double n) {
     const GLfloat zero[4] = {0, 0, 0, 0};
     const GLfloat far_depth = 0;  // reversed
     GLfloat proj[16];
@@ -196,10 +196,10 @@ class Pass {
 
 }  // namespace
 
-Status render_silhouettes(Context& ctx, const scene::Scene& scene, const scene::RenderCamera& camera,
+Status render_silhouettes(Context& ctx, const scene::Scene& scene, const gbuffer::Camera& camera,
                           const SilhouetteParams& p, SilhouetteResult& out, SilhouetteTimings* timings) {
   INKWELL_TRY(validate(p).with_context(kName));
-  INKWELL_TRY(scene::validate(camera).with_context(kName));
+  INKWELL_TRY(gbuffer::validate(camera).with_context(kName));
   INKWELL_TRY(detail::check_target_size(ctx, camera, kName));
   SilhouetteTimings t;
   try {

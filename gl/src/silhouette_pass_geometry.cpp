@@ -17,7 +17,7 @@ namespace {
 
 using namespace sil;
 
-Status flatten(const scene::MeshInstance& inst, size_t index, const scene::RenderCamera& cam,
+Status flatten(const scene::MeshInstance& inst, size_t index, const gbuffer::Camera& cam,
                const SilGeometryRequest& req, SilGeometry& out) {
   const bool edges = req.edges, push = req.push, expand = req.expand_per_depth > 0;
   const scene::TriangleMesh& mesh = inst.mesh;
@@ -86,7 +86,7 @@ Status flatten(const scene::MeshInstance& inst, size_t index, const scene::Rende
 
 }  // namespace
 
-Status build_silhouette_geometry(const scene::Scene& s, const scene::RenderCamera& cam, const SilGeometryRequest& r,
+Status build_silhouette_geometry(const scene::Scene& s, const gbuffer::Camera& cam, const SilGeometryRequest& r,
                                  SilGeometry& out) {
   out = SilGeometry{};
   for (size_t i = 0; i < s.meshes.size(); ++i) INKWELL_TRY(flatten(s.meshes[i], i, cam, r, out));

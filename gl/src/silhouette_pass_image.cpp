@@ -23,7 +23,7 @@ double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std
 
 constexpr const char* kName = "render_silhouettes";
 
-Status by_surface_angle(Context& ctx, const scene::Scene& scene, const scene::RenderCamera& camera,
+Status by_surface_angle(Context& ctx, const scene::Scene& scene, const gbuffer::Camera& camera,
                         const SilhouetteParams& p, SilhouetteResult& out, SilhouetteTimings& t) {
   ToonPassParams tp;
   tp.cel.tones = 1;
@@ -49,7 +49,7 @@ Status by_surface_angle(Context& ctx, const scene::Scene& scene, const scene::Re
   return {};
 }
 
-Status by_image_space(Context& ctx, const scene::Scene& scene, const scene::RenderCamera& camera,
+Status by_image_space(Context& ctx, const scene::Scene& scene, const gbuffer::Camera& camera,
                       const SilhouetteParams& p, SilhouetteResult& out, SilhouetteTimings& t) {
   GBufferPassParams gp;
   gp.normals = gbuffer::NormalSpace::View;
@@ -87,7 +87,7 @@ Status by_image_space(Context& ctx, const scene::Scene& scene, const scene::Rend
 
 }  // namespace
 
-Status render_silhouettes_by_pass(Context& ctx, const scene::Scene& scene, const scene::RenderCamera& camera,
+Status render_silhouettes_by_pass(Context& ctx, const scene::Scene& scene, const gbuffer::Camera& camera,
                                   const SilhouetteParams& p, SilhouetteResult& out, SilhouetteTimings& t) {
   if (p.method == SilhouetteMethod::SurfaceAngle) return by_surface_angle(ctx, scene, camera, p, out, t);
   return by_image_space(ctx, scene, camera, p, out, t);

@@ -61,7 +61,7 @@ struct SilGeometryRequest {
 
 /// Flattens every instance. Errors (Input): a non-finite or non-affine model matrix, a position
 /// count not a multiple of 3, a bad index.
-Status build_silhouette_geometry(const scene::Scene& s, const scene::RenderCamera& cam, const SilGeometryRequest& r,
+Status build_silhouette_geometry(const scene::Scene& s, const gbuffer::Camera& cam, const SilGeometryRequest& r,
                                  SilGeometry& out);
 
 /// The edge-expansion hull of one mesh (silhouette_pass_expand.cpp). `view`: the mesh's
@@ -78,7 +78,7 @@ filters::InkParams image_space_ink(const SilhouetteParams& p);
 
 /// The two methods that reuse other passes (silhouette_pass_image.cpp): SurfaceAngle through
 /// render_toon, ImageSpace through render_gbuffer + filters::detect_ink.
-Status render_silhouettes_by_pass(Context& ctx, const scene::Scene& scene, const scene::RenderCamera& camera,
+Status render_silhouettes_by_pass(Context& ctx, const scene::Scene& scene, const gbuffer::Camera& camera,
                                   const SilhouetteParams& p, SilhouetteResult& out, SilhouetteTimings& t);
 
 }  // namespace inkwell::gl::detail

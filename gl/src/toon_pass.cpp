@@ -120,7 +120,7 @@ class Pass {
     return {};
   }
 
-  Status draw(GLuint program, const scene::RenderCamera& cam, const ToonPassParams& p, const Vec3& light,
+  Status draw(GLuint program, const gbuffer::Camera& cam, const ToonPassParams& p, const Vec3& light,
               int ramp_size, int material_count, size_t vertex_count) {
     const GLfloat zero_f[4] = {0, 0, 0, 0};
     const GLuint zero_u[4] = {0, 0, 0, 0};
@@ -225,7 +225,7 @@ class Pass {
 
 // Readback -> colour plane and G-buffer (render_gbuffer's float32 decode: unpack_gbuffer,
 // ids, then background and the NaN guard, which also clears the colour of such pixels).
-Status decode(Readback& r, const scene::RenderCamera& cam, const ToonPassParams& p, ToonResult& res,
+Status decode(Readback& r, const gbuffer::Camera& cam, const ToonPassParams& p, ToonResult& res,
               size_t& non_finite) {
   const int w = cam.width, h = cam.height;
   const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
@@ -274,7 +274,7 @@ Status decode(Readback& r, const scene::RenderCamera& cam, const ToonPassParams&
   return {};
 }
 
-void add_notes(const scene::Scene& s, const scene::RenderCamera& cam, const ToonPassParams& p,
+void add_notes(const scene::Scene& s, const gbuffer::Camera& cam, const ToonPassParams& p,
                const detail::SceneVertices& sv, const std::string& light_note, size_t non_finite,
                int material_count, gbuffer::GBuffer& gb) {
   auto note = [&](const std::string& t) { gb.notes.push_back(std::string(kName) + ": " + t); };
@@ -306,11 +306,11 @@ void add_notes(const scene::Scene& s, const scene::RenderCamera& cam, const Toon
 
 }  // namespace
 
-Status render_toon(Context& ctx, const scene::Scene& scene, const scene::RenderCamera& camera,
+Status render_toon(Context& ctx, const scene::Scene& scene, const gbuffer::Camera& camera,
                    const ToonPassParams& p, ToonResult& out, ToonPassTimings* timings) {
   INKWELL_TRY(validate(p).with_context(kName));
   INKWELL_TRY(detail::check_target_size(ctx, camera, kName));
-  INKWELL_TRY(scene::validate(camera).with_context(kName));
+  INKWELL_TRY(gbuffer::validate(camera).with_context(kName));
   ToonPassTimings t;
   try {
     auto t0 = Clock::now();

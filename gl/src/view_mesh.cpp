@@ -40,7 +40,7 @@ bool scales_unevenly(const scene::Mat4& m) {
 
 }  // namespace
 
-Status make_view_mesh(const scene::MeshInstance& inst, size_t index, const scene::RenderCamera& cam, ViewMesh& out) {
+Status make_view_mesh(const scene::MeshInstance& inst, size_t index, const gbuffer::Camera& cam, ViewMesh& out) {
   const scene::TriangleMesh& mesh = inst.mesh;
   out = ViewMesh{};
   out.where = "mesh " + std::to_string(index) + (inst.name.empty() ? "" : " \"" + inst.name + "\"");

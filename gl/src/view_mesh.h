@@ -25,7 +25,7 @@ struct ViewMesh {
 
 /// Errors (Input, naming the mesh): a non-finite or non-affine model matrix, a position or
 /// index count not a multiple of 3, an index past the vertex count. O(V + T).
-Status make_view_mesh(const scene::MeshInstance& inst, size_t index, const scene::RenderCamera& cam, ViewMesh& out);
+Status make_view_mesh(const scene::MeshInstance& inst, size_t index, const gbuffer::Camera& cam, ViewMesh& out);
 
 /// Smooth normals over welded positions (equal bits = one vertex, as toon::classify_edges):
 /// slot[v] = the welded vertex of mesh vertex v; normal[slot] = the unit area-weighted mean of

@@ -1,4 +1,4 @@
-// Private JSON helpers for the camera and scene loaders: typed reads whose errors carry
+// Private JSON helpers for the scene loaders: typed reads whose errors carry
 // the file and the key path ("trio.json: meshes[1].transform: expected 16 numbers"),
 // unknown-key checks with a "did you mean" suggestion (STYLE.md §3), path resolution.
 // nlohmann-json stays inside scene/src.

@@ -203,7 +203,7 @@ Expected<Scene> load_blender_scene(const std::string& path, const json& j) {
   if (const json* cam = files ? member(*files, "camera") : nullptr) {
     auto file = get_string(cam, w.key("files.camera"));
     if (!file) return file.status();
-    auto camera = load_render_camera(resolve_path(path, *file));
+    auto camera = gbuffer::load_camera_json(resolve_path(path, *file), gbuffer::CameraUse::Render);
     if (!camera) return camera.status().with_context(w.key("files.camera").str());
     scene.camera = *camera;
   }

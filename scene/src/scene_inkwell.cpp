@@ -146,7 +146,7 @@ Status read_lights(const json* list, const Where& w, std::vector<Light>& out) {
   return {};
 }
 
-Expected<RenderCamera> read_camera(const std::string& path, const json& c, const Where& w) {
+Expected<gbuffer::Camera> read_camera(const std::string& path, const json& c, const Where& w) {
   INKWELL_TRY(check_keys(c, {"camera_json", "size", "eye", "target", "up", "fov_y_deg", "near", "far"}, w));
   std::vector<double> size = {960, 540};
   if (const json* s = member(c, "size")) {
@@ -164,10 +164,10 @@ Expected<RenderCamera> read_camera(const std::string& path, const json& c, const
     }
     auto name = get_string(file, w.key("camera_json"));
     if (!name) return name.status();
-    auto cam = load_render_camera(resolve_path(path, *name));
+    auto cam = gbuffer::load_camera_json(resolve_path(path, *name), gbuffer::CameraUse::Render);
     if (!cam) return cam.status().with_context(w.key("camera_json").str());
     if (!member(c, "size")) return cam;
-    return resized(*cam, int(size[0]), int(size[1]));
+    return gbuffer::resized(*cam, int(size[0]), int(size[1]));
   }
   std::array<double, 3> eye{}, target{}, up{0, 1, 0};
   auto read3 = [&](const char* key, std::array<double, 3>& out, bool required) -> Status {
@@ -198,7 +198,7 @@ Expected<RenderCamera> read_camera(const std::string& path, const json& c, const
     v << fov;
     return w.key("fov_y_deg").error(v.str() + " is outside (0, 180) degrees");
   }
-  auto cam = look_at_camera(eye, target, up, fov, int(size[0]), int(size[1]), near_clip, far_clip);
+  auto cam = gbuffer::look_at_camera(eye, target, up, fov, int(size[0]), int(size[1]), near_clip, far_clip);
   if (!cam) return cam.status().with_context(w.str());
   cam->source = "look-at in " + path;
   return cam;

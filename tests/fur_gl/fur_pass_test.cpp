@@ -15,13 +15,14 @@
 #include "../render/render_test_util.h"
 
 namespace gl = inkwell::gl;
+namespace gbuffer = inkwell::gbuffer;
 namespace scene = inkwell::scene;
 using namespace inkwell::test;
 
 namespace {
 
 scene::Scene sphere() { return scene_of({uv_sphere({0, 0, -5}, 1.2, 48, 24, true)}); }
-scene::RenderCamera camera() { return simple_camera(160, 120, 110); }
+gbuffer::Camera camera() { return simple_camera(160, 120, 110); }
 
 gl::FurPassParams params(int shells, bool fins) {
   gl::FurPassParams p;
@@ -32,7 +33,7 @@ gl::FurPassParams params(int shells, bool fins) {
   return p;
 }
 
-gl::FurResult fur(const scene::Scene& s, const scene::RenderCamera& cam, const gl::FurPassParams& p) {
+gl::FurResult fur(const scene::Scene& s, const gbuffer::Camera& cam, const gl::FurPassParams& p) {
   gl::FurResult r;
   gl::Context* ctx = test_context();
   EXPECT_NE(ctx, nullptr);
@@ -146,7 +147,7 @@ TEST(FurPass, FinsFadeAwayFromTheSilhouette) {
   p.skin = false;
   p.gbuffer = false;
   const gl::FurResult r = fur(sphere(), camera(), p);
-  const scene::RenderCamera cam = camera();
+  const gbuffer::Camera cam = camera();
   const double outline = 110 * 1.2 / std::sqrt(25 - 1.44);
   double near_rim = 0, centre = 0;
   for (int y = 0; y < cam.height; ++y)

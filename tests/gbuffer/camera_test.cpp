@@ -28,10 +28,10 @@ TEST(Camera, ViewMatrixIsPreferredAndRotatesNormals) {
                                    std::string("{\"view_matrix\": ") + kRotZ +
                                        ", \"camera_to_world\": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]],"
                                        " \"resolution\": [2, 1], \"intrinsics_px\": {\"fx\": 10, \"fy\": 11, \"cx\": 1, \"cy\": 0.5}}");
-  Expected<Camera> cam = load_camera_json(f);
+  Expected<Camera> cam = load_camera_json(f, CameraUse::Normals);
   ASSERT_TRUE(cam.ok()) << cam.status().message();
-  EXPECT_EQ(cam->view_rotation[0][1], -1.0);
-  EXPECT_EQ(cam->view_rotation[1][0], 1.0);
+  EXPECT_EQ(cam->view[0][1], -1.0);
+  EXPECT_EQ(cam->view[1][0], 1.0);
   EXPECT_EQ(cam->fy, 11.0);
   GBuffer gb;
   gb.width = 2;
@@ -48,10 +48,10 @@ TEST(Camera, ViewMatrixIsPreferredAndRotatesNormals) {
 TEST(Camera, CameraToWorldIsTransposed) {
   ScratchDir dir;
   const std::string f = write_text(dir, "c2w.json", std::string("{\"camera_to_world\": ") + kRotZ + "}");
-  Expected<Camera> cam = load_camera_json(f);
+  Expected<Camera> cam = load_camera_json(f, CameraUse::Normals);
   ASSERT_TRUE(cam.ok()) << cam.status().message();
-  EXPECT_EQ(cam->view_rotation[0][1], 1.0);
-  EXPECT_EQ(cam->view_rotation[1][0], -1.0);
+  EXPECT_EQ(cam->view[0][1], 1.0);
+  EXPECT_EQ(cam->view[1][0], -1.0);
   EXPECT_EQ(cam->width, 0);  // unknown
 }
 
@@ -75,13 +75,13 @@ TEST(CameraError, MissingAndBadKeysAreNamed) {
   int i = 0;
   for (const Case& c : cases) {
     const std::string f = write_text(dir, "bad" + std::to_string(i++) + ".json", c.json);
-    Expected<Camera> cam = load_camera_json(f);
+    Expected<Camera> cam = load_camera_json(f, CameraUse::Normals);
     ASSERT_FALSE(cam.ok()) << c.json;
     EXPECT_EQ(cam.status().kind(), ErrorKind::Input);
     EXPECT_EQ(cam.status().message().rfind(f + ": ", 0), 0u) << cam.status().message();
     EXPECT_NE(cam.status().message().find(c.expect), std::string::npos) << cam.status().message();
   }
-  Expected<Camera> missing = load_camera_json(dir.file("none.json"));
+  Expected<Camera> missing = load_camera_json(dir.file("none.json"), CameraUse::Normals);
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.status().message().find("none.json"), std::string::npos);
 }

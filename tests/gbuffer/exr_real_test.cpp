@@ -137,7 +137,7 @@ TEST(ExrRealError, DeepSubsampledAndDamagedFilesAreCleanErrors) {
 TEST(CameraReal, BunnyNormalsPointTowardTheCamera) {
   INKWELL_REQUIRE_SHARED(exr, "scenes/bunny/gbuffer.exr");
   INKWELL_REQUIRE_SHARED(json, "scenes/bunny/camera.json");
-  Expected<Camera> cam = load_camera_json(json);
+  Expected<Camera> cam = load_camera_json(json, CameraUse::Normals);
   ASSERT_TRUE(cam.ok()) << cam.status().message();
   EXPECT_EQ(cam->width, 960);
   EXPECT_EQ(cam->height, 540);

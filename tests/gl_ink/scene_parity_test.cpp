@@ -61,7 +61,7 @@ bool read_scene(const std::string& name, GBuffer& world, GBuffer& view, std::str
   const std::string exr = inkwell::test::shared_path("scenes/" + name + "/gbuffer.exr");
   error = inkwell::test::read_scene_with_ids(exr, world);
   if (!error.empty()) return false;
-  auto cam = inkwell::gbuffer::load_camera_json(inkwell::test::shared_path("scenes/" + name + "/camera.json"));
+  auto cam = inkwell::gbuffer::load_camera_json(inkwell::test::shared_path("scenes/" + name + "/camera.json"), inkwell::gbuffer::CameraUse::Normals);
   if (!cam) {
     error = cam.status().message();
     return false;

@@ -43,7 +43,7 @@ struct Fixture {
     if (!with_scene) return true;
     error = inkwell::test::read_scene_with_ids(inkwell::test::shared_path("scenes/bunny/gbuffer.exr"), gb);
     if (!error.empty()) return false;
-    auto cam = inkwell::gbuffer::load_camera_json(inkwell::test::shared_path("scenes/bunny/camera.json"));
+    auto cam = inkwell::gbuffer::load_camera_json(inkwell::test::shared_path("scenes/bunny/camera.json"), inkwell::gbuffer::CameraUse::Normals);
     if (!cam) return error = cam.status().message(), false;
     const inkwell::Status s = inkwell::gbuffer::normals_to_view(gb, *cam);
     return error = s.message(), s.ok();

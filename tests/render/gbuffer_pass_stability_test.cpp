@@ -23,7 +23,7 @@ namespace {
 constexpr filters::GBufferFormat kFormats[] = {filters::GBufferFormat::Float32, filters::GBufferFormat::Rgba16,
                                                 filters::GBufferFormat::Rgba8};
 
-inkwell::Status try_render(const scene::Scene& s, const scene::RenderCamera& cam, gbuffer::GBuffer& gb,
+inkwell::Status try_render(const scene::Scene& s, const gbuffer::Camera& cam, gbuffer::GBuffer& gb,
                            gl::GBufferPassParams p = {}) {
   gl::Context* ctx = inkwell::test::test_context();
   if (!ctx) return inkwell::Status::internal_error("no context");
@@ -31,7 +31,7 @@ inkwell::Status try_render(const scene::Scene& s, const scene::RenderCamera& cam
 }
 
 // Renders in every format; checks no NaN and returns the float32 result.
-gbuffer::GBuffer render_all_formats(const scene::Scene& s, const scene::RenderCamera& cam) {
+gbuffer::GBuffer render_all_formats(const scene::Scene& s, const gbuffer::Camera& cam) {
   gbuffer::GBuffer first;
   for (auto f : kFormats) {
     SCOPED_TRACE(filters::to_string(f));

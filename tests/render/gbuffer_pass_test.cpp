@@ -22,7 +22,7 @@ using inkwell::test::Vec3d;
 
 namespace {
 
-gbuffer::GBuffer render(const scene::Scene& s, const scene::RenderCamera& cam, gl::GBufferPassParams p = {}) {
+gbuffer::GBuffer render(const scene::Scene& s, const gbuffer::Camera& cam, gl::GBufferPassParams p = {}) {
   gbuffer::GBuffer gb;
   gl::Context* ctx = inkwell::test::test_context();
   if (!ctx) return gb;
@@ -38,7 +38,7 @@ struct Comparison {
 
 // Every pixel against the ray caster, skipping pixels whose centre lies within `margin`
 // (barycentric) of an edge or where two surfaces are within 1e-4 relative depth.
-Comparison compare_to_reference(const gbuffer::GBuffer& gb, const scene::Scene& s, const scene::RenderCamera& cam,
+Comparison compare_to_reference(const gbuffer::GBuffer& gb, const scene::Scene& s, const gbuffer::Camera& cam,
                                 bool view_normals = false, double margin = 1e-3) {
   Comparison c;
   const inkwell::PlaneF& depth = gb.planes.at(gbuffer::kDepth);
@@ -52,7 +52,7 @@ Comparison compare_to_reference(const gbuffer::GBuffer& gb, const scene::Scene& 
       if (!r.hit) {
         for (double dx : {-0.05, 0.05})
           for (double dy : {-0.05, 0.05}) {
-            scene::RenderCamera shifted = cam;
+            gbuffer::Camera shifted = cam;
             shifted.cx -= dx, shifted.cy -= dy;
             near_edge = near_edge || inkwell::test::ray_cast(s, shifted, x, y, view_normals).hit;
           }

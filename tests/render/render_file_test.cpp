@@ -137,7 +137,7 @@ TEST(RenderFile, WritesBlenderLayoutThatReadsBackAsTheSamePlanes) {
 
   auto sc = scene::load_scene(r.scene);
   ASSERT_TRUE(sc.ok()) << sc.status().message();
-  auto cam = scene::load_render_camera(r.camera);
+  auto cam = gbuffer::load_camera_json(r.camera, gbuffer::CameraUse::Render);
   ASSERT_TRUE(cam.ok()) << cam.status().message();
   gbuffer::GBuffer direct;
   ASSERT_TRUE(inkwell::gl::render_gbuffer(*inkwell::test::test_context(), *sc, *cam, {}, direct).ok());
@@ -161,13 +161,13 @@ TEST(RenderFile, WritesBlenderLayoutThatReadsBackAsTheSamePlanes) {
   }
   EXPECT_EQ(color.at(0, 0, 3), 0.0f);
 
-  auto side = scene::load_render_camera(rep.camera_output);
+  auto side = gbuffer::load_camera_json(rep.camera_output, gbuffer::CameraUse::Render);
   ASSERT_TRUE(side.ok()) << side.status().message();
   EXPECT_EQ(side->width, 64);
   EXPECT_EQ(side->fx, 50);
   EXPECT_EQ(side->near_clip, cam->near_clip);
   EXPECT_EQ(side->view, cam->view);
-  auto gcam = gbuffer::load_camera_json(rep.camera_output);
+  auto gcam = gbuffer::load_camera_json(rep.camera_output, gbuffer::CameraUse::Normals);
   ASSERT_TRUE(gcam.ok()) << gcam.status().message();
   EXPECT_EQ(gcam->width, 64);
 }

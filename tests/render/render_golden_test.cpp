@@ -55,7 +55,7 @@ TEST_P(RenderGolden, DepthMatchesCyclesWhereTheSameObjectIsHit) {
   INKWELL_REQUIRE_SHARED(exr, "scenes/" + name + "/gbuffer.exr");
   auto sc = scene::load_scene(scene_json);
   ASSERT_TRUE(sc.ok()) << sc.status().message();
-  auto cam = scene::load_render_camera(camera_json);
+  auto cam = gbuffer::load_camera_json(camera_json, gbuffer::CameraUse::Render);
   ASSERT_TRUE(cam.ok()) << cam.status().message();
   inkwell::gl::Context* ctx = inkwell::test::test_context();
   ASSERT_NE(ctx, nullptr);

@@ -19,9 +19,9 @@ namespace inkwell::test {
 using Vec3d = std::array<double, 3>;
 
 /// A pinhole looking down -Z from the origin (view = identity), principal point at the centre.
-inline scene::RenderCamera simple_camera(int w = 64, int h = 48, double f = 50, double near_clip = 0.1,
+inline gbuffer::Camera simple_camera(int w = 64, int h = 48, double f = 50, double near_clip = 0.1,
                                          double far_clip = 100) {
-  scene::RenderCamera c;
+  gbuffer::Camera c;
   c.width = w;
   c.height = h;
   c.fx = c.fy = f;
@@ -140,7 +140,7 @@ struct RefHit {
 
 /// The reference sample at pixel (col, row): nearest triangle in [near, far] along the ray
 /// through the pixel centre; normal in world space unless `view_normals`.
-inline RefHit ray_cast(const scene::Scene& s, const scene::RenderCamera& cam, int col, int row,
+inline RefHit ray_cast(const scene::Scene& s, const gbuffer::Camera& cam, int col, int row,
                        bool view_normals = false) {
   const Vec3d dir{(col + 0.5 - cam.cx) / cam.fx, -(row + 0.5 - cam.cy) / cam.fy, -1.0};
   RefHit best;

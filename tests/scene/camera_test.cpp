@@ -1,5 +1,6 @@
-// RenderCamera: look-at against hand-derived matrices, Blender's camera.json, resizing,
-// validation messages.
+// gbuffer::Camera as a render camera: look-at against hand-derived matrices, Blender's
+// camera.json read for rendering, resizing, validation messages.
+#include <inkwell/gbuffer/camera.h>
 #include <inkwell/scene/scene.h>
 
 #include "scene_test_util.h"
@@ -9,10 +10,11 @@
 
 namespace {
 
-using inkwell::scene::load_render_camera;
-using inkwell::scene::look_at_camera;
-using inkwell::scene::Mat4;
-using inkwell::scene::RenderCamera;
+using inkwell::gbuffer::Camera;
+using inkwell::gbuffer::CameraUse;
+using inkwell::gbuffer::load_camera_json;
+using inkwell::gbuffer::look_at_camera;
+using inkwell::gbuffer::Mat4;
 using inkwell::test::contains;
 using inkwell::test::ScratchDir;
 
@@ -71,29 +73,30 @@ TEST(LookAtCamera, RejectsBadInput) {
   EXPECT_TRUE(contains(clip.status().message(), "far_clip = 1 must be finite and > near_clip = 10")) << clip.status().message();
 }
 
-TEST(RenderCameraValidate, MessagesNameFieldAndValue) {
-  RenderCamera c;
+TEST(CameraValidate, MessagesNameFieldAndValue) {
+  Camera c;
+  c.width = 960, c.height = 540;
   c.fx = c.fy = 500;
   c.cx = 480, c.cy = 270;
   EXPECT_TRUE(validate(c).ok()) << validate(c).message();
-  RenderCamera w = c;
+  Camera w = c;
   w.width = 0;
-  EXPECT_EQ(validate(w).message(), "RenderCamera: width = 0 is outside [1, 16384]");
-  RenderCamera f = c;
+  EXPECT_EQ(validate(w).message(), "Camera: width = 0 is outside [1, 16384]");
+  Camera f = c;
   f.fx = -2;
-  EXPECT_EQ(validate(f).message(), "RenderCamera: fx = -2 px must be finite and > 0");
-  RenderCamera s = c;
+  EXPECT_EQ(validate(f).message(), "Camera: fx = -2 px must be finite and > 0");
+  Camera s = c;
   s.view[0][0] = 2;  // a scaled camera is not rigid
   EXPECT_TRUE(contains(validate(s).message(), "view is not a rigid transform")) << validate(s).message();
-  RenderCamera p = c;
+  Camera p = c;
   p.view[3][2] = 1;
   EXPECT_TRUE(contains(validate(p).message(), "expected (0, 0, 0, 1)")) << validate(p).message();
 }
 
-TEST(RenderCameraResize, ScalesIntrinsicsPerAxis) {
+TEST(CameraResize, ScalesIntrinsicsPerAxis) {
   auto c = look_at_camera({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 90, 960, 540, 0.1, 100);
   ASSERT_TRUE(c.ok());
-  const RenderCamera half = inkwell::scene::resized(*c, 480, 270);
+  const Camera half = inkwell::gbuffer::resized(*c, 480, 270);
   EXPECT_EQ(half.width, 480);
   EXPECT_EQ(half.height, 270);
   EXPECT_NEAR(half.fx, 135, 1e-9);
@@ -101,7 +104,7 @@ TEST(RenderCameraResize, ScalesIntrinsicsPerAxis) {
   EXPECT_NEAR(half.cx, 240, 1e-9);
   EXPECT_NEAR(half.cy, 135, 1e-9);
   // Wider only: fx, cx double, fy, cy stay.
-  const RenderCamera wide = inkwell::scene::resized(*c, 1920, 540);
+  const Camera wide = inkwell::gbuffer::resized(*c, 1920, 540);
   EXPECT_NEAR(wide.fx, 540, 1e-9);
   EXPECT_NEAR(wide.cx, 960, 1e-9);
   EXPECT_NEAR(wide.fy, 270, 1e-9);
@@ -111,7 +114,7 @@ TEST(RenderCameraResize, ScalesIntrinsicsPerAxis) {
 
 TEST(BlenderCameraJson, SuzanneTrio) {
   INKWELL_REQUIRE_SHARED(path, "scenes/suzanne_trio/camera.json");
-  auto c = load_render_camera(path);
+  auto c = load_camera_json(path, CameraUse::Render);
   ASSERT_TRUE(c.ok()) << c.status().message();
   EXPECT_EQ(c->width, 960);
   EXPECT_EQ(c->height, 540);
@@ -135,18 +138,18 @@ TEST(BlenderCameraJson, ErrorsNameFileAndKey) {
   ScratchDir dir;
   const std::string base = R"("resolution": [640, 480], "clip_start": 0.1,
       "view_matrix": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]])";
-  auto no_fx = load_render_camera(
-      dir.write("a.json", "{" + base + R"(, "clip_end": 10, "intrinsics_px": {"fy": 1, "cx": 1, "cy": 1}})"));
+  auto no_fx = load_camera_json(
+      dir.write("a.json", "{" + base + R"(, "clip_end": 10, "intrinsics_px": {"fy": 1, "cx": 1, "cy": 1}})"), CameraUse::Render);
   ASSERT_FALSE(no_fx.ok());
-  EXPECT_EQ(no_fx.status().message(), dir.file("a.json") + ": intrinsics_px.fx: missing");
-  auto bad_res = load_render_camera(dir.write("b.json", R"({"resolution": [640], "intrinsics_px": {}})"));
-  EXPECT_EQ(bad_res.status().message(), dir.file("b.json") + ": resolution: expected 2 numbers (got 1)");
-  auto clip = load_render_camera(dir.write(
-      "c.json", "{" + base + R"(, "intrinsics_px": {"fx": 500, "fy": 500, "cx": 320, "cy": 240}, "clip_end": 0.01})"));
-  EXPECT_TRUE(contains(clip.status().message(), "c.json: RenderCamera: far_clip = 0.01")) << clip.status().message();
-  auto syntax = load_render_camera(dir.write("d.json", "{\"resolution\": [640, 480],,}"));
+  EXPECT_EQ(no_fx.status().message(), dir.file("a.json") + ": key \"intrinsics_px.fx\": missing");
+  auto bad_res = load_camera_json(dir.write("b.json", R"({"resolution": [640], "intrinsics_px": {}})"), CameraUse::Render);
+  EXPECT_EQ(bad_res.status().message(), dir.file("b.json") + ": key \"resolution\": expected [width, height], positive integers (got [640])");
+  auto clip = load_camera_json(dir.write(
+      "c.json", "{" + base + R"(, "intrinsics_px": {"fx": 500, "fy": 500, "cx": 320, "cy": 240}, "clip_end": 0.01})"), CameraUse::Render);
+  EXPECT_TRUE(contains(clip.status().message(), "c.json: Camera: far_clip = 0.01")) << clip.status().message();
+  auto syntax = load_camera_json(dir.write("d.json", "{\"resolution\": [640, 480],,}"), CameraUse::Render);
   EXPECT_TRUE(contains(syntax.status().message(), "d.json: not valid JSON")) << syntax.status().message();
-  auto missing = load_render_camera(dir.file("none.json"));
+  auto missing = load_camera_json(dir.file("none.json"), CameraUse::Render);
   EXPECT_EQ(missing.status().message(), dir.file("none.json") + ": file not found");
 }
 
@@ -156,7 +159,7 @@ TEST(BlenderCameraJson, CameraToWorldAloneIsInverted) {
   const std::string text = R"({"resolution": [640, 480], "clip_start": 0.1, "clip_end": 10,
       "intrinsics_px": {"fx": 500, "fy": 500, "cx": 320, "cy": 240},
       "camera_to_world": [[1,0,0,1],[0,1,0,2],[0,0,1,3],[0,0,0,1]]})";
-  auto c = load_render_camera(dir.write("cam.json", text));
+  auto c = load_camera_json(dir.write("cam.json", text), CameraUse::Render);
   ASSERT_TRUE(c.ok()) << c.status().message();
   expect_matrix(c->view, Mat4{{{1, 0, 0, -1}, {0, 1, 0, -2}, {0, 0, 1, -3}, {0, 0, 0, 1}}}, 1e-12);
 }

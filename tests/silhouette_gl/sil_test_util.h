@@ -52,7 +52,7 @@ inline bool ink_near(const PlaneF& p, int x, int y, int r) {
   return false;
 }
 
-inline gl::SilhouetteResult render(const scene::Scene& s, const scene::RenderCamera& cam,
+inline gl::SilhouetteResult render(const scene::Scene& s, const gbuffer::Camera& cam,
                                    const gl::SilhouetteParams& p) {
   gl::SilhouetteResult r;
   gl::Context* ctx = test_context();

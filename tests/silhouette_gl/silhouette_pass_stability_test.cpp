@@ -8,6 +8,7 @@
 #include "sil_test_util.h"
 
 namespace gl = inkwell::gl;
+namespace gbuffer = inkwell::gbuffer;
 namespace scene = inkwell::scene;
 using namespace inkwell::test;
 using M = gl::SilhouetteMethod;
@@ -39,7 +40,7 @@ TEST(SilhouetteStability, DegenerateTrianglesNoNaN) {
 
 TEST(SilhouetteStability, OpenMeshDrawsBorders) {
   // A quad facing the camera: its 4 sides are borders (silhouettes), its diagonal is nothing.
-  const scene::RenderCamera cam = simple_camera(64, 48, 50);
+  const gbuffer::Camera cam = simple_camera(64, 48, 50);
   const gl::SilhouetteResult r = render(scene_of({quad(-1, 1, -1, 1, -5)}), cam, method(M::ExplicitEdges));
   // The quad spans x in cx +- 10 px, y in cy +- 10 px.
   EXPECT_TRUE(ink_near(r.lines, 32 - 10, 24, 1));

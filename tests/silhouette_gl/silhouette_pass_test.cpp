@@ -12,6 +12,7 @@
 #include "sil_test_util.h"
 
 namespace gl = inkwell::gl;
+namespace gbuffer = inkwell::gbuffer;
 namespace scene = inkwell::scene;
 using namespace inkwell::test;
 using M = gl::SilhouetteMethod;
@@ -22,7 +23,7 @@ constexpr double kD = 5, kR = 1.4, kF = 120;
 const double kPi = 3.14159265358979323846;
 
 scene::Scene sphere_scene() { return scene_of({uv_sphere({0, 0, -kD}, kR, 64, 32, true)}); }
-scene::RenderCamera sphere_camera() { return simple_camera(160, 120, kF); }
+gbuffer::Camera sphere_camera() { return simple_camera(160, 120, kF); }
 double outline_px() { return kF * kR / std::sqrt(kD * kD - kR * kR); }
 
 // Share of 360 points of the analytic circle (radius r + shift) with ink within `tol` px, and
@@ -31,7 +32,7 @@ struct Ring {
   double hit_share = 0;
   size_t interior = 0;
 };
-Ring ring(const inkwell::PlaneF& p, const scene::RenderCamera& cam, double r, double tol, double inner) {
+Ring ring(const inkwell::PlaneF& p, const gbuffer::Camera& cam, double r, double tol, double inner) {
   Ring out;
   int hits = 0;
   for (int k = 0; k < 360; ++k) {
@@ -98,7 +99,7 @@ namespace {
 // Unit cube (half size 1) at the origin seen from a corner: faces +x, +y, +z visible.
 struct CubeView {
   scene::Scene s = scene_of({cube({0, 0, 0}, 1)});
-  scene::RenderCamera cam = *scene::look_at_camera({4.0, 3.0, 5.0}, {0, 0, 0}, {0, 1, 0}, 40, 200, 160, 0.1, 100);
+  gbuffer::Camera cam = *gbuffer::look_at_camera({4.0, 3.0, 5.0}, {0, 0, 0}, {0, 1, 0}, 40, 200, 160, 0.1, 100);
   std::array<double, 2> px(const Vec3d& w) const {
     const Vec3d v = mul_point(cam.view, w);
     return {cam.cx + cam.fx * v[0] / -v[2], cam.cy - cam.fy * v[1] / -v[2]};

@@ -117,7 +117,7 @@ void fur_formulas_hard_points() {
 void fur_pass_hard_meshes() {
   gl::Context* ctx = test::test_context();
   ASSERT_NE(ctx, nullptr);
-  const scene::RenderCamera cam = test::simple_camera(64, 48, 50);
+  const gbuffer::Camera cam = test::simple_camera(64, 48, 50);
   gl::FurPassParams p;
   p.shells = 8;
   p.length = 0.15f;

@@ -161,7 +161,7 @@ void normals_to_view_zero() {
   gb.planes[gbuffer::kNormal] = n;
   ASSERT_TRUE(gbuffer::finalize_gbuffer(gb).ok());
   gbuffer::Camera cam;
-  cam.view_rotation = {{{0, 0, -1}, {0, 1, 0}, {1, 0, 0}}};
+  cam.view = {{{0, 0, -1, 0}, {0, 1, 0, 0}, {1, 0, 0, 0}, {0, 0, 0, 1}}};
   cam.width = 3, cam.height = 1;
   ASSERT_TRUE(gbuffer::normals_to_view(gb, cam).ok());
   const PlaneF& v = gb.planes[gbuffer::kNormal];
@@ -178,7 +178,7 @@ constexpr filters::GBufferFormat kFormats[] = {filters::GBufferFormat::Float32, 
                                                filters::GBufferFormat::Rgba8};
 
 /// Every format: renders, no NaN/Inf in any plane; returns the float32 result.
-gbuffer::GBuffer render_formats(const scene::Scene& s, const scene::RenderCamera& cam, const std::string& what) {
+gbuffer::GBuffer render_formats(const scene::Scene& s, const gbuffer::Camera& cam, const std::string& what) {
   gbuffer::GBuffer first;
   gl::Context* ctx = test::test_context();
   if (!ctx) return first;
@@ -204,7 +204,7 @@ size_t valid_count(const gbuffer::GBuffer& gb) {
 }  // namespace
 
 void gbuffer_pass_hard_meshes() {
-  const scene::RenderCamera cam = test::simple_camera(48, 36, 30);
+  const gbuffer::Camera cam = test::simple_camera(48, 36, 30);
   // NaN / Inf / 1e30 corners are dropped (noted); the quad [-1,1]^2 at z = -3 still covers its
   // 20 x 20 = 400 pixel centres (pinhole: 24 +- 30/3, 18 +- 10) at depth exactly 3 (a constant
   // interpolated view z).
@@ -271,7 +271,7 @@ void gbuffer_pass_winding() {
   // and normals are turned toward the viewer (gbuffer_pass.h), so the winding cannot change a
   // pixel: the same valid mask, and depth and normal within 1e-5 (the reversed corner order only
   // changes the rounding of the interpolation).
-  const scene::RenderCamera cam = test::simple_camera(80, 60, 70);
+  const gbuffer::Camera cam = test::simple_camera(80, 60, 70);
   for (bool smooth : {true, false}) {
     SCOPED_TRACE(smooth ? "smooth" : "flat");
     const scene::TriangleMesh m = test::uv_sphere({0.2, 0.1, -5}, 1.6, 16, 8, smooth);

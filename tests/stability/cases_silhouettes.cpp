@@ -20,7 +20,7 @@ const M kMethods[] = {M::SurfaceAngle, M::BackfaceBias, M::Shell, M::EdgeExpansi
 /// Every method on s: no error, both planes camera-sized, finite, in [0, 1], and {0, 1} only
 /// for the methods that do not anti-alias (all but ImageSpace, silhouette_pass.h). Returns the
 /// results by method.
-std::vector<gl::SilhouetteResult> all_methods(const scene::Scene& s, const scene::RenderCamera& cam,
+std::vector<gl::SilhouetteResult> all_methods(const scene::Scene& s, const gbuffer::Camera& cam,
                                               const std::string& what) {
   std::vector<gl::SilhouetteResult> out;
   gl::Context* ctx = test::test_context();
@@ -58,7 +58,7 @@ bool ink_near(const PlaneF& p, int x, int y, int r) {
 
 void silhouettes_empty_and_outside() {
   // Nothing in view: no method may draw anything (and the camera's size still comes back).
-  const scene::RenderCamera cam = test::simple_camera(64, 48, 50);
+  const gbuffer::Camera cam = test::simple_camera(64, 48, 50);
   for (const auto& [what, s] : std::vector<std::pair<const char*, scene::Scene>>{
            {"empty", scene::Scene{}},
            {"behind and beside", test::scene_of({test::quad(-1, 1, -1, 1, 5), test::quad(50, 60, -1, 1, -3)})}})
@@ -70,7 +70,7 @@ void silhouettes_open_quad_borders() {
   // A quad [-1, 1]^2 at z = -5 seen by simple_camera(64, 48, 50): its sides project to
   // x = 32 +- 50/5 = 22, 42 and y = 24 -+ 10 = 14, 34. Explicit edges and image space ink within
   // 1 px of each side's midpoint and not on the shared diagonal (no border, no crease there).
-  const scene::RenderCamera cam = test::simple_camera(64, 48, 50);
+  const gbuffer::Camera cam = test::simple_camera(64, 48, 50);
   const std::vector<gl::SilhouetteResult> rs = all_methods(test::scene_of({test::quad(-1, 1, -1, 1, -5)}), cam, "quad");
   ASSERT_EQ(rs.size(), std::size(kMethods));
   for (size_t i = 0; i < rs.size(); ++i) {

@@ -191,7 +191,7 @@ void mesh_edges_hard_faces() {
 #ifdef INKWELL_STABILITY_HAVE_GL
 namespace {
 
-gl::ToonResult draw(const scene::Scene& s, const scene::RenderCamera& cam, const gl::ToonPassParams& p) {
+gl::ToonResult draw(const scene::Scene& s, const gbuffer::Camera& cam, const gl::ToonPassParams& p) {
   gl::ToonResult r;
   gl::Context* ctx = test::test_context();
   if (!ctx) return r;
@@ -211,7 +211,7 @@ void toon_pass_ndotl_extremes() {
   scene::Scene s = test::scene_of({test::quad(-20, 20, -20, 20, -4)});
   const Rgb kd{0.5f, 0.5f, 0.5f};
   s.materials = {{"grey", 1, {kd[0], kd[1], kd[2], 1.f}}};
-  const scene::RenderCamera cam = test::simple_camera(16, 12, 10);
+  const gbuffer::Camera cam = test::simple_camera(16, 12, 10);
   gl::ToonPassParams p;
   p.cel.dark_below = 0.3f;
   p.cel.highlight_at = 0.8f;
@@ -257,7 +257,7 @@ void toon_pass_hard_geometry() {
   // corner normals it is shaded at N.L = 0 (toon_pass.h: "zero normals give N.L = 0"), i.e. in the
   // dark band. A point and a collinear sliver, an empty scene, and quads behind the camera or
   // beside the frustum cover no pixel. No NaN anywhere, alpha 1 exactly where valid.
-  const scene::RenderCamera cam = test::simple_camera(48, 36, 30);
+  const gbuffer::Camera cam = test::simple_camera(48, 36, 30);
   scene::TriangleMesh zero = test::quad(-1, 1, -1, 1, -3);
   zero.corner_normals.assign(18, 0.f);
   scene::TriangleMesh degenerate;

@@ -70,7 +70,7 @@ TEST(RenderSilhouettesNode, MasksEqualTheLibraryCallForEveryMethod) {
   auto loaded = inkwell::scene::load_scene(sample("samples/scenes/trio.json"));
   ASSERT_TRUE(loaded.ok()) << loaded.status().message();
   ASSERT_TRUE(loaded->camera.has_value());
-  const inkwell::scene::RenderCamera cam = inkwell::scene::resized(*loaded->camera, 320, 180);
+  const inkwell::gbuffer::Camera cam = inkwell::gbuffer::resized(*loaded->camera, 320, 180);
   auto ctx = gl::create_offscreen_context();
   ASSERT_TRUE(ctx.ok()) << ctx.status().message();
   for (const char* m : {"surface_angle", "backface_bias", "shell", "edge_expansion", "image_space", "explicit_edges"}) {

@@ -15,13 +15,14 @@
 #include "toon_ref.h"
 
 namespace gl = inkwell::gl;
+namespace gbuffer = inkwell::gbuffer;
 namespace scene = inkwell::scene;
 namespace toon = inkwell::toon;
 using inkwell::test::Vec3d;
 
 namespace {
 
-gl::ToonResult render(const scene::Scene& s, const scene::RenderCamera& cam, const gl::ToonPassParams& p) {
+gl::ToonResult render(const scene::Scene& s, const gbuffer::Camera& cam, const gl::ToonPassParams& p) {
   gl::ToonResult r;
   gl::Context* ctx = inkwell::test::test_context();
   if (!ctx) return r;
@@ -60,7 +61,7 @@ int band_of(const float* c, const toon::CelParams& p) {
 TEST(ToonPassStability, NdotLAtExtremesAndThresholdsStaysInBands) {
   // A camera-facing quad: every corner normal is (0, 0, 1), so N.L = L.z everywhere.
   const scene::Scene s = grey(inkwell::test::scene_of({inkwell::test::quad(-20, 20, -20, 20, -4)}));
-  const scene::RenderCamera cam = inkwell::test::simple_camera(16, 12, 10);
+  const gbuffer::Camera cam = inkwell::test::simple_camera(16, 12, 10);
   gl::ToonPassParams p;
   p.cel.dark_below = 0.3f;
   p.cel.highlight_at = 0.8f;
@@ -91,7 +92,7 @@ TEST(ToonPassStability, NdotLAtExtremesAndThresholdsStaysInBands) {
 }
 
 TEST(ToonPassStability, NoNanOnHardGeometry) {
-  const scene::RenderCamera cam = inkwell::test::simple_camera(48, 36, 30);
+  const gbuffer::Camera cam = inkwell::test::simple_camera(48, 36, 30);
   scene::TriangleMesh zero = inkwell::test::quad(-1, 1, -1, 1, -3);
   zero.corner_normals.assign(18, 0.f);  // smooth mesh whose normals are all zero
   scene::TriangleMesh degenerate;
@@ -129,7 +130,7 @@ TEST(ToonPassStability, NoNanOnHardGeometry) {
 
 TEST(ToonPassStability, BandAreasMonotoneInDarkBelow) {
   const scene::Scene s = grey(inkwell::test::scene_of({inkwell::test::uv_sphere({0, 0, -5}, 1.5, 32, 24, true)}));
-  const scene::RenderCamera cam = inkwell::test::simple_camera(64, 64, 60);
+  const gbuffer::Camera cam = inkwell::test::simple_camera(64, 64, 60);
   for (int tones : {1, 2, 3}) {
     long prev_dark = -1, prev_lit = 1L << 40;
     for (float d : {-0.6f, -0.3f, 0.f, 0.2f, 0.5f, 0.8f}) {
@@ -167,7 +168,7 @@ TEST(ToonPassStability, SurfaceAngleMarksRimAndGrazingFaces) {
   scene::Scene s = grey(inkwell::test::scene_of({inkwell::test::uv_sphere({0.8, 0, -5}, 1.2, 48, 32, true),
                                                  inkwell::test::quad(-3, 3, -1.5, 1.5, 0, 2, 1)}));
   s.meshes[1].model = inkwell::test::rigid({0, 1, 0}, -80, {-1.6, 0, -6});
-  const scene::RenderCamera cam = inkwell::test::simple_camera(96, 64, 60);
+  const gbuffer::Camera cam = inkwell::test::simple_camera(96, 64, 60);
   gl::ToonPassParams p;
   p.light = std::array<double, 3>{0, 0, 1};
   p.surface_angle = 0.3f;

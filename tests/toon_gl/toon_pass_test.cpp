@@ -50,7 +50,7 @@ struct Parity {
 
 // Tolerance per channel `tol`; pixels within 1e-3 (barycentric) of an edge, or whose N.L is
 // within 1e-5 of a band threshold, are not compared (counted).
-Parity compare(const gl::ToonResult& r, const scene::Scene& s, const scene::RenderCamera& cam,
+Parity compare(const gl::ToonResult& r, const scene::Scene& s, const gbuffer::Camera& cam,
                const gl::ToonPassParams& p) {
   Parity out;
   for (int y = 0; y < cam.height; ++y) {
@@ -85,7 +85,7 @@ Parity compare(const gl::ToonResult& r, const scene::Scene& s, const scene::Rend
   return out;
 }
 
-gl::ToonResult render(const scene::Scene& s, const scene::RenderCamera& cam, const gl::ToonPassParams& p) {
+gl::ToonResult render(const scene::Scene& s, const gbuffer::Camera& cam, const gl::ToonPassParams& p) {
   gl::ToonResult r;
   gl::Context* ctx = inkwell::test::test_context();
   if (!ctx) return r;
@@ -106,7 +106,7 @@ void report(const char* what, const Parity& q, double tol) {
 
 TEST(ToonPass, CelMatchesCpuAtPixelCentres) {
   const scene::Scene s = test_scene();
-  const scene::RenderCamera cam = inkwell::test::simple_camera(96, 72, 60);
+  const gbuffer::Camera cam = inkwell::test::simple_camera(96, 72, 60);
   for (int tones : {1, 2, 3}) {
     gl::ToonPassParams p = params(gl::ToonShading::Cel);
     p.cel.tones = tones;
@@ -120,7 +120,7 @@ TEST(ToonPass, CelMatchesCpuAtPixelCentres) {
 
 TEST(ToonPass, GoochMatchesCpuAtPixelCentres) {
   const scene::Scene s = test_scene();
-  const scene::RenderCamera cam = inkwell::test::simple_camera(96, 72, 60);
+  const gbuffer::Camera cam = inkwell::test::simple_camera(96, 72, 60);
   for (bool highlight : {false, true}) {
     gl::ToonPassParams p = params(gl::ToonShading::Gooch);
     p.gooch.highlight = highlight;
@@ -135,7 +135,7 @@ TEST(ToonPass, GoochMatchesCpuAtPixelCentres) {
 
 TEST(ToonPass, GBufferPlanesEqualRenderGBuffer) {
   const scene::Scene s = test_scene();
-  const scene::RenderCamera cam = inkwell::test::simple_camera(96, 72, 60);
+  const gbuffer::Camera cam = inkwell::test::simple_camera(96, 72, 60);
   gl::Context* ctx = inkwell::test::test_context();
   ASSERT_NE(ctx, nullptr);
   gbuffer::GBuffer ref;
@@ -176,7 +176,7 @@ TEST(ToonPass, TrioTimings) {
   ASSERT_TRUE(loaded.ok()) << loaded.status().message();
   const scene::Scene& s = *loaded;
   ASSERT_TRUE(s.camera.has_value());
-  const scene::RenderCamera cam = scene::resized(*s.camera, 960, 540);
+  const gbuffer::Camera cam = gbuffer::resized(*s.camera, 960, 540);
   gl::Context* ctx = inkwell::test::test_context();
   ASSERT_NE(ctx, nullptr);
   for (gl::ToonShading sh : {gl::ToonShading::Cel, gl::ToonShading::Gooch}) {

@@ -26,7 +26,7 @@ struct ToonRef {
 
 /// `light` = unit direction toward the light, world space. Corner normals are unit in world
 /// space (tests use rigid or identity model matrices, as the upload normalises them).
-inline ToonRef toon_ray_cast(const scene::Scene& s, const scene::RenderCamera& cam, int col, int row,
+inline ToonRef toon_ray_cast(const scene::Scene& s, const gbuffer::Camera& cam, int col, int row,
                              const Vec3d& light) {
   const Vec3d dir{(col + 0.5 - cam.cx) / cam.fx, -(row + 0.5 - cam.cy) / cam.fy, -1.0};
   ToonRef best;

@@ -40,7 +40,7 @@ Status validate(const RenderRequest& r);
 /// the scene's bounding box (noted); then resized to width x height when those are non-zero
 /// (a changed aspect is noted). Shared by render_file and the render_toon node. Errors name the
 /// file. Defined only in builds with inkwell::gl (INKWELL_HAVE_GL); render_file says so otherwise.
-Expected<scene::RenderCamera> render_camera(const scene::Scene& sc, const std::string& scene_file,
+Expected<gbuffer::Camera> render_camera(const scene::Scene& sc, const std::string& scene_file,
                                             const std::string& camera_json, int width, int height,
                                             std::vector<std::string>& notes);
 

@@ -1,4 +1,5 @@
-// Reading G-buffers from EXR (through OpenImageIO / OpenEXR) and writing images.
+// Reading G-buffers from EXR (through OpenImageIO / OpenEXR), writing them back in Blender's
+// layout (write_gbuffer), and writing images.
 //
 // read: single- and multi-part, scanline and tiled, half/float/uint channels.
 // The output frame is the display window; pixels of a data window that lie
@@ -18,6 +19,7 @@
 // disk is an error naming the file and errno's text, never a truncated "success").
 #pragma once
 
+#include <inkwell/gbuffer/camera.h>
 #include <inkwell/gbuffer/gbuffer.h>
 #include <inkwell/gbuffer/pass_presets.h>
 
@@ -67,6 +69,26 @@ struct ReadParams {
 /// Errors name the file and the channel; a missing requested semantic is an error
 /// (require_semantics message).
 Expected<GBuffer> read_gbuffer(const std::string& path, const ReadParams& p = {});
+
+/// What a renderer records beside the planes write_gbuffer writes (sidecar and EXR header).
+struct GBufferFileInfo {
+  std::string camera_path;         ///< the camera.json sidecar to write
+  std::string format;              ///< render target the planes came through: "float32", "rgba16", "rgba8"
+  std::string renderer;            ///< OpenGL renderer string ("llvmpipe (LLVM 15.0.6, 256 bits)")
+  std::string scene_file;          ///< the scene the planes were rendered from
+  std::vector<std::string> notes;  ///< the render's notes, kept in the sidecar
+};
+
+/// The writer beside read_gbuffer: gb's normal (world space), depth (planar, background 1e10),
+/// object_id and material_id planes and `beauty` (RGBA, premultiplied) as a float32 EXR in
+/// Blender's channel layout (ViewLayer.Combined.RGBA, ViewLayer.Normal.XYZ, ViewLayer.Depth.Z,
+/// ViewLayer.IndexOB.X, ViewLayer.IndexMA.X), which read_gbuffer's blender preset reads back;
+/// `camera` goes to info.camera_path as a camera.json (load_camera_json reads it back) with the
+/// passes, depth convention, renderer and notes. The sidecar is written to a temporary name and
+/// renamed once the EXR is in place, so a failure leaves neither. Usage error if gb lacks a
+/// plane; Input errors as write_image. Cost: 9 float channels of gb's size.
+Status write_gbuffer(const std::string& path, const GBuffer& gb, const PlaneF& beauty, const Camera& camera,
+                     const GBufferFileInfo& info);
 
 /// Decode every channel of every part (for `inkwell info --decode` and the corpus
 /// test): proves the pixel data is readable. Returns the number of values decoded.

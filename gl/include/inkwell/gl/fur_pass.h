@@ -92,7 +92,7 @@ struct FurTimings {
 /// error). Errors: bad params or camera (Usage), unreadable shell images (Input), a size above
 /// ctx.max_size(), GL failures (Internal). Cost: (shells + 1) draws of the mesh, one of the
 /// fins, the same again for the G-buffer; fill ~ shells x covered pixels.
-Status render_fur(Context& ctx, const scene::Scene& scene, const scene::RenderCamera& camera, const FurPassParams& p,
+Status render_fur(Context& ctx, const scene::Scene& scene, const gbuffer::Camera& camera, const FurPassParams& p,
                   FurResult& out, FurTimings* timings = nullptr);
 
 /// The fur formulas evaluated by GLSL on this context, one fragment per case, for parity

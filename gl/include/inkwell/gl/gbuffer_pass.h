@@ -1,4 +1,4 @@
-// The G-buffer pass: rasterises a scene::Scene through a scene::RenderCamera into an ordinary
+// The G-buffer pass: rasterises a scene::Scene through a gbuffer::Camera into an ordinary
 // gbuffer::GBuffer (the planes a renderer's EXR would give), on the GPU through a Context.
 //
 // What comes out (same conventions as Blender's passes, see ../shared/data/scenes/README.md):
@@ -54,7 +54,7 @@ struct GBufferPassTimings {
 /// Render `scene` through `camera` into `out` (replaced; untouched on error). Errors: bad params
 /// or camera (Usage), a size above ctx.max_size() or bad mesh ids (Input), GL failures
 /// (Internal). Cost: O(triangles) on the CPU plus one draw and 2-3 readbacks of width x height.
-Status render_gbuffer(Context& ctx, const scene::Scene& scene, const scene::RenderCamera& camera,
+Status render_gbuffer(Context& ctx, const scene::Scene& scene, const gbuffer::Camera& camera,
                       const GBufferPassParams& p, gbuffer::GBuffer& out, GBufferPassTimings* timings = nullptr);
 
 }  // namespace inkwell::gl

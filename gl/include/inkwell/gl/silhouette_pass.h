@@ -99,7 +99,7 @@ struct SilhouetteTimings {
 /// Errors: bad params or camera (Usage), a size above ctx.max_size(), bad meshes (Input), GL
 /// failures (Internal). Cost: O(T log T) CPU for T triangles (the census), 2 draws, 1 readback;
 /// SurfaceAngle: one toon pass; ImageSpace: one G-buffer pass + detect_ink.
-Status render_silhouettes(Context& ctx, const scene::Scene& scene, const scene::RenderCamera& camera,
+Status render_silhouettes(Context& ctx, const scene::Scene& scene, const gbuffer::Camera& camera,
                           const SilhouetteParams& p, SilhouetteResult& out, SilhouetteTimings* timings = nullptr);
 
 }  // namespace inkwell::gl

@@ -1,4 +1,4 @@
-// The toon forward pass: draws a scene::Scene through a scene::RenderCamera once, shaded with
+// The toon forward pass: draws a scene::Scene through a gbuffer::Camera once, shaded with
 // cel (1-3 tones) or Gooch warm-to-cool shading, and writes in the same draw the G-buffer
 // planes the image-space inks run on.
 //
@@ -73,7 +73,7 @@ struct ToonPassTimings {
 /// Render `scene` shaded into `out` (replaced; untouched on error). Errors: bad params or
 /// camera (Usage), a size above ctx.max_size(), bad mesh ids (Input), GL failures (Internal).
 /// Cost: O(triangles) CPU, one draw, 4 readbacks of width x height RGBA32F/R32UI.
-Status render_toon(Context& ctx, const scene::Scene& scene, const scene::RenderCamera& camera,
+Status render_toon(Context& ctx, const scene::Scene& scene, const gbuffer::Camera& camera,
                    const ToonPassParams& p, ToonResult& out, ToonPassTimings* timings = nullptr);
 
 }  // namespace inkwell::gl

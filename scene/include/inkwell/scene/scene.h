@@ -9,6 +9,7 @@
 // (p_world = model * [x y z 1]^T), as in Blender's camera.json.
 #pragma once
 
+#include <inkwell/gbuffer/camera.h>
 #include <inkwell/gbuffer/status.h>
 #include <inkwell/scene/mesh.h>
 
@@ -19,31 +20,9 @@
 
 namespace inkwell::scene {
 
-using Mat4 = std::array<std::array<double, 4>, 4>;  ///< row-major, column vectors
-Mat4 identity();
-
-/// A pinhole camera in pixels, with the clip range the pass projects with.
-struct RenderCamera {
-  int width = 960, height = 540;     // image size in pixels, [1, 16384]
-  double fx = 0, fy = 0;             // focal lengths in pixels, > 0
-  double cx = 0, cy = 0;             // principal point in pixels (pixel centres at col + 0.5, row 0 = top)
-  double near_clip = 0.1;            // scene units, > 0
-  double far_clip = 1000;            // scene units, > near_clip
-  Mat4 view = identity();            // world -> camera (rigid)
-  std::string source;                // "camera.json", "look-at in scene.json", ...
-};
-Status validate(const RenderCamera& c);
-
-/// look-at camera: eye, target, up in world space; vertical field of view in degrees (0, 180).
-Expected<RenderCamera> look_at_camera(const std::array<double, 3>& eye, const std::array<double, 3>& target,
-                                      const std::array<double, 3>& up, double fov_y_deg, int width, int height,
-                                      double near_clip, double far_clip);
-
-/// Blender's camera.json (resolution, intrinsics_px, view_matrix, clip_start, clip_end).
-Expected<RenderCamera> load_render_camera(const std::string& camera_json);
-
-/// Same camera at another resolution (intrinsics scaled; aspect may change: fx, fy scale apart).
-RenderCamera resized(const RenderCamera& c, int width, int height);
+// Model matrices use the camera's matrix type and layout (<inkwell/gbuffer/camera.h>).
+using gbuffer::Mat4;
+using gbuffer::identity;
 
 struct Material {
   std::string name;
@@ -73,7 +52,7 @@ struct Scene {
   std::vector<MeshInstance> meshes;
   std::vector<Material> materials;   // materials[i].id is what the triangles carry
   std::vector<Light> lights;
-  std::optional<RenderCamera> camera;
+  std::optional<gbuffer::Camera> camera;
   std::vector<std::string> notes;    // assumptions and repairs, for the trace
   size_t triangle_count() const;
 };
