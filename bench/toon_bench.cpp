@@ -27,7 +27,7 @@ int main() {
     std::fprintf(stderr, "%s\n", ctx.status().message().c_str());
     return 1;
   }
-  const scene::RenderCamera cam = scene::resized(*s->camera, 960, 540);
+  const inkwell::gbuffer::Camera cam = inkwell::gbuffer::resized(*s->camera, 960, 540);
   std::printf("renderer: %s; scene %s at 960x540\n", (*ctx)->renderer().c_str(), file.c_str());
   std::printf("%-6s %9s %9s %9s %11s %9s %9s\n", "shade", "triangles", "upload_ms", "draw_ms", "readback_ms",
               "decode_ms", "total_ms");
