@@ -11,7 +11,7 @@
 #include <new>
 #include <sstream>
 
-namespace inkwell::gbuffer::detail {
+namespace inkwell::gbuffer {
 
 namespace {
 // Per-dimension ceilings handed to OpenEXR. They are process-wide (OpenEXR
@@ -24,6 +24,8 @@ constexpr int kMaxImageDimension = 1 << 24;
 constexpr int kMaxTileDimension = 1 << 12;
 }  // namespace
 
+// Set through Imf::Header so that absurd headers fail inside OpenEXR's open instead of
+// allocating (OIIO 2.4 ignores limits:imagesize_MB).
 void install_exr_limits() {
   static std::once_flag once;
   std::call_once(once, [] {
@@ -31,6 +33,8 @@ void install_exr_limits() {
     Imf::Header::setMaxTileSize(kMaxTileDimension, kMaxTileDimension);
   });
 }
+
+namespace detail {
 
 std::string one_line(std::string message) {
   while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
@@ -152,4 +156,5 @@ Expected<OpenExr> open_exr(const std::string& path, const ReadLimits& limits) {
   return exr;
 }
 
-}  // namespace inkwell::gbuffer::detail
+}  // namespace detail
+}  // namespace inkwell::gbuffer

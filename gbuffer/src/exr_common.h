@@ -1,6 +1,6 @@
-// Private helpers shared by the EXR reader, the probe and decode_all: the
-// process-wide OpenEXR limits, path checks, opening through OIIO's EXR plugin
-// only, and turning OIIO error strings / exceptions into one-line Statuses.
+// Private helpers shared by the EXR reader, the probe and decode_all: path checks, opening
+// through OIIO's EXR plugin only, and turning OIIO error strings / exceptions into one-line
+// Statuses. The process-wide OpenEXR limits are public (install_exr_limits, exr_io.h).
 #pragma once
 
 #include <inkwell/gbuffer/exr_io.h>
@@ -15,11 +15,6 @@
 #include <vector>
 
 namespace inkwell::gbuffer::detail {
-
-/// Once per process: Imf::Header::setMaxImageSize / setMaxTileSize, so that
-/// absurd headers fail inside OpenEXR's open instead of allocating (OIIO 2.4
-/// ignores limits:imagesize_MB).
-void install_exr_limits();
 
 /// "no such file", "is a directory", "not an OpenEXR file" (magic number), before OIIO sees it.
 Status check_exr_path(const std::string& path);

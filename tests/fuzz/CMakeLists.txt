@@ -37,7 +37,6 @@ endfunction()
 
 inkwell_add_fuzz(exr_loader MAX_LEN 262144 LABEL gbuffer
                  LIBS inkwell::gbuffer OpenImageIO::OpenImageIO OpenEXR::OpenEXR)
-# It narrows OpenEXR's process-wide limits after gbuffer's private install_exr_limits().
-target_include_directories(fuzz_exr_loader PRIVATE ${PROJECT_SOURCE_DIR}/gbuffer/src)
+# It narrows OpenEXR's process-wide limits after gbuffer::install_exr_limits() (exr_io.h).
 inkwell_add_fuzz(graph_json MAX_LEN 16384 LABEL compositor LIBS inkwell::compositor)
 inkwell_add_fuzz(pass_mapping MAX_LEN 4096 LABEL gbuffer LIBS inkwell::gbuffer)

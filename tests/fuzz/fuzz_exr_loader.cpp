@@ -20,8 +20,6 @@
 
 #include <inkwell/gbuffer/exr_io.h>
 
-#include "exr_common.h"  // gbuffer/src: install_exr_limits, to narrow after it
-
 #include <OpenEXR/ImfHeader.h>
 
 #include <sys/mman.h>
@@ -45,7 +43,7 @@ ReadLimits fuzz_limits() {
 /// inkwell's OpenEXR ceilings first (once per process), then the fuzz run's tighter ones.
 void narrow_exr_limits() {
   static const bool s_done = [] {
-    detail::install_exr_limits();
+    install_exr_limits();
     Imf::Header::setMaxImageSize(2048, 2048);
     Imf::Header::setMaxTileSize(2048, 2048);
     return true;

@@ -50,6 +50,11 @@ struct ExrInfo {
   std::vector<std::string> channel_names() const;
 };
 
+/// Sets OpenEXR's process-wide header limits (above), once per process; every reader here calls
+/// it before opening a file. A host that wants tighter ones (a fuzzer) calls it first, then
+/// narrows Imf::Header::setMaxImageSize / setMaxTileSize itself: no later call widens them again.
+void install_exr_limits();
+
 /// Read the header(s) only. Errors: missing file, not an EXR, damaged header, deep parts, limits.
 /// width/height/display_* describe part 0.
 Expected<ExrInfo> probe_exr(const std::string& path, const ReadLimits& limits = {});
