@@ -1,8 +1,9 @@
 # Golden tests against a real line renderer: the default graph's ink on every scene
 # of ../shared/data/scenes, ONE parameter set for all, scored by
 # ../shared/tools/ink_score.py against Blender Freestyle (F1 within 2 px).
-# Floors: the mean published in the README ("Accuracy") minus 0.01, and a per-scene
-# floor; without ids each public scene must beat the tuned-once Sobel peer.
+# Floors: the mean F1 published for the default parameters over the public scenes minus 0.01
+# (--mean-floor), and a per-scene floor; without ids each public scene must beat the tuned-once
+# Sobel peer.
 add_test(NAME golden.ink_f1.with_ids
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/score_scenes.py $<TARGET_FILE:inkwell>
                  --mode ids --mean-floor 0.972 --scene-floor 0.95)

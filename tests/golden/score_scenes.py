@@ -7,7 +7,7 @@ Blender Freestyle with shared/tools/ink_score.py (F1 within 2 px).
 Prints one line per scene (F1, precision, recall, time of the inkwell run) and the
 mean; exits 1 when a check fails, 77 when the shared data is missing (unless CI=true).
 Checks:
-  ids   (default graph): mean F1 >= --mean-floor (the README's published mean - 0.01),
+  ids   (default graph): mean F1 >= --mean-floor (the published mean F1 - 0.01),
         and every scene >= --scene-floor.
   noids (--set ink.ids=false, the lecture's normal + depth only): every public scene
         beats Blender's compositor Sobel node with one threshold pair tuned over all

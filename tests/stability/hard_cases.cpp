@@ -3,8 +3,8 @@
 // in cases_*.cpp; each runs on the CPU and, where it has a GL side, on the GL driver of this run
 // (ctest runs the binary on llvmpipe and again with GALLIUM_DRIVER=softpipe). A listener prints
 //   stability: <N> cases, <P> passed, <F> failed (driver: <GALLIUM_DRIVER or llvmpipe>)
-// at the end. Promise 2 of the README: no NaN escapes, no crash, CPU and GLSL agree within a
-// stated tolerance.
+// at the end. The robustness promise it checks: no NaN escapes, no crash, CPU and GLSL agree
+// within a stated tolerance.
 #include <gtest/gtest.h>
 
 #include <cstdio>
