@@ -1,8 +1,9 @@
-# Test suite: GoogleTest + CTest. Labels per module and per kind (STYLE.md §7):
-#   modules: gbuffer filters compositor cli install
-#   kinds:   unit error golden sweep corpus
+# Test suite: GoogleTest + CTest. Labels per module and per kind (STYLE.md §7), e.g. ctest -L toon:
+#   modules: gbuffer filters toon fur scene gl render compositor cli install
+#   kinds:   unit error parity golden sweep stability corpus fuzz faults
+#   drivers: llvmpipe softpipe (the GL tests run again under GALLIUM_DRIVER=softpipe)
 # Tests that need ../shared/data look it up through INKWELL_SHARED_DATA; without it
-# they skip (and fail under CI=true), see common/shared_data.h.
+# they skip (and fail under CI=true), see support/include/inkwell/test/shared_data.h.
 find_package(GTest CONFIG REQUIRED)
 include(GoogleTest)
 
@@ -12,7 +13,8 @@ set(INKWELL_TEST_ENV "INKWELL_SHARED_DATA=${INKWELL_SHARED_DATA}"
                      "INKWELL_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
                      "INKWELL_CLI=$<TARGET_FILE:inkwell>")
 
-set(INKWELL_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+# Helpers shared by more than one test folder (<inkwell/test/...>): support/CMakeLists.txt.
+add_subdirectory(support)
 
 # inkwell_add_gtest(<name> [NO_DISCOVER] LABELS <module> <kind>... SOURCES <files>... LIBS <targets>...)
 # NO_DISCOVER: build the binary only; the caller adds whole-binary tests (one process, e.g. per
@@ -20,15 +22,8 @@ set(INKWELL_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 function(inkwell_add_gtest name)
   cmake_parse_arguments(T "NO_DISCOVER" "" "LABELS;SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_include_directories(${name} PRIVATE ${INKWELL_TESTS_DIR}/common)
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} inkwell_test_support GTest::gtest GTest::gtest_main)
   inkwell_target_defaults(${name})
-  # Paths are compiled in (an environment variable of the same name still wins):
-  # gtest_discover_tests does not carry list-valued ENVIRONMENT properties reliably.
-  target_compile_definitions(${name} PRIVATE
-    INKWELL_SHARED_DATA_DEFAULT="${INKWELL_SHARED_DATA}"
-    INKWELL_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}"
-    INKWELL_CLI_DEFAULT="$<TARGET_FILE:inkwell>")
   if(T_NO_DISCOVER)
     return()
   endif()
@@ -43,7 +38,7 @@ endfunction()
 
 file(GLOB INKWELL_TEST_SUBDIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${INKWELL_TEST_SUBDIRS})
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT dir STREQUAL "${CMAKE_CURRENT_SOURCE_DIR}/support")
     add_subdirectory(${dir})
   endif()
 endforeach()

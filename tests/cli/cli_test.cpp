@@ -1,7 +1,7 @@
 // The CLI end to end on the sample G-buffer shipped in samples/ (no ../shared needed):
 // exit codes, one-line errors, outputs, temp-file safety, frame sequences.
-#include "cli_run.h"
-#include "shared_data.h"
+#include <inkwell/test/cli_run.h>
+#include <inkwell/test/shared_data.h>
 
 #include <OpenImageIO/imageio.h>
 

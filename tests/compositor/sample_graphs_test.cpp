@@ -1,5 +1,5 @@
 // Every graph shipped in samples/graphs parses and compiles (samples must not rot).
-#include "shared_data.h"
+#include <inkwell/test/shared_data.h>
 
 #include <inkwell/compositor/evaluate.h>
 

@@ -6,7 +6,7 @@
 // byte as it was, and the input unchanged.
 #include "fault_run.h"
 #include "private_mounts.h"
-#include "scratch_dir.h"
+#include <inkwell/test/scratch_dir.h>
 
 #include <gtest/gtest.h>
 

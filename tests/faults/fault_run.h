@@ -4,7 +4,7 @@
 // and a kill must reach the CLI itself, not a shell in front of it.
 #pragma once
 
-#include "shared_data.h"
+#include <inkwell/test/shared_data.h>
 
 #include <OpenImageIO/imageio.h>
 

@@ -4,7 +4,7 @@
 // two failures by number and file, leave no output or temporary file for them, and touch no
 // input.
 #include "fault_run.h"
-#include "scratch_dir.h"
+#include <inkwell/test/scratch_dir.h>
 
 #include <gtest/gtest.h>
 

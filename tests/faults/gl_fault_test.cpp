@@ -9,7 +9,7 @@
 // CPU backend); the default CPU composite in the same environment must succeed with the same
 // bytes as without it. A huge `render` under RLIMIT_AS is here too: it needs GL.
 #include "fault_run.h"
-#include "scratch_dir.h"
+#include <inkwell/test/scratch_dir.h>
 
 #include <gtest/gtest.h>
 

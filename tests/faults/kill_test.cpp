@@ -11,7 +11,7 @@
 //    evenly from 20 ms to the run's time, and 0 and 10 ms after the first output file opens.
 // Every other kill finds a previous version at every output.
 #include "fault_run.h"
-#include "scratch_dir.h"
+#include <inkwell/test/scratch_dir.h>
 
 #include <gtest/gtest.h>
 

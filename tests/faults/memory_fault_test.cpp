@@ -6,7 +6,7 @@
 // not with a core, and write no output. A 480x270 file of the same layout under the same
 // limit must succeed: the limit itself leaves room for a normal run.
 #include "fault_run.h"
-#include "scratch_dir.h"
+#include <inkwell/test/scratch_dir.h>
 
 #include <gtest/gtest.h>
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "filters_test_util.h"
+#include <inkwell/test/filters_test_util.h>
 
 using inkwell::ErrorKind;
 using inkwell::PlaneF;

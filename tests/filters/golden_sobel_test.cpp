@@ -3,14 +3,14 @@
 //
 // Tolerances:
 // - Normal: values in [-1, 1], responses up to 8; float32 rounding of a 3x3 sum is a
-//   few ulps of 8 (1e-6). Bound 1e-5 (the README measured 1.5e-6 for numpy).
+//   few ulps of 8 (1e-6). Bound 1e-5 (shared/data/scenes/README.md measured 1.5e-6 for numpy).
 // - Depth: both sides sum six products in float32 (in different orders), so the error
 //   scales with the size of the terms, not of the result: a small gradient between
-//   large depths loses digits to cancellation (README: ~0.5 % relative on small
+//   large depths loses digits to cancellation (scenes/README.md: ~0.5 % relative on small
 //   values). The terms are bounded by sum|w| * M = 8M, M = max |d| over the 3x3
 //   neighbourhood (replicated at the border). Allow 32 float roundings of that:
 //   |diff| <= 32 * 2^-24 * 8M = 1.5e-5 * M. The same bound holds next to the 1e10
-//   background (M = 1e10: 1.5e5 vs the README's few-ulp 8e3), so it is checked on
+//   background (M = 1e10: 1.5e5 vs scenes/README.md's few-ulp 8e3), so it is checked on
 //   every pixel; the maximum is also reported separately for pixels whose
 //   neighbourhood holds no background, which is the figure that matters.
 #include <inkwell/filters/sobel.h>
@@ -20,8 +20,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "exr_test_read.h"
-#include "shared_data.h"
+#include <inkwell/test/exr_test_read.h>
+#include <inkwell/test/shared_data.h>
 
 using inkwell::PlaneF;
 

@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "filters_test_util.h"
-#include "ink_scene_read.h"
+#include <inkwell/test/filters_test_util.h>
+#include <inkwell/test/ink_scene_read.h>
 
 using inkwell::PlaneF;
 using inkwell::filters::EdgeType;

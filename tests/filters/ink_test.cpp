@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "filters_test_util.h"
+#include <inkwell/test/filters_test_util.h>
 
 using inkwell::Mask;
 using inkwell::PlaneF;

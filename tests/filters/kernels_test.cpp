@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "filters_test_util.h"
+#include <inkwell/test/filters_test_util.h>
 
 using inkwell::PlaneF;
 using inkwell::filters::KernelKind;

@@ -4,9 +4,9 @@
 // without shared data (a failure under CI=true).
 #include <inkwell/filters/packed_format.h>
 
-#include "exr_test_read.h"
+#include <inkwell/test/exr_test_read.h>
 #include "packed_format_test_util.h"
-#include "shared_data.h"
+#include <inkwell/test/shared_data.h>
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // normal and depth codecs against the bounds of packed_format_test_util.h.
 #include <inkwell/filters/packed_format.h>
 
-#include "filters_test_util.h"
+#include <inkwell/test/filters_test_util.h>
 #include "packed_format_test_util.h"
 
 #include <gtest/gtest.h>

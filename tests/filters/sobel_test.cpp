@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "filters_test_util.h"
+#include <inkwell/test/filters_test_util.h>
 
 using inkwell::PlaneF;
 using inkwell::filters::KernelKind;

@@ -4,7 +4,7 @@
 // This guards the lanes, tails and strides. It would not see a one-ulp change in a filter sum
 // (the classifiers' margins keep such a change from flipping a pixel, by design): that the sums
 // round alike rests on the build (-ffp-contract=off, no reassociation).
-#include "filters_test_util.h"
+#include <inkwell/test/filters_test_util.h>
 
 #include <inkwell/filters/vector_isa.h>
 

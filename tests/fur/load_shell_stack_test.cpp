@@ -2,7 +2,7 @@
 // expected texel is a known byte / 255), an EXR with associated alpha, and the errors.
 #include <inkwell/fur/fur_textures.h>
 
-#include "scratch_dir.h"
+#include <inkwell/test/scratch_dir.h>
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>

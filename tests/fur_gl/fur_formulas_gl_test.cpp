@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "../gl/gl_test_context.h"
+#include <inkwell/test/gl_test_context.h>
 
 namespace gl = inkwell::gl;
 namespace fur = inkwell::fur;

@@ -11,8 +11,8 @@
 #include <filesystem>
 #include <string>
 
-#include "../cli/cli_run.h"
-#include "scratch_dir.h"
+#include <inkwell/test/cli_run.h>
+#include <inkwell/test/scratch_dir.h>
 
 namespace compositor = inkwell::compositor;
 
@@ -76,7 +76,7 @@ TEST(FurNode, GBufferLayersOnlyWhenSomethingReadsThem) {
 }
 
 TEST(FurNode, CliRendersTheFurSampleInOneCommand) {
-  // Run from the repository root, as the README says: the sample's paths are relative to it.
+  // Run from the repository root, as a user runs the samples: the sample's paths are relative to it.
   inkwell::test::ScratchDir dir;
   const auto r = inkwell::test::run_cli("render samples/fur_bunny.json -o '" + dir.file("fur.png") +
                                             "' --set toon.width=320 --set toon.height=180 --set fur.width=320 "

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "../gl/gl_test_context.h"
-#include "../render/render_test_util.h"
+#include <inkwell/test/gl_test_context.h>
+#include <inkwell/test/render_test_util.h>
 
 namespace gl = inkwell::gl;
 namespace scene = inkwell::scene;

@@ -2,7 +2,7 @@
 // OIIO directly) for synthetic files with chosen parts, windows and types.
 #pragma once
 
-#include "scratch_dir.h"
+#include <inkwell/test/scratch_dir.h>
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>

@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "shared_data.h"
+#include <inkwell/test/shared_data.h>
 
 using namespace inkwell;
 using namespace inkwell::gbuffer;
@@ -51,7 +51,7 @@ TEST(ExrReal, BunnyBlenderPresetAndBackgroundCount) {
     EXPECT_EQ(actual_background, expected_background) << scene;
     EXPECT_EQ(mismatches, 0u) << scene;
     if (std::string(scene).find("far") != std::string::npos) {
-      EXPECT_GT(expected_background, static_cast<size_t>(gb->width) * gb->height * 9 / 10);  // README: 98 %
+      EXPECT_GT(expected_background, static_cast<size_t>(gb->width) * gb->height * 9 / 10);  // scenes/README.md: 98 %
     }
   }
 }

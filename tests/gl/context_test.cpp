@@ -12,7 +12,7 @@
 #include <limits>
 #include <string>
 
-#include "gl_test_context.h"
+#include <inkwell/test/gl_test_context.h>
 
 using inkwell::ErrorKind;
 using inkwell::PlaneF;

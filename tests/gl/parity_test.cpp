@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "gl_parity_util.h"
-#include "gl_test_context.h"
+#include <inkwell/test/gl_test_context.h>
 
 using inkwell::PlaneF;
 namespace filters = inkwell::filters;

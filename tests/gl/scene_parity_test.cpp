@@ -11,10 +11,10 @@
 #include <cstdio>
 #include <string>
 
-#include "../filters/exr_test_read.h"
+#include <inkwell/test/exr_test_read.h>
 #include "gl_parity_util.h"
-#include "gl_test_context.h"
-#include "shared_data.h"
+#include <inkwell/test/gl_test_context.h>
+#include <inkwell/test/shared_data.h>
 
 using inkwell::PlaneF;
 namespace filters = inkwell::filters;

@@ -11,8 +11,8 @@
 #include <filesystem>
 #include <string>
 
-#include "../cli/cli_run.h"
-#include "shared_data.h"
+#include <inkwell/test/cli_run.h>
+#include <inkwell/test/shared_data.h>
 
 namespace compositor = inkwell::compositor;
 

@@ -16,6 +16,7 @@
 
 #include <inkwell/filters/ink.h>
 #include <inkwell/gl/context.h>
+#include <inkwell/test/gl_test_context.h>
 
 #include <gtest/gtest.h>
 
@@ -39,17 +40,11 @@ constexpr double kScaledFarShare = 0.05;
 /// without GL_ARB_gpu_shader_fp64 stops at 3.3 in Mesa, softpipe too). nullptr + a failure
 /// when none can be made: the GL module was built, so no silent skip.
 inline gl::Context* ink_test_context() {
-  static std::unique_ptr<gl::Context> ctx = [] {
+  static const std::unique_ptr<gl::Context> ctx = [] {
     gl::ContextParams p;
     p.major = 3;
     p.minor = 3;
-    auto c = gl::create_offscreen_context(p);
-    if (!c) {
-      std::fprintf(stderr, "%s\n", c.status().message().c_str());
-      return std::unique_ptr<gl::Context>();
-    }
-    std::printf("[gl] %s | %s\n", (*c)->renderer().c_str(), (*c)->version().c_str());
-    return std::move(*c);
+    return open_test_context(p);
   }();
   if (!ctx) ADD_FAILURE() << "no OpenGL context";
   return ctx.get();

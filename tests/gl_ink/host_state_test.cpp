@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "../filters/filters_test_util.h"
+#include <inkwell/test/filters_test_util.h>
 #include "host_gl.h"
 
 namespace filters = inkwell::filters;

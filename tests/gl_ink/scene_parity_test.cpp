@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "../filters/ink_scene_read.h"
+#include <inkwell/test/ink_scene_read.h>
 #include "gl_ink_test_util.h"
 
 namespace filters = inkwell::filters;

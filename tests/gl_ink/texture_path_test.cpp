@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "../filters/filters_test_util.h"
-#include "../filters/ink_scene_read.h"
+#include <inkwell/test/filters_test_util.h>
+#include <inkwell/test/ink_scene_read.h>
 #include "gl_ink_test_util.h"
 #include "host_gl.h"
 

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <limits>
 
-#include "../gl/gl_test_context.h"
-#include "render_test_util.h"
+#include <inkwell/test/gl_test_context.h>
+#include <inkwell/test/render_test_util.h>
 
 namespace gl = inkwell::gl;
 namespace gbuffer = inkwell::gbuffer;

@@ -10,8 +10,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "../gl/gl_test_context.h"
-#include "render_test_util.h"
+#include <inkwell/test/gl_test_context.h>
+#include <inkwell/test/render_test_util.h>
 
 namespace gl = inkwell::gl;
 namespace gbuffer = inkwell::gbuffer;

@@ -16,9 +16,9 @@
 #include <string>
 #include <sys/wait.h>
 
-#include "../gl/gl_test_context.h"
-#include "render_test_util.h"
-#include "shared_data.h"
+#include <inkwell/test/gl_test_context.h>
+#include <inkwell/test/render_test_util.h>
+#include <inkwell/test/shared_data.h>
 
 namespace fs = std::filesystem;
 namespace compositor = inkwell::compositor;

@@ -24,8 +24,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "../gl/gl_test_context.h"
-#include "shared_data.h"
+#include <inkwell/test/gl_test_context.h>
+#include <inkwell/test/shared_data.h>
 
 namespace gbuffer = inkwell::gbuffer;
 namespace scene = inkwell::scene;

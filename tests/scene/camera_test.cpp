@@ -3,7 +3,7 @@
 #include <inkwell/scene/scene.h>
 
 #include "scene_test_util.h"
-#include "shared_data.h"
+#include <inkwell/test/shared_data.h>
 
 #include <cmath>
 

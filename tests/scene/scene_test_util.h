@@ -1,7 +1,7 @@
 // Test helpers for the scene module: a scratch folder per test and text files in it.
 #pragma once
 
-#include "scratch_dir.h"
+#include <inkwell/test/scratch_dir.h>
 
 #include <gtest/gtest.h>
 

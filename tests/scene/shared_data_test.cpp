@@ -4,7 +4,7 @@
 // numbers taken from the loader.
 #include <inkwell/scene/scene.h>
 
-#include "shared_data.h"
+#include <inkwell/test/shared_data.h>
 
 #include <nlohmann/json.hpp>
 

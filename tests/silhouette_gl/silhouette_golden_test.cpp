@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "shared_data.h"
+#include <inkwell/test/shared_data.h>
 #include "sil_test_util.h"
 
 namespace gl = inkwell::gl;

@@ -15,7 +15,7 @@
 #ifdef INKWELL_STABILITY_HAVE_GL
 #include <inkwell/gl/fur_pass.h>
 
-#include "../render/render_test_util.h"
+#include <inkwell/test/render_test_util.h>
 #endif
 
 namespace inkwell::stability {

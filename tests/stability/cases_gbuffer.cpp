@@ -10,13 +10,13 @@
 #include <vector>
 
 #include "hard_case.h"
-#include "scratch_dir.h"
+#include <inkwell/test/scratch_dir.h>
 #include "stability_util.h"
 
 #ifdef INKWELL_STABILITY_HAVE_GL
 #include <inkwell/gl/gbuffer_pass.h>
 
-#include "../render/render_test_util.h"
+#include <inkwell/test/render_test_util.h>
 #endif
 
 namespace inkwell::stability {

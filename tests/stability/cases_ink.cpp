@@ -1,6 +1,7 @@
 // The ink detector's hard cases: each input goes through filters::detect_ink and, in GL builds,
 // gl::detect_ink_gl (ink_everywhere): both must give clean masks, satisfy the analytic
-// expectation, and agree within kInkCoverageTol.
+// expectation, and agree within kInkCoverageTol. The inputs shared with tests/filters and
+// tests/gl_ink come from their one table (<inkwell/test/ink_hard_cases.h>).
 #include <inkwell/gbuffer/exr_io.h>
 
 #include <algorithm>
@@ -8,7 +9,7 @@
 #include <vector>
 
 #include "hard_case.h"
-#include "shared_data.h"
+#include <inkwell/test/shared_data.h>
 #include "stability_util.h"
 
 namespace inkwell::stability {
@@ -19,50 +20,21 @@ using filters::GBufferFormat;
 using filters::InkMasks;
 using filters::InkParams;
 using filters::KernelKind;
-
-const KernelKind kKinds[] = {KernelKind::Sobel3, KernelKind::Sobel5, KernelKind::Scharr3, KernelKind::Prewitt3};
-const GBufferFormat kFormats[] = {GBufferFormat::Float32, GBufferFormat::Rgba16, GBufferFormat::Rgba8};
-constexpr EdgeType kTypes[] = {EdgeType::Silhouette, EdgeType::Border, EdgeType::Crease, EdgeType::Material,
-                               EdgeType::Object};
+using test::ink_hard_cases;
+using test::ink_only;
+using test::InkHard;
+using test::InkHardCase;
 
 /// Every kernel x format of `base`, through ink_everywhere.
 void all_settings(const gbuffer::GBuffer& gb, const std::string& what, const InkCheck& check = {},
                   InkParams base = {}) {
-  for (KernelKind k : kKinds)
-    for (GBufferFormat f : kFormats) {
-      InkParams p = base;
-      p.kernel = k;
-      p.format = f;
-      ink_everywhere(gb, p, what + " " + filters::to_string(k) + " " + filters::to_string(f), check);
-    }
+  test::for_each_kernel_and_format(base, [&](const InkParams& p) {
+    ink_everywhere(gb, p, test::setting_label(what, p), check);
+  });
 }
 
-InkParams only(std::initializer_list<EdgeType> on) {
-  InkParams p;
-  p.silhouette = p.border = p.crease = p.material = p.object = false;
-  for (EdgeType t : on) {
-    if (t == EdgeType::Silhouette) p.silhouette = true;
-    if (t == EdgeType::Border) p.border = true;
-    if (t == EdgeType::Crease) p.crease = true;
-    if (t == EdgeType::Material) p.material = true;
-    if (t == EdgeType::Object) p.object = true;
-  }
-  return p;
-}
-
-/// A 20x16 surface, depth 2 | 2.4, normals (0,0,1) | (1,0,0), with a 6x6 hole of background `bg`.
-gbuffer::GBuffer with_hole(float bg) {
-  const int w = 20, h = 16;
-  PlaneF depth(w, h, 1, 2.f), normal = constant_normals(w, h, 0, 0, 1);
-  for (int y = 0; y < h; ++y)
-    for (int x = w / 2; x < w; ++x) depth.at(x, y) = 2.4f, normal.at(x, y, 0) = 1.f, normal.at(x, y, 2) = 0.f;
-  for (int y = 5; y < 11; ++y)
-    for (int x = 7; x < 13; ++x) {
-      depth.at(x, y) = bg;
-      for (int c = 0; c < 3; ++c) normal.at(x, y, c) = std::isnan(bg) ? kNaN : 0.f;
-    }
-  return finalized(w, h, depth, normal);
-}
+/// Every kernel x format of a table row (its parameters as the base).
+void all_settings(const InkHardCase& c, const InkCheck& check = {}) { all_settings(c.gb, c.name, check, c.params); }
 
 /// The w x h window at (x, y) of every plane and the valid mask.
 gbuffer::GBuffer crop(const gbuffer::GBuffer& gb, int x0, int y0, int w, int h) {
@@ -85,23 +57,24 @@ gbuffer::GBuffer crop(const gbuffer::GBuffer& gb, int x0, int y0, int w, int h) 
 
 void ink_background_values() {
   InkMasks want;
-  ASSERT_TRUE(filters::detect_ink(with_hole(1e10f), want).ok());
+  ASSERT_TRUE(filters::detect_ink(test::background_hole(1e10f), want).ok());
   ASSERT_GT(count_on(lines_of(want, EdgeType::Silhouette)), 0u) << "the hole's rim is a silhouette";
-  for (float bg : {1e10f, 1e30f, std::numeric_limits<float>::max(), kInf, -kInf, kNaN}) {
-    const gbuffer::GBuffer gb = with_hole(bg);
-    ASSERT_EQ(non_finite(gb), 0u);
-    all_settings(gb, "background " + std::to_string(bg));
+  // Backgrounds 1e10, 1e30, FLT_MAX, +-inf, NaN.
+  for (const InkHardCase& c : ink_hard_cases(InkHard::BackgroundDepthLargeInfiniteOrNaN)) {
+    ASSERT_EQ(non_finite(c.gb), 0u);
+    all_settings(c);
     // Background never enters a filter: every line type equals the 1e10 hole's (default params).
     InkMasks m;
-    ASSERT_TRUE(filters::detect_ink(gb, m).ok());
-    for (EdgeType t : kTypes)
-      EXPECT_EQ(plane_diff(lines_of(m, t), lines_of(want, t)), "") << bg << " " << filters::to_string(t);
+    ASSERT_TRUE(filters::detect_ink(c.gb, m).ok());
+    for (EdgeType t : test::all_edge_types())
+      EXPECT_EQ(plane_diff(lines_of(m, t), lines_of(want, t)), "") << c.name << " " << filters::to_string(t);
   }
 }
 
 void ink_all_background() {
-  const gbuffer::GBuffer gb = finalized(12, 9, PlaneF(12, 9, 1, 1e10f), PlaneF(12, 9, 3, 0.f));
-  all_settings(gb, "all background", [](const InkMasks& m, const std::string&) {
+  const InkHardCase c = ink_hard_cases(InkHard::AllBackgroundAndAllSurface).at(0);
+  ASSERT_EQ(c.name, "all background");
+  all_settings(c, [](const InkMasks& m, const std::string&) {
     EXPECT_EQ(count_on(m.coverage), 0u);
     EXPECT_EQ(*std::max_element(m.coverage.data.begin(), m.coverage.data.end()), 0.f);
   });
@@ -154,8 +127,8 @@ void ink_crease_threshold() {
     for (int y = 0; y < h; ++y)
       for (int x = 12; x < w; ++x) normal.at(x, y, 0) = float(std::sin(a)), normal.at(x, y, 2) = float(std::cos(a));
     const gbuffer::GBuffer gb = finalized(w, h, PlaneF(w, h, 1, 3.f), normal);
-    for (KernelKind k : kKinds) {
-      InkParams p = only({EdgeType::Crease});
+    for (KernelKind k : test::all_kinds()) {
+      InkParams p = ink_only({EdgeType::Crease});
       p.kernel = k;
       ink_everywhere(gb, p, std::to_string(deg) + " deg " + filters::to_string(k),
                      [&](const InkMasks& m, const std::string&) {
@@ -169,17 +142,14 @@ void ink_half_float_normals() {
   // 0.5774 rounded to half: 0.5774 * 2048 = 1182.5... -> 1183 / 2048 = 0.57763671875 (10-bit
   // mantissa, exponent -1); N.N = 3 c^2 = 1.000977 > 1. The angle to (0,0,1) is acos(c / (sqrt3 c))
   // = acos(1/sqrt3) = 54.7356 deg whatever c: a crease at crease_deg 50, none at 60, no NaN.
-  const float c = 1183.f / 2048.f;
+  const gbuffer::GBuffer gb = test::half_float_normals();
+  const float c = gb.find(gbuffer::kNormal)->at(gb.width - 1, 0, 0);
+  ASSERT_EQ(c, 1183.f / 2048.f);
   ASSERT_GT(3.0 * c * c, 1.0);
-  const int w = 16, h = 8;
-  PlaneF normal = constant_normals(w, h, 0, 0, 1);
-  for (int y = 0; y < h; ++y)
-    for (int x = w / 2; x < w; ++x)
-      for (int k = 0; k < 3; ++k) normal.at(x, y, k) = c;
-  const gbuffer::GBuffer gb = finalized(w, h, PlaneF(w, h, 1, 3.f), normal);
-  all_settings(gb, "half normals");
+  const int h = gb.height;
+  for (const InkHardCase& row : ink_hard_cases(InkHard::HalfFloatNormalsLongerThanOne)) all_settings(row);
   for (float deg : {50.f, 60.f}) {
-    InkParams p = only({EdgeType::Crease});
+    InkParams p = ink_only({EdgeType::Crease});
     p.crease_span_px = 1;
     p.crease_deg = deg;
     ink_everywhere(gb, p, "half normals crease_deg " + std::to_string(deg), [&](const InkMasks& m, const std::string&) {
@@ -189,43 +159,23 @@ void ink_half_float_normals() {
 }
 
 void ink_zero_nan_long_normals() {
-  const int w = 16, h = 8;
-  PlaneF unit = constant_normals(w, h, 0, 0, 1);
-  for (int y = 0; y < h; ++y)
-    for (int x = w / 2; x < w; ++x) unit.at(x, y, 0) = 1.f, unit.at(x, y, 2) = 0.f;
-  PlaneF broken = unit, long3 = unit;
-  for (int y = 0; y < h; ++y) {
-    for (int k = 0; k < 3; ++k) broken.at(3, y, k) = 0.f;
-    broken.at(11, y, 1) = kNaN;  // the reader zeroes the whole vector
-  }
-  for (float& v : long3.data) v *= 3.f;
-  const gbuffer::GBuffer gb_broken = finalized(w, h, PlaneF(w, h, 1, 3.f), broken);
-  EXPECT_EQ(gb_broken.find(gbuffer::kNormal)->at(11, 2, 1), 0.f);
-  all_settings(gb_broken, "zero / NaN normals");
+  // Rows: a zero column and a NaN one (the reader zeroes the whole vector), and length-3 normals.
+  EXPECT_EQ(test::turn_normals(1.f, true).find(gbuffer::kNormal)->at(11, 2, 1), 0.f);
+  for (const InkHardCase& c : ink_hard_cases(InkHard::ZeroNaNAndUnnormalizedNormals)) all_settings(c);
   // The crease test compares cosines A.B < cos(t)|A||B|: invariant under scaling the normals.
   InkMasks want;
-  ASSERT_TRUE(filters::detect_ink(finalized(w, h, PlaneF(w, h, 1, 3.f), unit), want).ok());
+  ASSERT_TRUE(filters::detect_ink(test::turn_normals(1.f, false), want).ok());
   ASSERT_GT(count_on(lines_of(want, EdgeType::Crease)), 0u);
-  all_settings(finalized(w, h, PlaneF(w, h, 1, 3.f), long3), "length-3 normals");
   InkMasks got;
-  ASSERT_TRUE(filters::detect_ink(finalized(w, h, PlaneF(w, h, 1, 3.f), long3), got).ok());
+  ASSERT_TRUE(filters::detect_ink(test::turn_normals(3.f, false), got).ok());
   EXPECT_EQ(plane_diff(lines_of(got, EdgeType::Crease), lines_of(want, EdgeType::Crease)), "");
 }
 
 void ink_tiny_images() {
-  // A depth step and a 90 deg normal step along the long side, background at the far end.
-  for (auto [w, h] : {std::pair{1, 1}, std::pair{1, 9}, std::pair{9, 1}, std::pair{2, 1}, std::pair{1, 2},
-                      std::pair{1, 40}, std::pair{40, 1}}) {
-    const int len = std::max(w, h);
-    PlaneF depth(w, h, 1, 1.f), normal = constant_normals(w, h, 0, 0, 1);
-    for (int i = len / 2; i < len && len > 1; ++i) {
-      const int x = w > 1 ? i : 0, y = w > 1 ? 0 : i;
-      depth.at(x, y) = i > 3 * len / 4 ? 3.f : 1.5f;
-      normal.at(x, y, 0) = 1.f, normal.at(x, y, 2) = 0.f;
-    }
-    if (len > 3) depth.at(w - 1, h - 1) = 1e10f;
-    const gbuffer::GBuffer gb = finalized(w, h, depth, normal);
-    all_settings(gb, std::to_string(w) + "x" + std::to_string(h), [&](const InkMasks& m, const std::string&) {
+  // 1x1 .. 40x1: a depth step and a 90 deg normal step along the long side, background at the far end.
+  for (const InkHardCase& c : ink_hard_cases(InkHard::DegenerateSizes)) {
+    const int len = std::max(c.gb.width, c.gb.height);
+    all_settings(c, [&](const InkMasks& m, const std::string&) {
       // 1x1: no neighbour, nothing to compare, no ink. Longer: the surface pixel next to the
       // background is a silhouette (ink.h: "a surface pixel next to background").
       if (len == 1) {
@@ -287,42 +237,34 @@ void ink_id_steps() {
 void ink_extreme_depths() {
   // 1/z or its second difference may overflow float: a clean Input error starting "ink: " from
   // both backends alike, or clean masks; never a NaN.
-  for (auto [a, b] : {std::pair{1e-30f, 2e-30f}, std::pair{1e-38f, 1.f}, std::pair{1e8f, 9e8f}}) {
-    PlaneF depth(8, 8, 1, a);
-    for (int y = 0; y < 8; ++y)
-      for (int x = 4; x < 8; ++x) depth.at(x, y) = b;
-    const gbuffer::GBuffer gb = finalized(8, 8, depth, constant_normals(8, 8, 0, 0, 1));
-    for (KernelKind k : kKinds)
-      for (GBufferFormat f : kFormats) {
-        InkParams p;
-        p.kernel = k;
-        p.format = f;
-        const std::string what =
-            std::to_string(a) + " | " + std::to_string(b) + " " + filters::to_string(k) + " " + filters::to_string(f);
-        SCOPED_TRACE(what);
-        InkMasks cpu;
-        const Status c = filters::detect_ink(gb, cpu, p);
+  // Depths 1e-30 | 2e-30, 1e-38 | 1, 1e8 | 9e8 on 8x8.
+  for (const InkHardCase& row : ink_hard_cases(InkHard::ExtremeFiniteDepths)) {
+    const gbuffer::GBuffer& gb = row.gb;
+    test::for_each_kernel_and_format(row.params, [&](const InkParams& p) {
+      SCOPED_TRACE(test::setting_label(row.name, p));
+      InkMasks cpu;
+      const Status c = filters::detect_ink(gb, cpu, p);
 #ifdef INKWELL_STABILITY_HAVE_GL
-        InkMasks glm;
-        gl::Context* ctx = test::test_context();
-        ASSERT_NE(ctx, nullptr);
-        const Status g = gl::detect_ink_gl(*ctx, gb, glm, p);
-        ASSERT_EQ(c.ok(), g.ok()) << "cpu: " << c.message() << " | gl: " << g.message();
-        if (g.ok()) {
-          EXPECT_EQ(mask_problems(glm, 8, 8), "");
-          EXPECT_EQ(ink_parity(cpu, glm), "");
-        } else {
-          EXPECT_EQ(g.kind(), ErrorKind::Input);
-          EXPECT_EQ(g.message().rfind("ink: ", 0), 0u) << g.message();
-        }
-#endif
-        if (c.ok()) {
-          EXPECT_EQ(mask_problems(cpu, 8, 8), "");
-        } else {
-          EXPECT_EQ(c.kind(), ErrorKind::Input);
-          EXPECT_EQ(c.message().rfind("ink: ", 0), 0u) << c.message();
-        }
+      InkMasks glm;
+      gl::Context* ctx = test::test_context();
+      ASSERT_NE(ctx, nullptr);
+      const Status g = gl::detect_ink_gl(*ctx, gb, glm, p);
+      ASSERT_EQ(c.ok(), g.ok()) << "cpu: " << c.message() << " | gl: " << g.message();
+      if (g.ok()) {
+        EXPECT_EQ(mask_problems(glm, 8, 8), "");
+        EXPECT_EQ(ink_parity(cpu, glm), "");
+      } else {
+        EXPECT_EQ(g.kind(), ErrorKind::Input);
+        EXPECT_EQ(g.message().rfind("ink: ", 0), 0u) << g.message();
       }
+#endif
+      if (c.ok()) {
+        EXPECT_EQ(mask_problems(cpu, 8, 8), "");
+      } else {
+        EXPECT_EQ(c.kind(), ErrorKind::Input);
+        EXPECT_EQ(c.message().rfind("ink: ", 0), 0u) << c.message();
+      }
+    });
   }
 }
 
@@ -354,13 +296,10 @@ void ink_openexr_test_images() {
     ASSERT_EQ(non_finite(*gb), 0u);
     const gbuffer::GBuffer window = im.w ? crop(*gb, im.x, im.y, im.w, im.h) : *gb;
     std::vector<InkParams> settings;
-    for (KernelKind k : kKinds)
-      for (GBufferFormat f : kFormats) {
-        InkParams p;
-        p.kernel = k;
-        p.format = f;
-        if (im.all_settings || (k == KernelKind::Sobel3 && f != GBufferFormat::Rgba16)) settings.push_back(p);
-      }
+    test::for_each_kernel_and_format({}, [&](const InkParams& p) {
+      if (im.all_settings || (p.kernel == KernelKind::Sobel3 && p.format != GBufferFormat::Rgba16))
+        settings.push_back(p);
+    });
     for (const InkParams& p : settings) {
       SCOPED_TRACE(std::string(filters::to_string(p.kernel)) + " " + filters::to_string(p.format));
       const bool on_gl = p.kernel == KernelKind::Sobel3 &&

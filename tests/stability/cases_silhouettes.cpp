@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <iterator>
 
-#include "../render/render_test_util.h"
+#include <inkwell/test/render_test_util.h>
 #include "hard_case.h"
 #include "stability_util.h"
 

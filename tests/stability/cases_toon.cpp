@@ -16,7 +16,7 @@
 #ifdef INKWELL_STABILITY_HAVE_GL
 #include <inkwell/gl/toon_pass.h>
 
-#include "../render/render_test_util.h"
+#include <inkwell/test/render_test_util.h>
 #endif
 
 namespace inkwell::stability {

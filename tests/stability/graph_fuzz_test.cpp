@@ -28,7 +28,7 @@
 #include <string>
 #include <vector>
 
-#include "scratch_dir.h"
+#include <inkwell/test/scratch_dir.h>
 
 namespace inkwell::stability {
 namespace {

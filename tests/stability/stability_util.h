@@ -13,10 +13,12 @@
 #include <limits>
 #include <string>
 
+#include <inkwell/test/ink_hard_cases.h>
+
 #ifdef INKWELL_STABILITY_HAVE_GL
 #include <inkwell/gl/ink_gl.h>
 
-#include "../gl/gl_test_context.h"
+#include <inkwell/test/gl_test_context.h>
 #endif
 
 namespace inkwell::stability {
@@ -63,16 +65,7 @@ inline PlaneF constant_normals(int w, int h, float nx, float ny, float nz) {
 }
 
 /// As the reader leaves a G-buffer: sizes checked, valid from depth, NaN / Inf replaced.
-inline gbuffer::GBuffer finalized(int w, int h, PlaneF depth, PlaneF normal) {
-  gbuffer::GBuffer gb;
-  gb.width = w;
-  gb.height = h;
-  if (!depth.empty()) gb.planes[gbuffer::kDepth] = std::move(depth);
-  if (!normal.empty()) gb.planes[gbuffer::kNormal] = std::move(normal);
-  const Status s = gbuffer::finalize_gbuffer(gb);
-  EXPECT_TRUE(s.ok()) << s.message();
-  return gb;
-}
+using test::finalized;
 
 /// "" when every non-empty mask of m is w x h x 1, finite and in [0, 1] (and coverage exists).
 inline std::string mask_problems(const filters::InkMasks& m, int w, int h) {

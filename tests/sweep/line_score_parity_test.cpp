@@ -14,7 +14,7 @@
 #include <filesystem>
 #include <random>
 
-#include "shared_data.h"
+#include <inkwell/test/shared_data.h>
 
 namespace fs = std::filesystem;
 using inkwell::PlaneF;

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <unistd.h>
 
-#include "../cli/cli_run.h"
+#include <inkwell/test/cli_run.h>
 
 namespace fs = std::filesystem;
 using inkwell::test::run_cli;

@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <string>
 
-#include "shared_data.h"
+#include <inkwell/test/shared_data.h>
 
 namespace inkwell::test {
 

@@ -13,8 +13,8 @@
 #include <filesystem>
 #include <string>
 
-#include "../cli/cli_run.h"
-#include "scratch_dir.h"
+#include <inkwell/test/cli_run.h>
+#include <inkwell/test/scratch_dir.h>
 
 namespace compositor = inkwell::compositor;
 namespace gl = inkwell::gl;

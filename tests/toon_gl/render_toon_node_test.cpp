@@ -11,9 +11,9 @@
 #include <filesystem>
 #include <string>
 
-#include "../cli/cli_run.h"
-#include "scratch_dir.h"
-#include "shared_data.h"
+#include <inkwell/test/cli_run.h>
+#include <inkwell/test/scratch_dir.h>
+#include <inkwell/test/shared_data.h>
 
 namespace compositor = inkwell::compositor;
 

@@ -11,7 +11,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "../gl/gl_test_context.h"
+#include <inkwell/test/gl_test_context.h>
 #include "toon_ref.h"
 
 namespace gl = inkwell::gl;

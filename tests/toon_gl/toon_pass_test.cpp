@@ -13,8 +13,8 @@
 #include <cstdio>
 #include <cstring>
 
-#include "../gl/gl_test_context.h"
-#include "shared_data.h"
+#include <inkwell/test/gl_test_context.h>
+#include <inkwell/test/shared_data.h>
 #include "toon_ref.h"
 
 namespace gl = inkwell::gl;

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <limits>
 
-#include "../render/render_test_util.h"
+#include <inkwell/test/render_test_util.h>
 
 namespace inkwell::test {
 

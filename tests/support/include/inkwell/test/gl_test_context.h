@@ -21,18 +21,22 @@ inline gl::ContextParams test_context_params() {
   return p;
 }
 
+/// A new offscreen context, its renderer and version printed; nullptr (the reason on stderr)
+/// when none can be made.
+inline std::unique_ptr<gl::Context> open_test_context(const gl::ContextParams& p) {
+  auto c = gl::create_offscreen_context(p);
+  if (!c) {
+    std::fprintf(stderr, "%s\n", c.status().message().c_str());
+    return nullptr;
+  }
+  std::printf("[gl] %s | %s\n", (*c)->renderer().c_str(), (*c)->version().c_str());
+  return std::move(*c);
+}
+
 /// The shared context, or nullptr with a gtest failure (the GL module was built, so a
 /// context must be available: no silent skip).
 inline gl::Context* test_context() {
-  static std::unique_ptr<gl::Context> ctx = [] {
-    auto c = gl::create_offscreen_context(test_context_params());
-    if (!c) {
-      std::fprintf(stderr, "%s\n", c.status().message().c_str());
-      return std::unique_ptr<gl::Context>();
-    }
-    std::printf("[gl] %s | %s\n", (*c)->renderer().c_str(), (*c)->version().c_str());
-    return std::move(*c);
-  }();
+  static const std::unique_ptr<gl::Context> ctx = open_test_context(test_context_params());
   if (!ctx) ADD_FAILURE() << "no OpenGL context";
   return ctx.get();
 }

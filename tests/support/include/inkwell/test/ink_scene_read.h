@@ -3,8 +3,8 @@
 // material id planes. Read with OpenImageIO directly, not through inkwell::gbuffer.
 #pragma once
 
-#include "exr_test_read.h"
-#include "shared_data.h"
+#include <inkwell/test/exr_test_read.h>
+#include <inkwell/test/shared_data.h>
 
 #include <string>
 

@@ -1,7 +1,7 @@
 // Running the inkwell executable from a test and capturing what it said.
 #pragma once
 
-#include "shared_data.h"
+#include <inkwell/test/shared_data.h>
 
 #include <cstdlib>
 #include <filesystem>

@@ -1,0 +1,15 @@
+# inkwell_test_support: what more than one test folder uses (include as <inkwell/test/...>):
+# shared data and the CLI under test (shared_data.h, cli_run.h), scratch folders, the GL test
+# context, the OpenImageIO readers of Blender's files, the filters/ink helpers and references,
+# the render tests' meshes and ray caster, and the ink hard-case table every backend runs.
+# Header-only (INTERFACE): a helper's dependencies (inkwell::gl, OpenImageIO) stay with the test
+# targets that include it, so a CPU test links no GL. inkwell_add_gtest links it to every test.
+add_library(inkwell_test_support INTERFACE)
+target_include_directories(inkwell_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(inkwell_test_support INTERFACE GTest::gtest)
+# Paths are compiled in (an environment variable of the same name still wins, shared_data.h):
+# gtest_discover_tests does not carry list-valued ENVIRONMENT properties reliably.
+target_compile_definitions(inkwell_test_support INTERFACE
+  INKWELL_SHARED_DATA_DEFAULT="${INKWELL_SHARED_DATA}"
+  INKWELL_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}"
+  INKWELL_CLI_DEFAULT="$<TARGET_FILE:inkwell>")
