@@ -199,7 +199,8 @@ inline std::vector<InkHardCase> ink_hard_cases(InkHard group) {
       break;
     case InkHard::GrazingPlanes: {
       // A ground plane seen at a grazing angle (exact perspective depth, 64x48, f = 40): D2(1/z)
-      // is 0 up to rounding on the plane.
+      // is 0 up to rounding on the plane. At tilt 0.02 the top rows see it behind the camera
+      // (negative depth): the packed formats refuse that with a clean Input error.
       const int w = 64, h = 48;
       const gbuffer::Intrinsics k{40.0, 40.0, w / 2.0, h / 2.0};
       for (const double tilt : {0.02, 0.2, 0.9}) {
@@ -208,7 +209,7 @@ inline std::vector<InkHardCase> ink_hard_cases(InkHard group) {
             finalized(w, h, perspective_plane_depth(w, h, k, 0, ny, nz, -1.5), constant_normals(w, h, 0, ny, nz));
         gb.intrinsics = k;
         gb.normal_space = gbuffer::NormalSpace::View;
-        rows.push_back({"grazing plane tilt " + std::to_string(tilt), std::move(gb), {}, false});
+        rows.push_back({"grazing plane tilt " + std::to_string(tilt), std::move(gb), {}, true});
       }
       break;
     }
