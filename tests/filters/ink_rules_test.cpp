@@ -3,9 +3,9 @@
 // ink source restates a constant's value as a literal.
 #include <inkwell/filters/ink_plan.h>
 
-#include <gtest/gtest.h>
+#include <inkwell/test/shared_data.h>
 
-#include "shared_data.h"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
