@@ -4,9 +4,6 @@
 inkwell_add_gtest(inkwell_filters_unit_tests LABELS filters unit
   SOURCES kernels_test.cpp sobel_test.cpp ink_test.cpp ink_rules_test.cpp vector_isa_test.cpp
   LIBS inkwell::filters)
-# ink_rules_test.cpp still includes "shared_data.h" by its bare name (its owner moves it to
-# <inkwell/test/shared_data.h>; drop this line then).
-target_include_directories(inkwell_filters_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/include/inkwell/test)
 inkwell_add_gtest(inkwell_filters_error_tests LABELS filters error
   SOURCES error_test.cpp
   LIBS inkwell::filters)
