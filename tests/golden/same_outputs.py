@@ -107,7 +107,9 @@ def main():
         for key, cmd, out in runs(a.scene, a.cli, tmp):
             out = os.path.join(tmp, out)
             bits = ["--bits", "32"] if cmd[1] == "composite" else []  # render writes half EXR
-            r = subprocess.run(cmd + ["-o", out] + bits, capture_output=True, text=True)
+            # From the repository root, as scripts/quickstart.sh runs them: samples/fur_bunny.json
+            # names its scene relative to the working directory.
+            r = subprocess.run(cmd + ["-o", out] + bits, capture_output=True, text=True, cwd=SOURCE)
             if r.returncode != 0:
                 failures.append(f"{key}: inkwell exited {r.returncode}: {r.stderr.strip()}")
                 continue
