@@ -10,6 +10,8 @@ std::string load_gl_api(GlApi& api, ProcLoader load) {
   if (!api.name) return "gl" #name;
   INKWELL_GL_FUNCTIONS(INKWELL_GL_LOAD)
 #undef INKWELL_GL_LOAD
+  api.Uniform1d = reinterpret_cast<PFNGLUNIFORM1DPROC>(load("glUniform1d"));
+  api.Uniform4d = reinterpret_cast<PFNGLUNIFORM4DPROC>(load("glUniform4d"));
   return "";
 }
 

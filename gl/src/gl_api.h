@@ -86,9 +86,6 @@
   X(PFNGLPOLYGONOFFSETPROC, PolygonOffset)                                       \
   X(PFNGLBLENDFUNCPROC, BlendFunc)                                               \
   X(PFNGLUNIFORM2FVPROC, Uniform2fv)                                             \
-  /* ink_gl_passes.cpp: the rules' doubles (GL_ARB_gpu_shader_fp64 programs only) */ \
-  X(PFNGLUNIFORM1DPROC, Uniform1d)                                               \
-  X(PFNGLUNIFORM4DPROC, Uniform4d)                                               \
   /* fur_pass.cpp: the shell stack (2D array texture, mipmapped) */              \
   X(PFNGLTEXIMAGE3DPROC, TexImage3D)                                             \
   X(PFNGLGENERATEMIPMAPPROC, GenerateMipmap)
@@ -99,6 +96,10 @@ struct GlApi {
 #define INKWELL_GL_MEMBER(type, name) type name = nullptr;
   INKWELL_GL_FUNCTIONS(INKWELL_GL_MEMBER)
 #undef INKWELL_GL_MEMBER
+  // Optional (GL 4.0 / GL_ARB_gpu_shader_fp64): a 3.3 context may have none. The ink rules'
+  // doubles (ink_gl_passes.cpp) are set only where the program declares them and these exist.
+  PFNGLUNIFORM1DPROC Uniform1d = nullptr;
+  PFNGLUNIFORM4DPROC Uniform4d = nullptr;
 };
 
 using ProcLoader = void (*(*)(const char*))();

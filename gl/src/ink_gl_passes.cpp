@@ -68,10 +68,10 @@ struct Uniforms {
   // Doubles exist only in programs compiled with GL_ARB_gpu_shader_fp64 (absent: location -1,
   // and the entry point may not be callable at all on such a context).
   void d(const char* n, double v) const {
-    if (const GLint l = at(n); l >= 0) gl->Uniform1d(l, v);
+    if (const GLint l = at(n); l >= 0 && gl->Uniform1d) gl->Uniform1d(l, v);
   }
   void d4(const char* n, double x, double y, double z, double w) const {
-    if (const GLint l = at(n); l >= 0) gl->Uniform4d(l, x, y, z, w);
+    if (const GLint l = at(n); l >= 0 && gl->Uniform4d) gl->Uniform4d(l, x, y, z, w);
   }
   void fv(const char* n, const std::vector<float>& v) const {
     if (!v.empty()) gl->Uniform1fv(at(n), static_cast<GLsizei>(v.size()), v.data());
