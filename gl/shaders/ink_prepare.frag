@@ -11,12 +11,20 @@
 // within sqrt(3)/N of zero; 1/z linear in the code over [1/far, 1/near]; background (not valid)
 // decodes to normal 0 and depth 0.
 uniform int u_packed;          // 0 planar, 1 packed
-uniform sampler2D u_depth;     // planar .r
+uniform sampler2D u_depth;     // planar, channel u_depth_channel
+uniform int u_depth_channel;  // 0 or 3
 uniform sampler2D u_normal;    // planar .rgb
 uniform sampler2D u_code;      // packed unorm RGBA
 uniform sampler2D u_valid;     // .r > 0 = surface
+#ifdef INK_UINT_IDS  // R32UI ids, as the G-buffer pass renders them (float(id) as the CPU's decode)
+uniform usampler2D u_object;
+uniform usampler2D u_material;
+#define ID_AT(t, p) float(texelFetch(t, p, 0).r)
+#else
 uniform sampler2D u_object;
 uniform sampler2D u_material;
+#define ID_AT(t, p) texelFetch(t, p, 0).r
+#endif
 uniform int u_has_depth, u_has_normal, u_has_valid, u_has_object, u_has_material;
 uniform float u_cutoff;        // planar, no valid texture: depth >= cutoff is background
 uniform float u_code_max;      // packed: N
@@ -45,7 +53,8 @@ void main() {
       z = clamp(1.0 / u, u_near, u_far);
     }
   } else {
-    float raw_z = u_has_depth == 1 ? texelFetch(u_depth, p, 0).r : 0.0;
+    vec4 depth_texel = u_has_depth == 1 ? texelFetch(u_depth, p, 0) : vec4(0.0);
+    float raw_z = u_depth_channel == 3 ? depth_texel.a : depth_texel.r;  // no dynamic index (softpipe)
     vec3 raw_n = u_has_normal == 1 ? texelFetch(u_normal, p, 0).rgb : vec3(0.0);
     bool n_finite = !any(isnan(raw_n)) && !any(isinf(raw_n));
     if (u_has_valid == 1) valid = texelFetch(u_valid, p, 0).r > 0.0;
@@ -55,8 +64,8 @@ void main() {
     if (valid && n_finite) n = raw_n;
   }
   float inv = valid && z > 0.0 && z < kMax ? 1.0 / z : 0.0;  // the CPU's 1/inf = 0 included
-  float ob = u_has_object == 1 ? finite_or(texelFetch(u_object, p, 0).r, 0.0) : 0.0;
-  float ma = u_has_material == 1 ? finite_or(texelFetch(u_material, p, 0).r, 0.0) : 0.0;
+  float ob = u_has_object == 1 ? finite_or(ID_AT(u_object, p), 0.0) : 0.0;
+  float ma = u_has_material == 1 ? finite_or(ID_AT(u_material, p), 0.0) : 0.0;
   o_surface = vec4(n, valid ? 1.0 : 0.0);
   o_depth = vec4(inv, z, ob, ma);
 }

@@ -38,6 +38,8 @@ constexpr int kGuardEnables = 15;
 /// The textures pass 1 reads (names in the current context, 0 = absent) and how to read them.
 struct InkSources {
   GLuint depth = 0, normal = 0, packed = 0, valid = 0, object = 0, material = 0;
+  int depth_channel = 0;          // planar: the channel of `depth` that holds it
+  bool integer_ids = false;       // object / material are R32UI (usampler2D variant of pass 1)
   float background_depth = 1e9f;  // planar without valid: depth >= this is background
   float code_max = 255;           // packed: N
   filters::DepthRange range;      // packed

@@ -32,12 +32,13 @@ const PassSpec kPasses[] = {
     {"compose", kFboOut, {}},
 };
 
-// Every ink pass gets the shared rules (filters::ink_rules_glsl) right after its #version line.
-Status program(const GlApi& gl, PassCache& cache, const char* name, GLuint& out) {
-  const std::string key = std::string("ink.") + name;
+// Every ink pass gets the shared rules (filters::ink_rules_glsl) right after its #version line;
+// `defines` (e.g. "INK_UINT_IDS") make a variant of the pass, cached under its own key.
+Status program(const GlApi& gl, PassCache& cache, const char* name, GLuint& out, const char* define = nullptr) {
+  const std::string key = std::string("ink.") + name + (define ? std::string(".") + define : "");
   const std::string frag = std::string("ink_") + name + ".frag";
-  return cached_program(gl, cache, key.c_str(), "fullscreen.vert", frag.c_str(),
-                        std::string(filters::ink_rules_glsl()) + "\n", out);
+  const std::string prelude = (define ? std::string("#define ") + define + " 1\n" : "") + filters::ink_rules_glsl() + "\n";
+  return cached_program(gl, cache, key.c_str(), "fullscreen.vert", frag.c_str(), prelude, out);
 }
 
 Status attach(const GlApi& gl, GLuint fbo, const std::vector<GLuint>& textures) {
@@ -137,6 +138,7 @@ Status run_ink_passes(const GlApi& gl, PassCache& cache, const InkSources& src, 
   const InkPassCache& c = cache.ink;
   GLuint prog[6];
   for (int i = 0; i < 6; ++i) INKWELL_TRY(program(gl, cache, kPasses[i].name, prog[i]));
+  if (src.integer_ids) INKWELL_TRY(program(gl, cache, kPasses[0].name, prog[0], "INK_UINT_IDS"));
   gl.BindVertexArray(c.vao);
   gl.Viewport(0, 0, w, h);
   for (int u = 0; u < kInkUnits; ++u) gl.BindSampler(static_cast<GLuint>(u), c.sampler);
@@ -155,6 +157,7 @@ Status run_ink_passes(const GlApi& gl, PassCache& cache, const InkSources& src, 
   Uniforms u = begin(gl, cache, kFboPrepare, prog[0]);
   u.i("u_packed", src.packed ? 1 : 0);
   u.tex("u_depth", 0, src.depth);
+  u.i("u_depth_channel", src.depth_channel);
   u.tex("u_normal", 1, src.normal);
   u.tex("u_code", 2, src.packed);
   u.tex("u_valid", 3, src.valid);

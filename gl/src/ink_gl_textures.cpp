@@ -41,6 +41,10 @@ Status check_request(const Context& ctx, const InkTextureInputs& in, const filte
     }
     INKWELL_TRY(filters::validate(in.packed_range).with_context("ink (gl): packed_range"));
   }
+  if (in.depth_channel != 0 && in.depth_channel != 3) {
+    return Status::usage_error("ink (gl): depth_channel = " + std::to_string(in.depth_channel) +
+                               " must be 0 (.r) or 3 (.a)");
+  }
   if (!(in.background_depth > 0)) {
     std::ostringstream s;
     s << "ink (gl): background_depth = " << in.background_depth << " must be > 0";
@@ -61,7 +65,17 @@ Status check_request(const Context& ctx, const InkTextureInputs& in, const filte
 }
 
 // What a texture must be: its role's component type, and the size of the inputs.
-enum class Kind { Float, Unorm, FloatOrUnorm, Any };
+enum class Kind { Float, Unorm, FloatOrUnorm, Id, Any };
+
+// GL_TEXTURE_RED_TYPE of level 0 (0 for a name that is no texture: check_texture reports it).
+GLint red_type(const GlApi& gl, unsigned name) {
+  if (name == 0 || gl.IsTexture(name) != GL_TRUE) return 0;
+  gl.ActiveTexture(GL_TEXTURE0);
+  gl.BindTexture(GL_TEXTURE_2D, name);
+  GLint type = 0;
+  gl.GetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_RED_TYPE, &type);
+  return type;
+}
 
 Status check_texture(const GlApi& gl, const char* role, unsigned name, Kind kind, int w, int h,
                      filters::GBufferFormat packed = filters::GBufferFormat::Rgba8) {
@@ -94,7 +108,12 @@ Status check_texture(const GlApi& gl, const char* role, unsigned name, Kind kind
     }
     case Kind::FloatOrUnorm:
       if (!is_float && !is_unorm) {
-        return Status::input_error(what + " must be float or unorm (integer formats are not read: ids go in R32F)");
+        return Status::input_error(what + " must be float or unorm (.r > 0 = surface; an integer format is not read)");
+      }
+      break;
+    case Kind::Id:
+      if (!is_float && type != GL_UNSIGNED_INT) {
+        return Status::input_error(what + " must be a float (R32F) or unsigned integer (R32UI) format");
       }
       break;
     case Kind::Any: break;
@@ -118,8 +137,13 @@ Status detect_ink_textures(Context& ctx, const InkTextureInputs& in, const filte
   INKWELL_TRY(check_texture(gl, "normal", in.normal, Kind::Float, w, h));
   INKWELL_TRY(check_texture(gl, "packed", in.packed, Kind::Unorm, w, h, in.packed_format));
   INKWELL_TRY(check_texture(gl, "valid", in.valid, Kind::FloatOrUnorm, w, h));
-  INKWELL_TRY(check_texture(gl, "object_id", in.object_id, Kind::Float, w, h));
-  INKWELL_TRY(check_texture(gl, "material_id", in.material_id, Kind::Float, w, h));
+  INKWELL_TRY(check_texture(gl, "object_id", in.object_id, Kind::Id, w, h));
+  INKWELL_TRY(check_texture(gl, "material_id", in.material_id, Kind::Id, w, h));
+  const bool integer_ids = red_type(gl, in.object_id) == GL_UNSIGNED_INT || red_type(gl, in.material_id) == GL_UNSIGNED_INT;
+  if (in.object_id && in.material_id &&
+      (red_type(gl, in.object_id) == GL_UNSIGNED_INT) != (red_type(gl, in.material_id) == GL_UNSIGNED_INT)) {
+    return Status::input_error("ink (gl): object_id and material_id textures must both be float or both R32UI");
+  }
   INKWELL_TRY(check_texture(gl, "output", ink_texture_out, Kind::Any, w, h));
 
   const bool packed = in.packed != 0;
@@ -135,6 +159,8 @@ Status detect_ink_textures(Context& ctx, const InkTextureInputs& in, const filte
 
   InkSources src;
   src.depth = in.depth;
+  src.depth_channel = in.depth_channel;
+  src.integer_ids = integer_ids;
   src.normal = in.normal;
   src.packed = in.packed;
   src.valid = in.valid;

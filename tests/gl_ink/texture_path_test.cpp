@@ -268,6 +268,46 @@ TEST(GlInkTextures, NonFiniteHostTexturesGiveFiniteInk) {
   }
 }
 
+// The G-buffer pass's own layout: depth in the alpha of the normal's RGBA32F texture and R32UI
+// ids give the same ink as separate R32F planes (the graph hands those textures over as they are).
+TEST(GlInkTextures, DepthInAlphaAndIntegerIdsReadAsPlanes) {
+  Fixture f;
+  INKWELL_OPEN(f, true);
+  const int w = f.gb.width, h = f.gb.height;
+  const size_t n = static_cast<size_t>(w) * h;
+  const gl::InkTextureInputs planar = f.planar();
+  PlaneF surface(w, h, 4);
+  const PlaneF& normal = *f.gb.find("normal");
+  const PlaneF& depth = *f.gb.find("depth");
+  std::vector<unsigned> object(n), material(n);
+  for (size_t i = 0; i < n; ++i) {
+    for (int c = 0; c < 3; ++c) surface.data[i * 4 + c] = normal.data[i * 3 + c];
+    surface.data[i * 4 + 3] = depth.data[i];
+    object[i] = static_cast<unsigned>(f.gb.find("object_id")->data[i]);
+    material[i] = static_cast<unsigned>(f.gb.find("material_id")->data[i]);
+  }
+  gl::InkTextureInputs packed_layout = planar;
+  packed_layout.depth = packed_layout.normal = f.host.float_texture(surface);
+  packed_layout.depth_channel = 3;
+  packed_layout.object_id = f.host.texture(GL_R32UI, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, object.data());
+  packed_layout.material_id = f.host.texture(GL_R32UI, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, material.data());
+  gl::InkTextureStyle style;
+  const float colors[5][3] = {{0, 0, 0}, {0.8f, 0.1f, 0.1f}, {0.1f, 0.2f, 0.9f}, {0.2f, 0.7f, 0.2f}, {1, 1, 0}};
+  std::copy(&colors[0][0], &colors[0][0] + 15, &style.colors[0][0]);
+  std::vector<float> images[2];
+  int i = 0;
+  for (const gl::InkTextureInputs* in : {&planar, static_cast<const gl::InkTextureInputs*>(&packed_layout)}) {
+    const GLuint out = f.host.texture(GL_RGBA32F, w, h, GL_RGBA, GL_FLOAT, nullptr);
+    const inkwell::Status s = gl::detect_ink_textures(*f.ctx, *in, {}, out, style);
+    ASSERT_TRUE(s.ok()) << s.message();
+    images[i++] = f.host.read(out, w, h, 4);
+  }
+  size_t inked = 0;
+  for (size_t k = 0; k < n; ++k) inked += images[0][k * 4 + 3] > 0;
+  EXPECT_GT(inked, n / 100);  // the comparison below is of real lines
+  EXPECT_EQ(images[0], images[1]);
+}
+
 TEST(GlInkTextures, BadInputsAreClearErrors) {
   Fixture f;
   INKWELL_OPEN(f, false);
@@ -303,7 +343,12 @@ TEST(GlInkTextures, BadInputsAreClearErrors) {
   };
   using K = inkwell::ErrorKind;
   add("size", [&](auto& in) { in.depth = small; }, out, K::Input, "depth texture");
-  add("int ids", [&](auto& in) { in.object_id = uint_ids; }, out, K::Input, "must have a float format");
+  const GLuint float_ids = f.host.float_texture(PlaneF(w, h, 1, 1.f));
+  add("int valid", [&](auto& in) { in.valid = uint_ids; }, out, K::Input, "must be float or unorm");
+  add("mixed ids", [&](auto& in) { in.object_id = uint_ids, in.material_id = float_ids; }, out, K::Input,
+      "must both be float or both R32UI");
+  add("depth channel", [&](auto& in) { in.depth_channel = 2; }, out, K::Usage, "depth_channel = 2");
+  add("depth ids", [&](auto& in) { in.object_id = depth_buffer; }, out, K::Input, "R32UI");
   add("no name", [&](auto& in) { in.normal = 4242; }, out, K::Input, "is not a texture of the current context");
   add("no depth", [&](auto& in) { in.depth = 0; }, out, K::Input, "needs a depth texture");
   add("both", [&](auto& in) { in.packed = d; }, out, K::Usage, "either the packed texture");

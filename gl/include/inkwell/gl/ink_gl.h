@@ -45,7 +45,8 @@ struct InkTextureInputs {
   int width = 0;   // pixels; every texture's base level must be width x height
   int height = 0;
   // Planar inputs.
-  unsigned depth = 0;   // .r = planar camera depth, scene units; any float format (R32F, R16F, RGBA32F)
+  unsigned depth = 0;   // planar camera depth, scene units, in channel depth_channel; any float format
+  int depth_channel = 0;  // 0 = .r (R32F, R16F) or 3 = .a (the G-buffer pass's float32 target: normal xyz, depth)
   float background_depth = 1e9f;  // depth >= this, <= 0 or non-finite is background (no `valid` texture); > 0
   unsigned normal = 0;  // .rgb = unit normal, any float format (RGB16F, RGBA32F ...)
   gbuffer::NormalSpace normal_space = gbuffer::NormalSpace::World;  // View enables borders (with intrinsics)
@@ -57,8 +58,8 @@ struct InkTextureInputs {
   // Optional for both: .r > 0 = surface. Without it: planar = the depth rule above (normal
   // length > 0 without depth); packed = any code non-zero (background texels are cleared to 0).
   unsigned valid = 0;
-  unsigned object_id = 0;    // .r = integer-valued float id (R32F; R16F exact up to 2048); no integer formats
-  unsigned material_id = 0;  // same
+  unsigned object_id = 0;    // .r = id: integer-valued float (R32F; R16F exact up to 2048) or R32UI
+  unsigned material_id = 0;  // same; both ids float or both R32UI (as the G-buffer pass renders them)
   gbuffer::Intrinsics intrinsics;  // pinhole in pixels, rows from the top (as gbuffer.h); for borders
   bool top_row_first = false;  // false: texel row 0 is the image's bottom row (GL); only the view ray uses it
   float min_depth = 0;  // > 0: nearest surface depth, bounds the stroke search of depth-scaled widths
