@@ -59,6 +59,11 @@ struct FurPassCache {
   int gbuffer_width = 0, gbuffer_height = 0;
 };
 
+/// blend_gl.cpp: one framebuffer (the output texture attached for the draw only) and a VAO.
+struct BlendPassCache {
+  GLuint vao = 0, fbo = 0;
+};
+
 struct PassCache {
   GLuint separable = 0;  ///< fullscreen.vert + separable.frag, 0 until first use
   GLint u_src = -1, u_count = -1, u_taps = -1, u_dir = -1, u_divisor = -1;
@@ -79,6 +84,7 @@ struct PassCache {
   ToonPassCache toon;        ///< toon_pass.cpp (programs["toon.cel"], ["toon.gooch"])
   SilhouettePassCache silhouette;  ///< silhouette_pass.cpp (programs["sil.*"])
   FurPassCache fur;                ///< fur_pass.cpp (programs["fur.*"])
+  BlendPassCache blend;            ///< blend_gl.cpp (programs["over"])
 };
 
 }  // namespace inkwell::gl::detail

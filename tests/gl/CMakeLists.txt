@@ -3,7 +3,7 @@
 # and once more under GALLIUM_DRIVER=softpipe (the other software rasteriser) as one ctest entry.
 if(TARGET inkwell_gl)
   inkwell_add_gtest(inkwell_gl_unit_tests LABELS gl unit
-    SOURCES context_test.cpp
+    SOURCES context_test.cpp blend_gl_test.cpp
     LIBS inkwell::gl inkwell::filters)
   inkwell_add_gtest(inkwell_gl_parity_tests LABELS gl parity
     SOURCES parity_test.cpp scene_parity_test.cpp

@@ -18,6 +18,9 @@
 
 namespace inkwell::gl {
 
+/// GL_RGBA32F, for callers without GL headers: the format of every image the graph keeps on the GPU.
+inline constexpr unsigned kTextureRgba32F = 0x8814;
+
 /// A GL_TEXTURE_2D made by inkwell on `context`, deleted with it current when the last holder
 /// lets go (the context must outlive every texture made on it). Level 0 only, NEAREST.
 class Texture {
@@ -87,6 +90,10 @@ Status render_toon_textures(Context& ctx, const scene::Scene& scene, const gbuff
                             const ToonPassParams& p, ToonTextures& out, ToonPassTimings* timings = nullptr);
 /// Exactly render_toon's result.
 Status read_back(Context& ctx, const ToonTextures& in, ToonResult& out, ToonPassTimings* timings = nullptr);
+
+/// A 4-channel plane as a new RGBA32F texture of ctx (texel row 0 = plane row 0): a CPU image
+/// joining a GL chain. `who` names the caller in errors (out of GPU memory: Input).
+Expected<std::shared_ptr<Texture>> upload_rgba(Context& ctx, const PlaneF& rgba, const char* who);
 
 /// A w x h RGBA32F texture's texels as a 4-channel plane, row 0 = texel row 0 (Internal error
 /// on a GL failure). The graph's download of an image it kept on the GPU.
