@@ -1,6 +1,7 @@
 // gl::over_textures and the textures the graph keeps on the GPU (upload_rgba, read_back,
 // Texture::bytes): the CPU's over arithmetic, fg + bg (1 - fg.a) clamped to +-FLT_MAX, within
-// an ulp (a driver may fuse the multiply-add), on values from 0 to near FLT_MAX.
+// an ulp (a driver may fuse the multiply-add), on values from 0 to near FLT_MAX; a texel with a
+// non-finite channel is transparent black.
 #include <inkwell/gl/blend_gl.h>
 #include <inkwell/gl/pass_textures.h>
 
@@ -39,6 +40,7 @@ TEST(GlOver, MatchesTheCpuArithmeticWithinAnUlp) {
   PlaneF fg = random_rgba(w, h, 1), bg = random_rgba(w, h, 2);
   fg.data[0] = FLT_MAX, fg.data[3] = 0, bg.data[0] = FLT_MAX;  // saturates at FLT_MAX, not Inf
   fg.data[4] = 1, fg.data[7] = 1, bg.data[4] = 0.25f;          // opaque fg hides bg
+  fg.data[9] = std::nanf(""), bg.data[15] = INFINITY;         // a pass's fragment its read-back clears
   auto f = gl::upload_rgba(*ctx, fg, "test");
   auto b = gl::upload_rgba(*ctx, bg, "test");
   auto o = gl::Texture::make(*ctx, w, h, gl::kTextureRgba32F, "test");
@@ -49,6 +51,7 @@ TEST(GlOver, MatchesTheCpuArithmeticWithinAnUlp) {
   ASSERT_TRUE(gl::read_back(*ctx, **o, got).ok());
   ASSERT_EQ(got.width, w);
   ASSERT_EQ(got.height, h);
+  for (int c = 0; c < 4; ++c) fg.data[8 + c] = 0, bg.data[12 + c] = 0;  // ... read as transparent black
   for (size_t i = 0; i < fg.pixel_count(); ++i)
     for (int c = 0; c < 4; ++c) {
       const size_t k = i * 4 + c;
