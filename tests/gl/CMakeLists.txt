@@ -8,11 +8,10 @@ if(TARGET inkwell_gl)
   inkwell_add_gtest(inkwell_gl_parity_tests LABELS gl parity
     SOURCES parity_test.cpp scene_parity_test.cpp
     LIBS inkwell::gl inkwell::filters OpenImageIO::OpenImageIO)
-  # softpipe is ~15x slower than llvmpipe (bunny, 8 kernel settings x 2 planes: 36 s), so its
-  # scene run takes one scene; the random planes run in full. Mesa 22.3's softpipe offers 3.3
-  # core only: the test context asks for 3.3 there (gl_test_context.h).
+  # softpipe is ~15x slower than llvmpipe: the random planes run there in full (every kernel,
+  # normalised and not); the scenes (bunny alone took ~6 min there) run on llvmpipe. Mesa 22.3's
+  # softpipe offers 3.3 core only: the test context asks for 3.3 there (gl_test_context.h).
   add_test(NAME gl_parity_softpipe COMMAND inkwell_gl_parity_tests --gtest_filter=GlParity.*)
-  add_test(NAME gl_parity_softpipe_scene COMMAND inkwell_gl_parity_tests --gtest_filter=Scenes/GlSceneParity.*/bunny)
-  set_tests_properties(gl_parity_softpipe gl_parity_softpipe_scene PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=softpipe"
+  set_tests_properties(gl_parity_softpipe PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=softpipe"
                        LABELS "gl;parity;softpipe" TIMEOUT 600)
 endif()
