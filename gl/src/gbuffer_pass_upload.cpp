@@ -4,6 +4,7 @@
 // and the same loop is the one place where non-finite or absurd corners are dropped before
 // the rasteriser could turn them into NaN.
 #include "gbuffer_pass_internal.h"
+#include "mesh_pass.h"
 
 #include <cmath>
 #include <cstddef>
@@ -205,19 +206,10 @@ Status build_scene_vertices(const scene::Scene& s, const gbuffer::Camera& c, gbu
 }
 
 void make_scene_vertex_array(const GlApi& gl, GLuint& vao, GLuint& vbo) {
-  if (vao) {
-    gl.BindVertexArray(vao);
-    return;
-  }
-  gl.GenVertexArrays(1, &vao);
-  gl.GenBuffers(1, &vbo);
-  gl.BindVertexArray(vao);
-  gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
-  const GLsizei stride = sizeof(GBufferVertex);
-  gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(GBufferVertex, position)));
-  gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(GBufferVertex, normal)));
-  gl.VertexAttribIPointer(2, 2, GL_UNSIGNED_INT, stride, reinterpret_cast<const void*>(offsetof(GBufferVertex, ids)));
-  for (GLuint a = 0; a < 3; ++a) gl.EnableVertexAttribArray(a);
+  make_vertex_array(gl, vao, vbo, sizeof(GBufferVertex),
+                    {{3, GL_FLOAT, offsetof(GBufferVertex, position)},
+                     {3, GL_FLOAT, offsetof(GBufferVertex, normal)},
+                     {2, GL_UNSIGNED_INT, offsetof(GBufferVertex, ids)}});
 }
 
 }  // namespace inkwell::gl::detail

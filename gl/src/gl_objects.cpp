@@ -2,8 +2,6 @@
 
 #include "shaders.h"
 
-#include <algorithm>
-#include <sstream>
 #include <vector>
 
 namespace inkwell::gl::detail {
@@ -123,26 +121,6 @@ Status check_target_allocation(const GlApi& gl, const char* who, int w, int h) {
                                ")");
   }
   return Status::internal_error(std::string(who) + ": OpenGL failed at render target allocation: " + e);
-}
-
-Status attach_render_targets(const GlApi& gl, GLuint fbo, const GLuint* colours, int count, GLuint depth, int w,
-                             int h, const char* who) {
-  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-  GLenum buffers[4];
-  for (int i = 0; i < count && i < 4; ++i) {
-    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + i, GL_TEXTURE_2D, colours[i], 0);
-    buffers[i] = GL_COLOR_ATTACHMENT0 + i;
-  }
-  gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth, 0);
-  gl.DrawBuffers(std::min(count, 4), buffers);
-  INKWELL_TRY(check_target_allocation(gl, who, w, h));
-  const GLenum s = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
-  if (s != GL_FRAMEBUFFER_COMPLETE) {
-    std::ostringstream msg;
-    msg << who << ": framebuffer incomplete (status 0x" << std::hex << s << ")";
-    return Status::internal_error(msg.str());
-  }
-  return {};
 }
 
 void define_float_texture(const GlApi& gl, GLuint tex, int w, int h, int channels, const float* data) {

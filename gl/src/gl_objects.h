@@ -46,12 +46,6 @@ void define_float_texture(const GlApi& gl, GLuint tex, int w, int h, int channel
 /// upload), NEAREST: integer targets need it and the passes read targets texel for texel.
 void define_target_texture(const GlApi& gl, GLuint tex, int w, int h, GLint internal, GLenum format, GLenum type);
 
-/// Binds `fbo` and attaches colours[0..count) as colour attachments 0..count-1 (the draw
-/// buffers, in that order, count <= 4) and `depth` as the depth attachment, all w x h. Errors:
-/// check_target_allocation's, or (Internal) "<who>: framebuffer incomplete (status 0x...)".
-Status attach_render_targets(const GlApi& gl, GLuint fbo, const GLuint* colours, int count, GLuint depth, int w,
-                             int h, const char* who);
-
 /// After defining w x h render targets: GL_OUT_OF_MEMORY is an Input error naming the size
 /// ("<who>: out of memory for the 12000x12000 render targets ..."), like a std::bad_alloc of
 /// the CPU path; any other GL error is Internal. Clears the flags.

@@ -1,6 +1,7 @@
 // adopt_current_context: a Context over the host's own current GL context. It owns nothing but
 // the GL objects inkwell's passes create in it, and deletes those when destroyed.
 #include "gl_api.h"
+#include "mesh_pass.h"
 #include "pass_cache.h"
 
 #include <inkwell/gl/host_context.h>
@@ -79,20 +80,34 @@ class HostContext final : public Context {
     gl.DeleteTextures(3, c.tex);
     gl.DeleteFramebuffers(2, c.fbo);
     gl.DeleteVertexArrays(1, &c.vao);
-    gl.DeleteTextures(4, c.gbuffer.tex);
-    gl.DeleteFramebuffers(1, &c.gbuffer.fbo);
+    gl.DeleteFramebuffers(1, &c.read_fbo);
     gl.DeleteVertexArrays(1, &c.gbuffer.vao);
     gl.DeleteBuffers(1, &c.gbuffer.vbo);
+    detail::delete_targets(gl, c.gbuffer.targets);
     gl.DeleteTextures(detail::InkPassCache::kTextures, c.ink.tex);
     gl.DeleteFramebuffers(detail::InkPassCache::kFramebuffers, c.ink.fbo);
     gl.DeleteVertexArrays(1, &c.ink.vao);
     gl.DeleteSamplers(1, &c.ink.sampler);
-    gl.DeleteTextures(5, c.toon.tex);
     gl.DeleteTextures(1, &c.toon.ramp);
     gl.DeleteTextures(1, &c.toon.materials);
-    gl.DeleteFramebuffers(1, &c.toon.fbo);
     gl.DeleteVertexArrays(1, &c.toon.vao);
     gl.DeleteBuffers(1, &c.toon.vbo);
+    detail::delete_targets(gl, c.toon.targets);
+    const GLuint sil_arrays[] = {c.silhouette.tri_vao, c.silhouette.edge_vao};
+    const GLuint sil_buffers[] = {c.silhouette.tri_vbo, c.silhouette.edge_vbo};
+    gl.DeleteVertexArrays(2, sil_arrays);
+    gl.DeleteBuffers(2, sil_buffers);
+    detail::delete_targets(gl, c.silhouette.targets);
+    const GLuint fur_arrays[] = {c.fur.base_vao, c.fur.fin_vao};
+    const GLuint fur_buffers[] = {c.fur.base_vbo, c.fur.fin_vbo};
+    const GLuint fur_textures[] = {c.fur.shells, c.fur.fin_texture};
+    gl.DeleteVertexArrays(2, fur_arrays);
+    gl.DeleteBuffers(2, fur_buffers);
+    gl.DeleteTextures(2, fur_textures);
+    detail::delete_targets(gl, c.fur.color);
+    detail::delete_targets(gl, c.fur.gbuffer);
+    gl.DeleteVertexArrays(1, &c.blend.vao);
+    gl.DeleteFramebuffers(1, &c.blend.fbo);
     c = detail::PassCache{};
   }
 

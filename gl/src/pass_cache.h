@@ -9,14 +9,24 @@
 
 namespace inkwell::gl::detail {
 
-/// gbuffer_pass.cpp: the vertex buffer and the last size's render targets, reused while the
-/// size, format and ids setting stay the same (allocation costs more than a small draw).
+/// One mesh pass's framebuffer (mesh_pass.h): up to kMaxColours colour targets in draw-buffer
+/// order and a GL_DEPTH_COMPONENT32F depth buffer, kept while the size and formats stay the
+/// same (allocation costs more than a small draw). A colour name handed over as a Texture is
+/// 0 here until the next call defines a fresh one.
+struct MeshTargets {
+  static constexpr int kMaxColours = 4;
+  GLuint fbo = 0, depth = 0;
+  GLuint colour[kMaxColours] = {};
+  GLint internal[kMaxColours] = {};  ///< sized format of each colour[i] (0 = none)
+  int count = 0;                     ///< colour targets attached
+  int width = 0, height = 0;         ///< what the names hold (0 = nothing yet)
+};
+
+/// gbuffer_pass.cpp: the vertex buffer and the targets (surface, then object and material ids
+/// or coverage).
 struct GBufferPassCache {
-  GLuint vao = 0, vbo = 0, fbo = 0;
-  GLuint tex[4] = {0, 0, 0, 0};  ///< surface (normal+depth), object id or coverage, material id, depth buffer
-  int width = 0, height = 0;     ///< what tex[] holds (0 = nothing yet)
-  int format = -1;               ///< filters::GBufferFormat of tex[0], -1 = none
-  bool ids = false;              ///< tex[1..2] are R32UI ids (else tex[1] is R8 coverage)
+  GLuint vao = 0, vbo = 0;
+  MeshTargets targets;
 };
 
 /// ink_gl_passes.cpp: the ink passes' textures (InkTex slots there), one framebuffer per pass,
@@ -30,33 +40,27 @@ struct InkPassCache {
   int upload_width = 0, upload_height = 0;  ///< what the upload slots hold (detect_ink_gl only)
 };
 
-/// toon_pass.cpp: vertex buffer, the last size's targets (colour, normal+depth, object id,
-/// material id, depth buffer) and the two 1D lookup textures (Gooch ramp, material colours).
+/// toon_pass.cpp: vertex buffer, the targets (colour, normal+depth, object id, material id)
+/// and the two 1D lookup textures (Gooch ramp, material colours).
 struct ToonPassCache {
-  GLuint vao = 0, vbo = 0, fbo = 0;
-  GLuint tex[5] = {0, 0, 0, 0, 0};
+  GLuint vao = 0, vbo = 0;
+  MeshTargets targets;
   GLuint ramp = 0, materials = 0;
-  int width = 0, height = 0;  ///< what tex[] holds (0 = nothing yet)
 };
 
-/// silhouette_pass.cpp: triangle and edge vertex buffers, the last size's targets (RGBA8
-/// coverage: r = silhouettes + borders, g = creases; float depth buffer).
+/// silhouette_pass.cpp: triangle and edge vertex buffers, the target (RGBA8 coverage:
+/// r = silhouettes + borders, g = creases).
 struct SilhouettePassCache {
-  GLuint tri_vao = 0, tri_vbo = 0, edge_vao = 0, edge_vbo = 0, fbo = 0;
-  GLuint tex[2] = {0, 0};
-  int width = 0, height = 0;  ///< what tex[] holds (0 = nothing yet)
+  GLuint tri_vao = 0, tri_vbo = 0, edge_vao = 0, edge_vbo = 0;
+  MeshTargets targets;
 };
 
 /// fur_pass.cpp: base and fin vertex buffers, the shell array and fin textures, the colour
-/// target (RGBA32F + float depth) and the G-buffer targets (normal+depth, 2 ids, float depth).
+/// target (RGBA32F) and the G-buffer targets (normal+depth, 2 ids).
 struct FurPassCache {
   GLuint base_vao = 0, base_vbo = 0, fin_vao = 0, fin_vbo = 0;
-  GLuint shells = 0, fin_texture = 0, probe_vao = 0;
-  GLuint fbo = 0, gbuffer_fbo = 0;
-  GLuint tex[2] = {0, 0};           ///< colour, depth
-  GLuint gbuffer_tex[4] = {0, 0, 0, 0};  ///< surface, object id, material id, depth
-  int width = 0, height = 0;        ///< what tex[] holds (0 = nothing yet)
-  int gbuffer_width = 0, gbuffer_height = 0;
+  GLuint shells = 0, fin_texture = 0;
+  MeshTargets color, gbuffer;
 };
 
 /// blend_gl.cpp: one framebuffer (the output texture attached for the draw only) and a VAO.
@@ -77,6 +81,8 @@ struct PassCache {
 
   /// Other passes' programs by name ("gbuffer", "ink.depth", ...), built on first use.
   std::map<std::string, GLuint> programs;
+  /// mesh_pass.cpp's read_texels: the one texture being read is attached to it, then detached.
+  GLuint read_fbo = 0;
   // Passes that keep textures or framebuffers between calls add their own member below
   // (one struct per pass, GL names only), never reuse another pass's.
   GBufferPassCache gbuffer;  ///< gbuffer_pass.cpp (programs["gbuffer"], ["gbuffer.coverage"])

@@ -90,26 +90,26 @@ Status check_finite(const char* name, const PlaneF& p, const char* what) {
 class Runner {
  public:
   Runner(const GlApi& gl, detail::PassCache& cache, const char* name)
-      : m_gl(gl), m_c(cache), m_name(name) {}
+      : m_gl(gl), m_cache(cache), m_name(name) {}
 
   // Builds the program on the context's first use; later calls only bind it.
   Status setup() {
-    if (!m_c.separable) {
+    if (!m_cache.separable) {
       detail::Program prog(m_gl);
       INKWELL_TRY(prog.build("separable.frag", detail::shader_source("fullscreen.vert"), detail::shader_source("separable.frag")));
-      m_c.u_src = prog.uniform("u_src");
-      m_c.u_count = prog.uniform("u_count");
-      m_c.u_taps = prog.uniform("u_taps");
-      m_c.u_dir = prog.uniform("u_dir");
-      m_c.u_divisor = prog.uniform("u_divisor");
-      m_gl.GenVertexArrays(1, &m_c.vao);  // core profile: a draw needs a bound VAO, even empty
-      m_gl.GenTextures(3, m_c.tex);
-      m_gl.GenFramebuffers(2, m_c.fbo);
-      m_c.separable = prog.release();
+      m_cache.u_src = prog.uniform("u_src");
+      m_cache.u_count = prog.uniform("u_count");
+      m_cache.u_taps = prog.uniform("u_taps");
+      m_cache.u_dir = prog.uniform("u_dir");
+      m_cache.u_divisor = prog.uniform("u_divisor");
+      m_gl.GenVertexArrays(1, &m_cache.vao);  // core profile: a draw needs a bound VAO, even empty
+      m_gl.GenTextures(3, m_cache.tex);
+      m_gl.GenFramebuffers(2, m_cache.fbo);
+      m_cache.separable = prog.release();
     }
-    m_gl.UseProgram(m_c.separable);
-    m_gl.Uniform1i(m_c.u_src, 0);
-    m_gl.BindVertexArray(m_c.vao);
+    m_gl.UseProgram(m_cache.separable);
+    m_gl.Uniform1i(m_cache.u_src, 0);
+    m_gl.BindVertexArray(m_cache.vao);
     m_gl.ActiveTexture(GL_TEXTURE0);
     m_gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
     return gl_check(m_gl, m_name, "program setup");
@@ -131,15 +131,15 @@ class Runner {
         for (int c = 0; c < n; ++c) m_pack[p * wide + c] = src.data[p * src.channels + c0 + c];
       data = m_pack.data();
     }
-    if (m_c.width != w || m_c.height != h || m_c.channels != wide) {
-      m_c.width = m_c.height = m_c.channels = 0;  // until the three are defined and complete
-      for (const GLuint tex : m_c.tex) detail::define_float_texture(m_gl, tex, w, h, wide, nullptr);
-      INKWELL_TRY(attach(m_c.fbo[0], m_c.tex[1]));
-      INKWELL_TRY(attach(m_c.fbo[1], m_c.tex[2]));
+    if (m_cache.width != w || m_cache.height != h || m_cache.channels != wide) {
+      m_cache.width = m_cache.height = m_cache.channels = 0;  // until the three are defined and complete
+      for (const GLuint tex : m_cache.tex) detail::define_float_texture(m_gl, tex, w, h, wide, nullptr);
+      INKWELL_TRY(attach(m_cache.fbo[0], m_cache.tex[1]));
+      INKWELL_TRY(attach(m_cache.fbo[1], m_cache.tex[2]));
       INKWELL_TRY(gl_check(m_gl, m_name, "texture allocation"));
-      m_c.width = w, m_c.height = h, m_c.channels = wide;
+      m_cache.width = w, m_cache.height = h, m_cache.channels = wide;
     }
-    m_gl.BindTexture(GL_TEXTURE_2D, m_c.tex[0]);
+    m_gl.BindTexture(GL_TEXTURE_2D, m_cache.tex[0]);
     m_gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
     m_gl.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, detail::pixel_format(wide), GL_FLOAT, data);
     m_gl.Finish();
@@ -149,14 +149,14 @@ class Runner {
     for (Job& j : jobs) {
       // Filter: x pass into the middle texture, y pass into the destination.
       t0 = Clock::now();
-      draw(m_c.fbo[0], m_c.tex[0], *j.ax, 1, 0, 1.0f);
-      draw(m_c.fbo[1], m_c.tex[1], *j.ay, 0, 1, j.divisor);
+      draw(m_cache.fbo[0], m_cache.tex[0], *j.ax, 1, 0, 1.0f);
+      draw(m_cache.fbo[1], m_cache.tex[1], *j.ay, 0, 1, j.divisor);
       m_gl.Finish();
       INKWELL_TRY(gl_check(m_gl, m_name, "filter passes"));
       t.filter_ms += ms_since(t0);
       // Read back (same row order as the upload) and scatter into the job's channels.
       t0 = Clock::now();
-      m_gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m_c.fbo[1]);
+      m_gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m_cache.fbo[1]);
       m_gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
       float* out = repack ? m_pack.data() : j.out.data.data();
       m_gl.ReadPixels(0, 0, w, h, detail::pixel_format(wide), GL_FLOAT, out);
@@ -188,15 +188,15 @@ class Runner {
   void draw(GLuint fbo, GLuint tex, const std::vector<float>& taps, int dx, int dy, float divisor) {
     m_gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
     m_gl.BindTexture(GL_TEXTURE_2D, tex);
-    m_gl.Uniform1i(m_c.u_count, static_cast<GLint>(taps.size()));
-    m_gl.Uniform1fv(m_c.u_taps, static_cast<GLsizei>(taps.size()), taps.data());
-    m_gl.Uniform2i(m_c.u_dir, dx, dy);
-    m_gl.Uniform1f(m_c.u_divisor, divisor);
+    m_gl.Uniform1i(m_cache.u_count, static_cast<GLint>(taps.size()));
+    m_gl.Uniform1fv(m_cache.u_taps, static_cast<GLsizei>(taps.size()), taps.data());
+    m_gl.Uniform2i(m_cache.u_dir, dx, dy);
+    m_gl.Uniform1f(m_cache.u_divisor, divisor);
     m_gl.DrawArrays(GL_TRIANGLES, 0, 3);
   }
 
   const GlApi& m_gl;
-  detail::PassCache& m_c;
+  detail::PassCache& m_cache;
   const char* m_name;
   std::vector<float> m_pack;
 };

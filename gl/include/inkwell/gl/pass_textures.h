@@ -62,33 +62,41 @@ struct GBufferTextures {
   GBufferPassParams params;              // what the pass was asked for (format, ids, normals ...)
   filters::DepthRange range;             // what a packed surface's alpha encodes (camera clip range, float)
   gbuffer::GBuffer meta;  // width, height, normal_space, intrinsics and the pass's notes; no planes
+  size_t triangles = 0;   // triangles drawn (read_back notes when none of them covers a pixel)
   size_t bytes() const;   // GPU bytes of the textures above
 };
 
 /// The G-buffer pass as render_gbuffer, leaving its targets on the GPU (fresh textures each
 /// call: the context's cached targets are handed over). Same errors as render_gbuffer; the
-/// timings' readback_ms and decode_ms stay 0. The notes cannot count non-finite pixels (they
-/// are found on read-back; the ink's texture path treats them as background).
+/// timings' readback_ms and decode_ms stay 0. The notes cannot count non-finite pixels nor say
+/// that no triangle covers a pixel (both are found on read-back; the ink's texture path treats
+/// non-finite depths as background).
 Status render_gbuffer_textures(Context& ctx, const scene::Scene& scene, const gbuffer::Camera& camera,
                                const GBufferPassParams& p, GBufferTextures& out,
                                GBufferPassTimings* timings = nullptr);
 
 /// Reads back and decodes (filters::unpack_gbuffer, ids, background and NaN guard, notes) into
-/// `out` (replaced; untouched on error): exactly render_gbuffer's result.
+/// `out` (replaced; untouched on error): exactly render_gbuffer's result. Usage error when a
+/// texture params call for is null, of another size or format, or made on another context.
+/// Fills only timings' readback_ms and decode_ms. Cost: 2-3 readbacks of width x height.
 Status read_back(Context& ctx, const GBufferTextures& in, gbuffer::GBuffer& out, GBufferPassTimings* timings = nullptr);
 
 /// render_toon's targets, not read back: the colour (GL_RGBA32F, premultiplied, texel row 0 =
 /// image top) and the float32 G-buffer with ids and world normals.
 struct ToonTextures {
   std::shared_ptr<Texture> color;
-  GBufferTextures gbuffer;
+  GBufferTextures gbuffer;  // read back alone: its planes, but the guard ignores the colour
   std::array<double, 3> light_world{0, 0, 1};
   size_t bytes() const;
 };
 
+/// The toon pass as render_toon, leaving its targets on the GPU (fresh textures each call, as
+/// render_gbuffer_textures). Same errors as render_toon; readback_ms and decode_ms stay 0.
 Status render_toon_textures(Context& ctx, const scene::Scene& scene, const gbuffer::Camera& camera,
                             const ToonPassParams& p, ToonTextures& out, ToonPassTimings* timings = nullptr);
-/// Exactly render_toon's result.
+/// Exactly render_toon's result (a pixel the NaN guard makes background loses its colour too).
+/// Usage error as the G-buffer's read_back, or when in.gbuffer is not float32 with ids. Fills
+/// only timings' readback_ms and decode_ms. Cost: 4 readbacks of width x height.
 Status read_back(Context& ctx, const ToonTextures& in, ToonResult& out, ToonPassTimings* timings = nullptr);
 
 /// A 4-channel plane as a new RGBA32F texture of ctx (texel row 0 = plane row 0): a CPU image
