@@ -3,7 +3,7 @@
 # Like tests/gl, the pass tests run once more under GALLIUM_DRIVER=softpipe (3.3 core).
 if(TARGET inkwell_gl)
   inkwell_add_gtest(inkwell_render_tests LABELS gl render unit
-    SOURCES gbuffer_pass_test.cpp gbuffer_pass_stability_test.cpp
+    SOURCES gbuffer_pass_test.cpp gbuffer_pass_stability_test.cpp gbuffer_textures_test.cpp
     LIBS inkwell::gl inkwell::filters inkwell::scene)
   inkwell_add_gtest(inkwell_render_file_tests LABELS gl render cli
     SOURCES render_file_test.cpp

@@ -3,7 +3,7 @@
 # silhouettes. Like tests/gl, the small tests run once more under GALLIUM_DRIVER=softpipe.
 if(TARGET inkwell_gl)
   inkwell_add_gtest(inkwell_toon_gl_tests LABELS gl toon unit
-    SOURCES toon_pass_test.cpp toon_pass_stability_test.cpp
+    SOURCES toon_pass_test.cpp toon_pass_stability_test.cpp toon_textures_test.cpp
     LIBS inkwell::gl inkwell::toon inkwell::scene)
   inkwell_add_gtest(inkwell_render_toon_node_tests LABELS gl toon compositor
     SOURCES render_toon_node_test.cpp render_silhouettes_node_test.cpp

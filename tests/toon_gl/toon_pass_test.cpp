@@ -25,14 +25,7 @@ using inkwell::test::Vec3d;
 
 namespace {
 
-// A smooth sphere (material 1) in front of a tilted flat quad (material 2), rigid model matrix.
-scene::Scene test_scene() {
-  scene::Scene s = inkwell::test::scene_of({inkwell::test::uv_sphere({0.3, 0.1, -5}, 1.4, 24, 16, true, 1, 1),
-                                            inkwell::test::quad(-3, 3, -2.5, 2.5, 0, 2, 2)});
-  s.meshes[1].model = inkwell::test::rigid({1, 0.4, 0}, 35, {0, 0, -8});
-  s.materials = {{"sphere", 1, {0.8f, 0.3f, 0.2f, 1.f}}, {"quad", 2, {0.2f, 0.5f, 0.9f, 1.f}}};
-  return s;
-}
+scene::Scene test_scene() { return inkwell::test::sphere_before_tilted_quad(); }
 
 const Vec3d kLight = inkwell::test::unit({0.4, 0.7, 0.6});
 

@@ -129,6 +129,15 @@ inline scene::Mat4 rigid(const Vec3d& axis, double deg, const Vec3d& t) {
   return m;
 }
 
+/// A smooth sphere (object 1, material 1) in front of a tilted flat quad (object 2, material 2)
+/// under a rigid model matrix, with both materials listed: the toon and texture tests' scene.
+inline scene::Scene sphere_before_tilted_quad(int nu = 24, int nv = 16) {
+  scene::Scene s = scene_of({uv_sphere({0.3, 0.1, -5}, 1.4, nu, nv, true, 1, 1), quad(-3, 3, -2.5, 2.5, 0, 2, 2)});
+  s.meshes[1].model = rigid({1, 0.4, 0}, 35, {0, 0, -8});
+  s.materials = {{"sphere", 1, {0.8f, 0.3f, 0.2f, 1.f}}, {"quad", 2, {0.2f, 0.5f, 0.9f, 1.f}}};
+  return s;
+}
+
 struct RefHit {
   bool hit = false;
   double depth = 0;     ///< planar depth
