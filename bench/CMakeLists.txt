@@ -46,3 +46,11 @@ endif()
 add_executable(inkwell_bench_ink_floor ink_floor_bench.cpp)
 target_link_libraries(inkwell_bench_ink_floor PRIVATE inkwell::compositor inkwell::filters inkwell::gbuffer)
 inkwell_target_defaults(inkwell_bench_ink_floor)
+# The lecture's chain in one graph (render_gbuffer -> ink_lines gl -> over render_toon) with its
+# values kept on the GPU vs read back after each GL node, per G-buffer format, on the sample trio.
+if(TARGET inkwell_gl)
+  add_executable(inkwell_bench_gpu_chain gpu_chain_bench.cpp)
+  target_link_libraries(inkwell_bench_gpu_chain PRIVATE inkwell::compositor)
+  target_compile_definitions(inkwell_bench_gpu_chain PRIVATE INKWELL_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  inkwell_target_defaults(inkwell_bench_gpu_chain)
+endif()

@@ -13,5 +13,5 @@ if ! /usr/bin/python3 -c "import matplotlib, OpenImageIO" 2>/dev/null; then
 fi
 cmake --preset release >/dev/null
 cmake --build --preset release -j"$(nproc)" --target inkwell inkwell_bench_silhouette inkwell_bench_fur \
-  inkwell_bench_ink_floor
+  inkwell_bench_ink_floor inkwell_bench_gpu_chain
 /usr/bin/python3 bench/report.py --build build/release "$@"

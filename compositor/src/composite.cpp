@@ -47,12 +47,13 @@ Expected<Graph> request_graph(const CompositeRequest& r) {
     if (!loaded) return loaded.status();
     g = std::move(*loaded);
   }
-  // Sources that take the input file: one read_exr (a G-buffer EXR), or every scene renderer
-  // (render_toon, render_silhouettes, render_fur: they draw the same scene, e.g. toon colour + its lines).
+  // Sources that take the input file: one read_exr (a G-buffer EXR), or every scene source
+  // (NodeType::scene_source: they draw the same scene, e.g. toon colour + its lines).
   std::vector<NodeDecl*> readers, scenes;
   for (auto& n : g.nodes) {
+    const NodeType* type = find_node_type(n.type);
     if (n.type == "read_exr") readers.push_back(&n);
-    if (n.type == "render_toon" || n.type == "render_silhouettes" || n.type == "render_fur") scenes.push_back(&n);
+    if (type && type->scene_source) scenes.push_back(&n);
   }
   if (!r.input.empty()) {
     if (readers.size() == 1 && scenes.empty()) {
@@ -65,7 +66,7 @@ Expected<Graph> request_graph(const CompositeRequest& r) {
     } else {
       return Status::usage_error(g.source + ": has " + std::to_string(readers.size()) + " read_exr and " +
                                  std::to_string(scenes.size()) +
-                                 " render_toon/render_silhouettes nodes; the input file needs exactly one read_exr "
+                                 " scene nodes (render_*); the input file needs exactly one read_exr "
                                  "or only scene nodes (set files with --set NODE.file=...)");
     }
   }

@@ -3,6 +3,12 @@
 
 #include <inkwell/compositor/blend.h>
 
+#ifdef INKWELL_HAVE_GL
+#include "gpu_values.h"
+
+#include <inkwell/gl/blend_gl.h>
+#endif
+
 namespace inkwell::compositor {
 namespace {
 
@@ -36,14 +42,36 @@ NodeType binary_node(std::string name, std::string doc, const char* a, const cha
   return t;
 }
 
+#ifdef INKWELL_HAVE_GL
+// Both images on the GPU (a GL chain): over there, into a new texture; else on the CPU.
+bool both_on_gpu(const NodeContext& ctx) {
+  return gpu_image(*ctx.inputs.at("fg")) && gpu_image(*ctx.inputs.at("bg"));
+}
+
+Status over_on_gpu(NodeContext& ctx) {
+  const gl::Texture& fg = *gpu_image(*ctx.inputs.at("fg"))->texture;
+  const gl::Texture& bg = *gpu_image(*ctx.inputs.at("bg"))->texture;
+  auto out = gl::Texture::make(fg.context(), fg.width(), fg.height(), gl::kTextureRgba32F, "over");
+  if (!out) return out.status();
+  INKWELL_TRY(gl::over_textures(fg.context(), fg, bg, **out));
+  ctx.outputs["image"] = Value::of_gpu(ValueType::Image, std::make_shared<GpuImage>(std::move(*out)));
+  return {};
+}
+#endif
+
 }  // namespace
 
 void add_blend_nodes(std::map<std::string, NodeType>& types) {
   // The default graph's ink image is read by "over" alone, which then writes into it.
-  types["over"] = binary_node(
+  NodeType over_node = binary_node(
       "over", "fg over bg (Porter-Duff)", "fg", "bg",
       [](const PlaneF& f, const PlaneF& b, const ParamSet&, PlaneF& o) { return over(f, b, o); },
       [](PlaneF& f, const PlaneF& b, const ParamSet&) { return over_in_place(f, b); });
+#ifdef INKWELL_HAVE_GL
+  over_node.takes_gpu_values = both_on_gpu;
+  over_node.run = [on_cpu = over_node.run](NodeContext& ctx) { return both_on_gpu(ctx) ? over_on_gpu(ctx) : on_cpu(ctx); };
+#endif
+  types["over"] = over_node;
   types["multiply"] = binary_node("multiply", "a multiplied with b", "a", "b",
                                   [](const PlaneF& x, const PlaneF& y, const ParamSet&, PlaneF& o) {
                                     return multiply(x, y, o);

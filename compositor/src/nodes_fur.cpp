@@ -100,6 +100,7 @@ void add_fur_nodes(std::map<std::string, NodeType>& types) {
   ParamSpec seed = number_param("seed", 1, 0, 9007199254740992.0, "texture seed (equal seeds: equal textures)");
   seed.type = ParamType::Integer;
   t.params = scene_source_params();
+  t.scene_source = true;
   t.params.insert(t.params.end(), {
       shells,
       bool_param("fins", true, "draw the fins (hair seen side-on at the silhouette)"),

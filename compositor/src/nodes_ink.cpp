@@ -6,6 +6,12 @@
 #include <inkwell/compositor/blend.h>
 #include <inkwell/filters/ink.h>
 
+#ifdef INKWELL_HAVE_GL
+#include "gpu_values.h"
+
+#include <inkwell/gl/ink_gl.h>
+#endif
+
 #include <algorithm>
 #include <iterator>
 
@@ -36,7 +42,50 @@ std::vector<double> type_color(const ParamSet& p, EdgeType t) {
   return p.color(color_key(t));
 }
 
+void type_colors(const ParamSet& p, float rgb[][3]) {
+  for (int t = 0; t < filters::kEdgeTypeCount; ++t) {
+    const auto c = type_color(p, kTypes[t]);
+    for (int i = 0; i < 3; ++i) rgb[t][i] = static_cast<float>(c[static_cast<size_t>(i)]);
+  }
+}
+
+#ifdef INKWELL_HAVE_GL
+// A GL chain: the G-buffer pass's targets in, the image texture out, nothing read back. Only
+// the image has one texture to go to, and a packed format simulated on the CPU has no GPU twin:
+// otherwise the G-buffer is downloaded and inked as planes.
+bool ink_on_gpu(const NodeContext& ctx) {
+  if (!ctx.gpu_values || ctx.params->text("backend") != "gl") return false;
+  const auto in = ctx.inputs.find("gbuffer");
+  if (in == ctx.inputs.end() || !gpu_gbuffer(*in->second)) return false;
+  for (const std::string& port : ctx.used_outputs)
+    if (port != "image") return false;
+  return ink_params(*ctx.params).format == filters::GBufferFormat::Float32;
+}
+
+Status run_ink_on_gpu(NodeContext& ctx) {
+  const gl::GBufferTextures& targets = gpu_gbuffer(*ctx.inputs.at("gbuffer"))->textures;
+  gl::Context& context = targets.surface->context();
+  gl::InkTextureStyle style;
+  type_colors(*ctx.params, style.colors);
+  auto image = gl::Texture::make(context, targets.meta.width, targets.meta.height, gl::kTextureRgba32F, "ink_lines");
+  if (!image) return image.status();
+  std::vector<std::string> notes;
+  INKWELL_TRY(gl::detect_ink_textures(context, ink_texture_inputs(targets), ink_params(*ctx.params), (*image)->name(),
+                                      style, &notes));
+  ctx.notes.push_back("backend: gl (" + context.renderer() + ", " + context.version() +
+                      "), on the G-buffer pass's textures");
+  for (auto& n : notes) ctx.notes.push_back(std::move(n));
+  ctx.outputs["image"] = Value::of_gpu(ValueType::Image, std::make_shared<GpuImage>(std::move(*image)));
+  ctx.outputs["coverage"] = Value::of_mask(PlaneF());
+  for (EdgeType t : kTypes) ctx.outputs[filters::to_string(t)] = Value::of_mask(PlaneF());
+  return {};
+}
+#endif
+
 Status run_ink(NodeContext& ctx) {
+#ifdef INKWELL_HAVE_GL
+  if (ink_on_gpu(ctx)) return run_ink_on_gpu(ctx);
+#endif
   const gbuffer::GBuffer& gb = input_gbuffer(ctx, "gbuffer");
   // Only what a consumer reads is kept (NodeContext::used_outputs): the centre lines never are
   // outputs, the union only when "coverage" is read; the default graph reads the image alone.
@@ -47,10 +96,7 @@ Status run_ink(NodeContext& ctx) {
   PlaneF image;
   if (ctx.uses("image")) image = PlaneF(gb.width, gb.height, 4, 0.0f);
   float rgb[filters::kEdgeTypeCount][3];
-  for (int t = 0; t < filters::kEdgeTypeCount; ++t) {
-    const auto c = type_color(*ctx.params, kTypes[t]);
-    for (int i = 0; i < 3; ++i) rgb[t][i] = static_cast<float>(c[static_cast<size_t>(i)]);
-  }
+  type_colors(*ctx.params, rgb);
   const bool types_read = std::any_of(std::begin(kTypes), std::end(kTypes),
                                       [&](EdgeType t) { return ctx.uses(filters::to_string(t)); });
   filters::InkMasks masks;
@@ -133,6 +179,9 @@ void add_ink_nodes(std::map<std::string, NodeType>& types) {
     return needs;
   };
   ink.run = run_ink;
+#ifdef INKWELL_HAVE_GL
+  ink.takes_gpu_values = ink_on_gpu;
+#endif
   types[ink.name] = ink;
 }
 

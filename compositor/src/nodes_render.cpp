@@ -11,6 +11,9 @@
 #include <inkwell/scene/scene.h>
 
 #ifdef INKWELL_HAVE_GL
+#include "gpu_values.h"
+
+#include <inkwell/gl/pass_textures.h>
 #include <inkwell/gl/toon_pass.h>
 #endif
 
@@ -44,13 +47,25 @@ Status run_render_toon(NodeContext& ctx) {
   scene::Scene loaded;
   gbuffer::Camera camera;
   INKWELL_TRY(load_scene_source(ctx, loaded, camera));
+  const std::string what = "render_toon: " + file + " (" + std::to_string(camera.width) + "x" +
+                           std::to_string(camera.height) + ", camera " + camera.source + ", " +
+                           (*context)->renderer() + ")";
+  if (ctx.gpu_values && !ctx.uses("gbuffer")) {  // a GL chain: the image stays on the GPU
+    auto targets = std::make_shared<gl::ToonTextures>();
+    INKWELL_TRY(gl::render_toon_textures(**context, loaded, camera, toon_params(p), *targets).with_context(file));
+    ctx.notes.push_back(what);
+    for (const auto& n : targets->gbuffer.meta.notes) ctx.notes.push_back(n);
+    ctx.outputs["image"] = Value::of_gpu(
+        ValueType::Image, std::make_shared<GpuImage>(std::shared_ptr<const gl::ToonTextures>(std::move(targets))));
+    ctx.outputs["gbuffer"] = Value::of_gbuffer(std::make_shared<gbuffer::GBuffer>());
+    return {};
+  }
   gl::ToonResult res;
   INKWELL_TRY(gl::render_toon(**context, loaded, camera, toon_params(p), res).with_context(file));
   auto gb = std::make_shared<gbuffer::GBuffer>(std::move(res.gbuffer));
   gb->planes[gbuffer::kColor] = res.color;
   if (p.flag("view_normals")) INKWELL_TRY(gbuffer::normals_to_view(*gb, camera).with_context(file));
-  ctx.notes.push_back("render_toon: " + file + " (" + std::to_string(camera.width) + "x" + std::to_string(camera.height) +
-                      ", camera " + camera.source + ", " + (*context)->renderer() + ")");
+  ctx.notes.push_back(what);
   for (const auto& n : gb->notes) ctx.notes.push_back(n);
   ctx.outputs["image"] = Value::of_image(std::move(res.color));
   ctx.outputs["gbuffer"] = Value::of_gbuffer(std::move(gb));
@@ -73,6 +88,7 @@ void add_render_nodes(std::map<std::string, NodeType>& types) {
   ParamSpec tones = number_param("tones", 2, 1, 3, "cel: 1 flat, 2 light/dark, 3 light/dark/highlight");
   tones.type = ParamType::Integer;
   t.params = scene_source_params();
+  t.scene_source = true;
   t.params.insert(t.params.end(), {
       string_param("shading", "cel", "cel (N.L bands) or gooch (warm-to-cool ramp)", {"cel", "gooch"}),
       tones,

@@ -79,6 +79,7 @@ void add_silhouette_nodes(std::map<std::string, NodeType>& types) {
                {"lines", ValueType::Mask, "silhouettes and borders"},
                {"creases", ValueType::Mask, "creases that are not silhouettes (explicit_edges, image_space)"}};
   t.params = scene_source_params();
+  t.scene_source = true;
   t.params.insert(t.params.end(), {
       string_param("method", "explicit_edges", "which silhouette method draws the lines",
                    {"surface_angle", "backface_bias", "shell", "edge_expansion", "image_space", "explicit_edges"}),

@@ -11,6 +11,7 @@ void add_ink_nodes(std::map<std::string, NodeType>& types);
 void add_blend_nodes(std::map<std::string, NodeType>& types);
 void add_toon_nodes(std::map<std::string, NodeType>& types);
 void add_render_nodes(std::map<std::string, NodeType>& types);
+void add_render_gbuffer_nodes(std::map<std::string, NodeType>& types);
 void add_silhouette_nodes(std::map<std::string, NodeType>& types);
 void add_fur_nodes(std::map<std::string, NodeType>& types);
 
@@ -25,6 +26,7 @@ std::map<std::string, NodeType>& registry() {
     add_blend_nodes(t);
     add_toon_nodes(t);
     add_render_nodes(t);
+    add_render_gbuffer_nodes(t);
     add_silhouette_nodes(t);
     add_fur_nodes(t);
     return t;

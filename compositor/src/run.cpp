@@ -7,6 +7,22 @@
 
 namespace inkwell::compositor {
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// The CPU form of a value a GL node left on the GPU; `value` itself when it is on the CPU.
+Expected<std::shared_ptr<const Value>> on_cpu(const std::shared_ptr<const Value>& value) {
+  if (!value->on_gpu()) return value;
+  Value cpu;
+  cpu.type = value->type;
+  INKWELL_TRY(value->gpu->download(cpu));
+  return std::shared_ptr<const Value>(std::make_shared<const Value>(std::move(cpu)));
+}
+
+}  // namespace
+
 Expected<Results> run(const Plan& plan, const RunInputs& inputs, Trace* trace) {
   std::map<Source, std::shared_ptr<const Value>> alive;
   std::map<Source, int> remaining = plan.consumers;
@@ -51,8 +67,32 @@ Expected<Results> run(const Plan& plan, const RunInputs& inputs, Trace* trace) {
       }
     }
 
-    const auto t0 = std::chrono::steady_clock::now();
+    ctx.gpu_values = inputs.gpu_values;
+    const auto t0 = Clock::now();
+    // Inputs on the GPU, for a node that does not take them so: downloaded, and the CPU copy
+    // kept for the later consumers (its time is this node's).
     Status status;
+    if (!(step.type->takes_gpu_values && step.type->takes_gpu_values(ctx))) {
+      std::map<Source, std::shared_ptr<const Value>> downloaded;  // one download for two ports
+      for (const auto& [port, src] : step.inputs) {
+        std::shared_ptr<const Value>& in = ctx.inputs[port];
+        if (!in->on_gpu()) continue;
+        if (auto d = downloaded.find(src); d != downloaded.end()) {
+          in = d->second;
+          continue;
+        }
+        const auto d0 = Clock::now();
+        auto cpu = on_cpu(in);
+        if (!cpu) return cpu.status().with_context(where + ": downloading " + src.str() + " from the GPU");
+        in = downloaded[src] = *cpu;
+        if (auto it = alive.find(src); it != alive.end()) it->second = in;
+        alive_bytes += in->bytes();  // a GPU value counted 0 CPU bytes
+        if (auto h = handed.find(port); h != handed.end()) h->second = in->bytes();
+        char note[96];
+        std::snprintf(note, sizeof note, " from the GPU (%.2f ms)", ms_since(d0));
+        ctx.notes.push_back("downloaded " + src.str() + note);
+      }
+    }
     try {
       status = step.type->run(ctx);
     } catch (const std::bad_alloc&) {
@@ -60,7 +100,7 @@ Expected<Results> run(const Plan& plan, const RunInputs& inputs, Trace* trace) {
     } catch (const std::exception& e) {
       status = Status::internal_error(std::string("unexpected exception: ") + e.what());
     }
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms = ms_since(t0);
     if (!status.ok()) return status.with_context(where);
 
     // A handed-over input the node took now lives in its output: count its bytes there only.
@@ -73,6 +113,12 @@ Expected<Results> run(const Plan& plan, const RunInputs& inputs, Trace* trace) {
                                       to_string(out.type));
       }
       entry.bytes += it->second.bytes();
+      if (it->second.on_gpu() && remaining[Source{step.node, out.name}] > 0) {
+        char note[96];
+        std::snprintf(note, sizeof note, "kept on the GPU: %s (%.1f MiB)", out.name.c_str(),
+                      it->second.gpu->bytes() / 1048576.0);
+        entry.notes.push_back(note);
+      }
       const Source src{step.node, out.name};
       if (remaining[src] > 0) {  // an output nobody reads is dropped at once
         alive_bytes += it->second.bytes();
@@ -91,7 +137,9 @@ Expected<Results> run(const Plan& plan, const RunInputs& inputs, Trace* trace) {
   for (const auto& [name, src] : plan.outputs) {
     auto it = alive.find(src);
     INKWELL_CHECK(it != alive.end(), "output " + name + " was not produced");
-    results.outputs[name] = *it->second;
+    auto cpu = on_cpu(it->second);  // an output leaves the GPU here, and only here
+    if (!cpu) return cpu.status().with_context(plan.source + ": output \"" + name + "\": downloading from the GPU");
+    results.outputs[name] = **cpu;
   }
   if (trace) trace->peak_bytes = peak;
   return results;

@@ -33,6 +33,13 @@ Value Value::of_mask(PlaneF mask) {
   return v;
 }
 
+Value Value::of_gpu(ValueType type, std::shared_ptr<const GpuValue> gpu) {
+  Value v;
+  v.type = type;
+  v.gpu = std::move(gpu);
+  return v;
+}
+
 size_t Value::bytes() const {
   if (!owned) return 0;
   if (gbuffer) return gbuffer->bytes();

@@ -43,6 +43,10 @@ Expected<Plan> compile(const Graph& graph, const std::vector<std::string>& reque
 /// G-buffers handed over from the caller's memory, by gbuffer_input node `name` param.
 struct RunInputs {
   std::map<std::string, const gbuffer::GBuffer*> gbuffers;
+  /// GL nodes leave their results on the GPU for the GL nodes after them (a chain never leaves
+  /// the GPU until an output is written); false: each reads its result back at once (the
+  /// read-back chain, for comparison).
+  bool gpu_values = true;
 };
 
 struct TraceEntry {

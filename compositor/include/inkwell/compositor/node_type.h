@@ -3,8 +3,8 @@
 // lives in the modules (filters::detect_ink, compositor::over, ...).
 //
 // Built-in types (`inkwell nodes` lists them with ports and parameters): read_exr,
-// gbuffer_input, pass, ink_lines, over, multiply, mix, cel_shade, gooch_shade, render_toon,
-// render_silhouettes, render_fur.
+// gbuffer_input, pass, ink_lines, over, multiply, mix, cel_shade, gooch_shade, render_gbuffer,
+// render_toon, render_silhouettes, render_fur.
 // A renderer can register its own with register_node_type().
 #pragma once
 
@@ -46,6 +46,8 @@ struct NodeContext {
   std::vector<std::string> semantics;
   std::vector<std::string> optional_semantics;
   const RunInputs* run_inputs = nullptr;
+  /// GL nodes may leave their results on the GPU (RunInputs::gpu_values).
+  bool gpu_values = true;
   std::vector<std::string> notes;  ///< facts for the trace (channels read, NaN counts, assumptions)
   /// The node's output ports that a later step or a requested output reads; a node may skip
   /// the work of the others (it must still fill every port, e.g. with an empty value).
@@ -63,11 +65,17 @@ struct NodeType {
   std::vector<PortSpec> inputs;
   std::vector<PortSpec> outputs;
   std::vector<ParamSpec> params;
+  /// Draws a mesh scene (params file, camera, width, height): the CLI's input file and
+  /// --camera go to every such node of a graph.
+  bool scene_source = false;
   /// Checks across fields, after each field passed its own spec. May be empty.
   std::function<Status(const ParamSet&)> validate;
   /// The G-buffer planes this node reads from its gbuffer input `port`. May be empty.
   std::function<std::vector<PlaneNeed>(const ParamSet&, const std::string& port)> needs;
   std::function<Status(NodeContext&)> run;
+  /// Whether run() takes the inputs as they are when some live on the GPU (Value::gpu), given
+  /// its params, inputs and used outputs. Empty or false: the evaluator downloads them first.
+  std::function<bool(const NodeContext&)> takes_gpu_values;
 
   const PortSpec* input(const std::string& port) const;
   const PortSpec* output(const std::string& port) const;
