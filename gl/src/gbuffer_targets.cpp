@@ -1,3 +1,4 @@
+// The G-buffer targets' one read-back and decode (gbuffer_targets.h), and GBufferTextures::bytes.
 #include "gbuffer_targets.h"
 
 #include <inkwell/filters/packed_format.h>

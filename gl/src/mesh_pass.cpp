@@ -1,3 +1,4 @@
+// The mesh-pass skeleton (mesh_pass.h): the target format table, targets, draw state, read-back.
 #include "mesh_pass.h"
 
 #include "gl_objects.h"
