@@ -4,7 +4,7 @@
 // compile() or run(), with a message that names a node, port, param or output, or evaluate on a
 // 17x9 G-buffer holding background, NaN and Inf pixels (in memory through gbuffer_input, and
 // from an EXR file through read_exr) with every float of every output finite and every mask in
-// [0, 1]. Scene nodes (render_toon, render_silhouettes, render_fur) render a tiny cube, in one
+// [0, 1]. Scene nodes (NodeType::scene_source: render_gbuffer, render_toon ...) render a tiny cube, in one
 // graph of 6. Fixed seed; INKWELL_GRAPH_FUZZ_SEED / _COUNT / _START / _VERBOSE change it.
 // Prints the seed, how many graphs were generated, rejected (by reason) and evaluated.
 #include <gtest/gtest.h>
@@ -139,7 +139,8 @@ void make_fixture(const test::ScratchDir& dir, Fixture& f) {
 }
 
 bool is_scene_node(const std::string& type) {
-  return type == "render_toon" || type == "render_silhouettes" || type == "render_fur";
+  const compositor::NodeType* t = compositor::find_node_type(type);
+  return t && t->scene_source;
 }
 
 /// One random graph. `m` is its mutation rate: 0 gives a graph every part of which is valid
