@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
 namespace inkwell::compositor::detail {
 
@@ -49,11 +50,24 @@ inline ParamSpec color_param(std::string key, std::vector<double> def, std::stri
   s.type = ParamType::Color;
   s.default_value = std::move(def);
   // Bounded, not just finite: a colour above a float's range becomes Inf when cast, and
-  // Inf x coverage 0 is NaN (found by the graph fuzz). 65504 = toon::kMaxColor.
-  s.min = 0;
-  s.max = 65504;
+  // Inf x coverage 0 is NaN (found by the graph fuzz).
+  s.min = gbuffer::kColorRange.min;
+  s.max = gbuffer::kColorRange.max;
   s.doc = std::move(doc);
   return s;
+}
+
+/// `more` appended to `params` (a struct's specs after the scene source's, say).
+inline void append_params(std::vector<ParamSpec>& params, const std::vector<ParamSpec>& more) {
+  params.insert(params.end(), more.begin(), more.end());
+}
+
+/// `specs` inserted into `params` right after the one with key `key` (a node's own params
+/// placed among a struct's).
+inline void insert_after(std::vector<ParamSpec>& params, const char* key, const std::vector<ParamSpec>& specs) {
+  auto at = std::find_if(params.begin(), params.end(), [&](const ParamSpec& s) { return s.key == key; });
+  INKWELL_CHECK(at != params.end(), std::string("insert_after: no param ") + key);
+  params.insert(at + 1, specs.begin(), specs.end());
 }
 
 /// The plane of input `port` (Image or Mask); compile() guarantees presence and type.

@@ -152,17 +152,15 @@ void add_ink_nodes(std::map<std::string, NodeType>& types) {
   // InkParams' fields (filters::ink_fields()), with the node's own beside them: where the lines
   // are computed, their colours, and whether id passes are read at all.
   ink.params = param_specs(filters::ink_fields());
-  const auto after = [&](const char* key, std::vector<ParamSpec> specs) {
-    auto at = std::find_if(ink.params.begin(), ink.params.end(), [&](const ParamSpec& s) { return s.key == key; });
-    ink.params.insert(at + 1, specs.begin(), specs.end());
-  };
-  after("format", {string_param("backend", "cpu", "where the lines are computed: cpu (OpenCV), or gl (GLSL on an "
-                                                  "offscreen OpenGL context; same lines, see tests/gl_ink/README.md)",
-                                {"cpu", "gl"}),
-                   string_param("preset", "custom", "colours: toon = all black; gooch = silhouettes black, creases "
-                                                    "white; custom = the *_color params",
-                                {"custom", "toon", "gooch"})});
-  after("object", {bool_param("ids", true, "use id passes at all (false = the lecture's normal + depth only)")});
+  insert_after(ink.params, "format",
+               {string_param("backend", "cpu", "where the lines are computed: cpu (OpenCV), or gl (GLSL on an "
+                                               "offscreen OpenGL context; same lines, see tests/gl_ink/README.md)",
+                             {"cpu", "gl"}),
+                string_param("preset", "custom", "colours: toon = all black; gooch = silhouettes black, creases "
+                                                 "white; custom = the *_color params",
+                             {"custom", "toon", "gooch"})});
+  insert_after(ink.params, "object",
+               {bool_param("ids", true, "use id passes at all (false = the lecture's normal + depth only)")});
   for (EdgeType t : kTypes) ink.params.push_back(color_param(color_key(t), {0, 0, 0}, "linear RGB >= 0"));
   ink.validate = [](const ParamSet& p) { return filters::validate(ink_params(p)); };
   ink.needs = [](const ParamSet& p, const std::string&) {

@@ -51,6 +51,13 @@ inline constexpr FieldRange open(double lo, double hi) { return {lo, hi, true, t
 inline constexpr FieldRange open_closed(double lo, double hi) { return {lo, hi, true, false}; }  ///< (lo, hi]
 inline constexpr FieldRange closed_open(double lo, double hi) { return {lo, hi, false, true}; }  ///< [lo, hi)
 
+/// Largest colour component a parameter accepts (the largest half float: what a half EXR holds).
+/// A bound, not only finiteness: a product of two accepted colours (light x k_d) stays finite,
+/// and Inf x coverage 0 would be NaN.
+inline constexpr double kMaxColor = 65504;
+/// The range of every colour component: [0, kMaxColor].
+inline constexpr FieldRange kColorRange = closed(0, kMaxColor);
+
 /// A value as messages print it: ostream's default form ("0.25", "1e+30", "nan").
 inline std::string field_number_text(double v) {
   std::ostringstream s;
@@ -214,31 +221,39 @@ Field<S> text_field(const char* key, std::string S::*m, const char* doc) {
   return detail::field_of<S, std::string>(key, FieldType::Text, {}, "", doc, detail::member_ref(m));
 }
 
+/// An inner struct's field as a field of the struct that holds it in `outer` (same key).
+template <class S, class M>
+Field<S> nested_field(M S::*outer, const Field<M>& f) {
+  Field<S> g;
+  g.key = f.key, g.type = f.type, g.range = f.range, g.unit = f.unit, g.doc = f.doc, g.choices = f.choices;
+  g.get = [outer, get = f.get](const S& s) { return get(s.*outer); };
+  g.set = [outer, set = f.set](S& s, const FieldValue& v) { set(s.*outer, v); };
+  if (f.raw) g.raw = [outer, raw = f.raw](const S& s) { return raw(s.*outer); };
+  return g;
+}
+
 /// The fields of an inner table as fields of the struct that holds it in `outer` (same keys).
 template <class S, class M>
 FieldTable<S> nested_fields(M S::*outer, const FieldTable<M>& inner) {
   FieldTable<S> out;
-  for (const Field<M>& f : inner) {
-    Field<S> g;
-    g.key = f.key, g.type = f.type, g.range = f.range, g.unit = f.unit, g.doc = f.doc, g.choices = f.choices;
-    g.get = [outer, get = f.get](const S& s) { return get(s.*outer); };
-    g.set = [outer, set = f.set](S& s, const FieldValue& v) { set(s.*outer, v); };
-    if (f.raw) g.raw = [outer, raw = f.raw](const S& s) { return raw(s.*outer); };
-    out.push_back(std::move(g));
-  }
+  for (const Field<M>& f : inner) out.push_back(nested_field(outer, f));
   return out;
 }
 
-/// The fields of `table` named in `keys`, in that order (a node exposing some of a struct's).
+/// The field of `table` with this key (a node exposing some of a struct's fields).
+template <class S>
+const Field<S>& pick_field(const FieldTable<S>& table, const char* key) {
+  for (const Field<S>& f : table)
+    if (std::string(f.key) == key) return f;
+  INKWELL_CHECK(false, std::string("pick_field: no field ") + key);
+  return table.front();
+}
+
+/// The fields of `table` named in `keys`, in that order.
 template <class S>
 FieldTable<S> pick_fields(const FieldTable<S>& table, std::initializer_list<const char*> keys) {
   FieldTable<S> out;
-  for (const char* key : keys) {
-    const size_t before = out.size();
-    for (const Field<S>& f : table)
-      if (std::string(f.key) == key) out.push_back(f);
-    INKWELL_CHECK(out.size() == before + 1, std::string("pick_fields: no field ") + key);
-  }
+  for (const char* key : keys) out.push_back(pick_field(table, key));
   return out;
 }
 
