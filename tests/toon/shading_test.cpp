@@ -145,6 +145,21 @@ TEST(ShadingParams, ValidateNamesTheField) {
   EXPECT_TRUE(validate(CelParams{}).ok());
 }
 
+TEST(ShadingParams, MessagesNameFieldValueAndRange) {
+  CelParams c;
+  c.tones = 4;
+  EXPECT_EQ(validate(c).message(), "cel: tones = 4 is outside [1, 3]");
+  c = {};
+  c.highlight_at = 0.1f;
+  EXPECT_EQ(validate(c).message(), "cel: highlight_at = 0.1 is below dark_below = 0.3");
+  c = {};
+  c.dark = {0.4f, -1.f, 0.45f};
+  EXPECT_EQ(validate(c).message(), "cel: dark = (0.4, -1, 0.45) has a component outside [0, 65504]");
+  GoochParams g;
+  g.ramp_size = 1;
+  EXPECT_EQ(validate(g).message(), "gooch: ramp_size = 1 is outside [2, 4096]");
+}
+
 TEST(ShadingGlsl, TheSharedTextIsTheOneCompiledHere) {
   const std::string text = shading_glsl();
   EXPECT_NE(text.find("int cel_band(float n_dot_l"), std::string::npos);

@@ -85,22 +85,7 @@ Status relight(const char* who, const gbuffer::GBuffer& gb, const RelightParams&
   return {};
 }
 
-Status colour_ok(const std::string& field, const Rgb& c) {
-  for (float v : c)
-    if (!(v >= 0 && v <= kMaxColor)) return Status::usage_error("relight: " + field + " must be in [0, 65504]");
-  return {};
-}
-
 }  // namespace
-
-Status validate(const RelightParams& p) {
-  const double l2 = double(p.to_light[0]) * p.to_light[0] + double(p.to_light[1]) * p.to_light[1] +
-                    double(p.to_light[2]) * p.to_light[2];
-  if (!(l2 > 1e-12) || !std::isfinite(l2)) return Status::usage_error("relight: to_light must be a finite non-zero vector");
-  INKWELL_TRY(colour_ok("base_color", p.base_color));
-  for (const auto& [id, c] : p.material_colors) INKWELL_TRY(colour_ok("material_colors[" + std::to_string(id) + "]", c));
-  return {};
-}
 
 Status relight_cel(const gbuffer::GBuffer& gb, const CelParams& cel, const RelightParams& p, PlaneF& rgba,
                    std::vector<std::string>* notes) {

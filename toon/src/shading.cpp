@@ -5,8 +5,6 @@
 #include <glm/glm.hpp>
 
 #include <cmath>
-#include <sstream>
-#include <string>
 
 namespace inkwell::toon {
 
@@ -22,48 +20,10 @@ using glm::vec4;
 
 namespace {
 
-std::string text(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-Status in_range(const char* who, const char* field, double v, double lo, double hi) {
-  if (v >= lo && v <= hi) return {};  // written so that NaN fails
-  return Status::usage_error(std::string(who) + ": " + field + " = " + text(v) + " is outside [" + text(lo) + ", " +
-                             text(hi) + "]");
-}
-
-Status colour_ok(const char* who, const char* field, const Rgb& c) {
-  for (float v : c)
-    if (!(v >= 0 && v <= kMaxColor))  // written so that NaN fails
-      return Status::usage_error(std::string(who) + ": " + field + " = (" + text(c[0]) + ", " + text(c[1]) + ", " +
-                                 text(c[2]) + ") must be in [0, 65504]");
-  return {};
-}
-
 glsl::vec3 vec(const Rgb& c) { return {c[0], c[1], c[2]}; }
 Rgb rgb(const glsl::vec3& v) { return {v.x, v.y, v.z}; }
 
 }  // namespace
-
-Status validate(const CelParams& p) {
-  INKWELL_TRY(in_range("cel", "tones", p.tones, 1, 3));
-  INKWELL_TRY(in_range("cel", "dark_below", p.dark_below, -1, 1));
-  INKWELL_TRY(in_range("cel", "highlight_at", p.highlight_at, p.dark_below, 1));
-  INKWELL_TRY(colour_ok("cel", "light", p.light));
-  INKWELL_TRY(colour_ok("cel", "dark", p.dark));
-  return colour_ok("cel", "highlight", p.highlight);
-}
-
-Status validate(const GoochParams& p) {
-  INKWELL_TRY(in_range("gooch", "b", p.b, 0, 1));
-  INKWELL_TRY(in_range("gooch", "y", p.y, 0, 1));
-  INKWELL_TRY(in_range("gooch", "alpha", p.alpha, 0, 1));
-  INKWELL_TRY(in_range("gooch", "beta", p.beta, 0, 1));
-  INKWELL_TRY(in_range("gooch", "shininess", p.shininess, 0, 4096));
-  return in_range("gooch", "ramp_size", p.ramp_size, 2, 4096);
-}
 
 int cel_band(float n_dot_l, const CelParams& p) { return glsl::cel_band(n_dot_l, p.tones, p.dark_below, p.highlight_at); }
 

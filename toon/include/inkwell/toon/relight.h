@@ -18,11 +18,15 @@
 
 namespace inkwell::toon {
 
+// to_light and base_color are described in relight_fields() (toon/src/shading_fields.cpp).
 struct RelightParams {
-  Rgb to_light{-0.4f, 0.5f, 0.77f};  // direction toward the light, in the normals' space; non-zero, normalised here
-  Rgb base_color{0.8f, 0.8f, 0.8f};  // k_d where no material colour applies, scene-linear RGB >= 0
+  Rgb to_light{-0.4f, 0.5f, 0.77f};  // normalised here
+  Rgb base_color{0.8f, 0.8f, 0.8f};
   std::map<int, Rgb> material_colors;  // k_d by material id (read from gb.material_id when present)
 };
+const gbuffer::FieldTable<RelightParams>& relight_fields();
+/// The fields in their ranges, to_light non-zero, every material colour in gbuffer::kColorRange;
+/// the Usage error names the field. O(fields + material colours).
 Status validate(const RelightParams& p);
 
 /// rgba = cel shading of gb's normals. Notes (assumptions) are appended to `notes`. O(pixels).

@@ -8,6 +8,7 @@
 // Outputs: scene-linear RGB, finite for finite parameters.
 #pragma once
 
+#include <inkwell/gbuffer/fields.h>
 #include <inkwell/gbuffer/status.h>
 
 #include <array>
@@ -16,31 +17,34 @@
 namespace inkwell::toon {
 
 using Rgb = std::array<float, 3>;
-/// Largest colour component accepted anywhere (the largest half float: what a half EXR can
-/// hold). A bound is needed, not only finiteness: products of two accepted colours (light x
-/// k_d) must stay finite, and 65504^2 does.
-constexpr float kMaxColor = 65504.f;
 
+// Each parameter's key, range, unit and doc is its line in cel_fields() / gooch_fields()
+// (toon/src/shading_fields.cpp); the defaults are these initializers.
 struct CelParams {
-  int tones = 2;               // 1 (flat base colour), 2 (light/dark), 3 (light/dark/highlight); [1, 3]
-  float dark_below = 0.3f;     // N.L below this is dark; [-1, 1]
-  float highlight_at = 0.95f;  // N.L at or above this is the highlight (3 tones); [dark_below, 1]
-  Rgb light{1.f, 1.f, 1.f};    // light band = light * k_d (multiplier, >= 0)
-  Rgb dark{0.4f, 0.4f, 0.45f}; // dark band = dark * k_d (multiplier, >= 0)
-  Rgb highlight{1.f, 1.f, 1.f};  // highlight band colour, absolute scene-linear RGB >= 0
+  int tones = 2;               // 1 flat, 2 light/dark, 3 light/dark/highlight
+  float dark_below = 0.3f;     // also highlight_at >= dark_below
+  float highlight_at = 0.95f;
+  Rgb light{1.f, 1.f, 1.f};    // multipliers of k_d
+  Rgb dark{0.4f, 0.4f, 0.45f};
+  Rgb highlight{1.f, 1.f, 1.f};  // absolute, not a multiplier
 };
+const gbuffer::FieldTable<CelParams>& cel_fields();
+/// Every field in its range, and highlight_at >= dark_below; the Usage error names the field:
+/// "cel: tones = 4 is outside [1, 3]". O(fields).
 Status validate(const CelParams& p);
 
 struct GoochParams {
   // Gooch et al. 1998 defaults: k_cool = (0, 0, b) + alpha k_d, k_warm = (y, y, 0) + beta k_d.
-  float b = 0.4f;      // blue of the cool tint, [0, 1]
-  float y = 0.4f;      // yellow of the warm tint, [0, 1]
-  float alpha = 0.2f;  // share of k_d in the cool colour, [0, 1]
-  float beta = 0.6f;   // share of k_d in the warm colour, [0, 1]
-  bool highlight = false;      // add a white Phong highlight max(N.H, 0)^shininess
-  float shininess = 32.f;      // highlight exponent, [0, 4096]; 0 = 1 wherever N.H > 0
-  int ramp_size = 256;         // texels of the 1D ramp texture the GLSL pass samples, [2, 4096]
+  float b = 0.4f;
+  float y = 0.4f;
+  float alpha = 0.2f;
+  float beta = 0.6f;
+  bool highlight = false;
+  float shininess = 32.f;
+  int ramp_size = 256;  // GL pass only; the CPU evaluates the ramp exactly
 };
+const gbuffer::FieldTable<GoochParams>& gooch_fields();
+/// Every field in its range: "gooch: b = nan is outside [0, 1]". O(fields).
 Status validate(const GoochParams& p);
 
 /// Band index of N.L: 0 dark, 1 light, 2 highlight; always in [0, tones - 1] (1 for one tone). O(1).
