@@ -1,6 +1,8 @@
 # inkwell::toon — cel and Gooch shading (one definition for the CPU relight ops and the
 # GLSL forward pass: shaders/toon_shading.glsl is valid C++ with GLM), relighting of a
-# G-buffer's normal pass. GLM is header-only and PRIVATE.
+# G-buffer's normal pass, and the parameters of the toon and silhouette GL passes (here so that a
+# build without GL knows them; silhouettes' image-space method takes filters' InkParams). GLM is
+# header-only and PRIVATE.
 find_path(INKWELL_GLM_INCLUDE_DIR glm/glm.hpp)
 if(NOT INKWELL_GLM_INCLUDE_DIR)
   message(FATAL_ERROR "inkwell::toon needs GLM's headers (glm/glm.hpp; Debian: libglm-dev, scripts/setup.sh installs it)")
@@ -18,5 +20,5 @@ target_include_directories(inkwell_toon PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(inkwell_toon PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 target_include_directories(inkwell_toon SYSTEM PRIVATE ${INKWELL_GLM_INCLUDE_DIR})
-target_link_libraries(inkwell_toon PUBLIC inkwell_gbuffer inkwell_scene PRIVATE TBB::tbb)
+target_link_libraries(inkwell_toon PUBLIC inkwell_gbuffer inkwell_filters inkwell_scene PRIVATE TBB::tbb)
 inkwell_target_defaults(inkwell_toon)

@@ -73,9 +73,6 @@ void append_expanded_hull(const scene::TriangleMesh& mesh, const std::vector<std
                           const toon::MeshEdges& me, const scene::Mat4& model_view, double per_depth,
                           SilGeometry& out);
 
-/// SilhouetteParams -> the InkParams of the ImageSpace method (width, crease angle, creases on/off).
-filters::InkParams image_space_ink(const SilhouetteParams& p);
-
 /// The two methods that reuse other passes (silhouette_pass_image.cpp): SurfaceAngle through
 /// render_toon, ImageSpace through render_gbuffer + filters::detect_ink.
 Status render_silhouettes_by_pass(Context& ctx, const scene::Scene& scene, const gbuffer::Camera& camera,

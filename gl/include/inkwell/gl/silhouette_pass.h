@@ -31,11 +31,11 @@
 // Invariants: no NaN in any output; degenerate faces never make an edge (classify_edges).
 #pragma once
 
-#include <inkwell/filters/ink.h>
 #include <inkwell/gbuffer/plane.h>
 #include <inkwell/gbuffer/status.h>
 #include <inkwell/gl/context.h>
 #include <inkwell/scene/scene.h>
+#include <inkwell/toon/silhouette_params.h>
 
 #include <cstddef>
 #include <string>
@@ -43,41 +43,12 @@
 
 namespace inkwell::gl {
 
-enum class SilhouetteMethod { SurfaceAngle, BackfaceBias, Shell, EdgeExpansion, ImageSpace, ExplicitEdges };
-/// "surface_angle", "backface_bias", "shell", "edge_expansion", "image_space", "explicit_edges"
-const char* to_string(SilhouetteMethod m);
-/// The inverse of to_string; a Usage error listing the names otherwise.
-Status parse_silhouette_method(const std::string& name, SilhouetteMethod& out);
-
-struct SilhouetteParams {
-  SilhouetteMethod method = SilhouetteMethod::ExplicitEdges;  // any of the six (to_string's names)
-  // Line width, pixels, (0, 64]. ExplicitEdges: quad width; Shell/EdgeExpansion: push distance;
-  // ImageSpace: ink.width_px (must then lie in [0.5, 64]). SurfaceAngle has no width (set by curvature).
-  float width_px = 2;
-  // Angle between face (ExplicitEdges) or pixel (ImageSpace: ink.crease_deg) normals that counts
-  // as a crease, degrees, (0, 180).
-  float crease_deg = 60;
-  bool creases = true;      // ExplicitEdges, ImageSpace: fill SilhouetteResult::creases
-  float surface_angle = 0.25f;  // SurfaceAngle: |V.N| below this is silhouette, (0, 1)
-  // ImageSpace: the ink settings; width_px, crease_deg and creases above override its
-  // width_px, crease_deg and crease/material.
-  filters::InkParams ink;
-  // ExplicitEdges: lines are drawn at window depth * (1 + line_depth_bias), i.e. toward the
-  // camera by about that fraction of their distance, [0, 0.1]. The depth pre-pass triangles also
-  // get glPolygonOffset(-(width_px / 2 + 1), 0) (slope only, away from the camera), so a wide
-  // quad is not eaten by the sloped face it lies on; the relative bias covers faces seen head-on
-  // (slope 0, where line and face depths tie). Larger biases let edges just behind a surface show
-  // (F1 against Freestyle per bias: bench/silhouette_bench.cpp).
-  float line_depth_bias = 1e-4f;
-  // BackfaceBias: glPolygonOffset(offset_factor, offset_units) of the back faces toward the
-  // camera. factor: multiples of the face's window-depth slope per pixel, [0, 1000]; the line is
-  // about factor pixels wide on grazing faces only. units: on a float depth buffer one unit is
-  // 2^-23 of the face's largest window depth, so 1e4 ~ 1.2e-3 of the distance, [0, 1e6].
-  float offset_factor = 2;
-  float offset_units = 1e4f;
-};
-/// Usage error naming the field, the value and the range. O(1).
-Status validate(const SilhouetteParams& p);
+// The parameters are toon's (toon/silhouette_params.h: a build without GL knows them too).
+using toon::parse_silhouette_method;
+using toon::SilhouetteMethod;
+using toon::SilhouetteParams;
+using toon::to_string;
+using toon::validate;
 
 struct SilhouetteResult {
   PlaneF lines;    ///< 1 channel: silhouettes and borders (all methods), 1 = ink

@@ -25,35 +25,18 @@
 #include <inkwell/gbuffer/status.h>
 #include <inkwell/gl/context.h>
 #include <inkwell/scene/scene.h>
-#include <inkwell/toon/shading.h>
+#include <inkwell/toon/toon_pass_params.h>
 
 #include <array>
 #include <cstddef>
-#include <optional>
 
 namespace inkwell::gl {
 
-enum class ToonShading { Cel, Gooch };
-const char* to_string(ToonShading s);
-
-struct ToonPassParams {
-  ToonShading shading = ToonShading::Cel;  // cel | gooch
-  toon::CelParams cel;                     // bands and colours (shading = Cel)
-  toon::GoochParams gooch;                 // tints, highlight, ramp size (shading = Gooch)
-  // Unit-free direction TOWARD the light, world space (normalised here, non-zero, finite).
-  // Unset: minus the direction of the scene's first Sun light; no Sun: from the upper left
-  // behind the camera, view-space (-1, 1, 1) / sqrt(3) (noted in the G-buffer's notes).
-  std::optional<std::array<double, 3>> light;
-  // Silhouette by surface angle (lecture class 1): fragments with |V.N| < surface_angle take
-  // silhouette_color. [0, 1); 0 = off. Marks the rim of curved surfaces, and also whole flat
-  // faces seen at a grazing angle (the method's known flaw); width varies with curvature.
-  float surface_angle = 0;
-  std::array<float, 3> silhouette_color{0.f, 0.f, 0.f};  // scene-linear RGB >= 0
-  std::array<float, 3> default_base_color{0.8f, 0.8f, 0.8f};  // k_d of material ids the scene does not list, >= 0
-  float background_depth = 1e10f;  // depth plane value where nothing was hit, scene units, (0, FLT_MAX]
-};
-/// Usage error naming the field, value and range ("ToonPassParams.surface_angle = 1: ..."). O(1).
-Status validate(const ToonPassParams& p);
+// The parameters are toon's (toon/toon_pass_params.h: a build without GL knows them too).
+using toon::ToonPassParams;
+using toon::ToonShading;
+using toon::to_string;
+using toon::validate;
 
 struct ToonResult {
   PlaneF color;              ///< 4 channels RGBA, premultiplied, row 0 = top
