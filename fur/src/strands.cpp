@@ -1,4 +1,4 @@
-// Strand scattering: StrandParams checks and the seeded draw of the strand set.
+// Strand scattering: the seeded draw of the strand set, and the check of a strand set.
 //
 // The RNG is SplitMix64 (Steele, Lea, Flood 2014) with our own conversion to float, because the
 // std:: distributions are implementation-defined: the same seed must give the same strands, bit
@@ -33,26 +33,16 @@ bool in_closed(double v, double lo, double hi) { return v >= lo && v <= hi; }  /
 
 }  // namespace
 
-Status validate(const StrandParams& p) {
-  using detail::out_of_range;
-  if (!(p.texture_size >= 8 && p.texture_size <= 4096))
-    return out_of_range("StrandParams.texture_size", p.texture_size, "[8, 4096] texels");
-  if (!(p.density > 0 && p.density <= 4))
-    return out_of_range("StrandParams.density", p.density, "(0, 4] strands per texel");
-  if (!(p.thickness_texels > 0 && p.thickness_texels <= 16))
-    return out_of_range("StrandParams.thickness_texels", p.thickness_texels, "(0, 16] texels");
-  if (!(p.length_variation >= 0 && p.length_variation < 1))
-    return out_of_range("StrandParams.length_variation", p.length_variation, "[0, 1)");
-  if (!in_closed(p.color_variation, 0, 1))
-    return out_of_range("StrandParams.color_variation", p.color_variation, "[0, 1]");
-  return {};
-}
-
 Status detail::validate_strands(const Strands& s) {
-  if (!(s.texture_size >= 8 && s.texture_size <= 4096))
-    return out_of_range("Strands.texture_size", s.texture_size, "[8, 4096] texels (make_strands fills it)");
-  if (!(s.thickness_texels > 0 && s.thickness_texels <= 16))
-    return out_of_range("Strands.thickness_texels", s.thickness_texels, "(0, 16] texels");
+  // The same ranges as the StrandParams they come from.
+  const gbuffer::FieldRange& sizes = gbuffer::pick_field(strand_fields(), "texture_size").range;
+  const gbuffer::FieldRange& radii = gbuffer::pick_field(strand_fields(), "thickness_texels").range;
+  if (!sizes.contains(s.texture_size)) {
+    return out_of_range("Strands.texture_size", s.texture_size,
+                        (sizes.text() + " texels (make_strands fills it)").c_str());
+  }
+  if (!radii.contains(s.thickness_texels))
+    return out_of_range("Strands.thickness_texels", s.thickness_texels, (radii.text() + " texels").c_str());
   const size_t n = s.x.size();
   if (s.y.size() != n || s.length.size() != n || s.tint.size() != n) {
     std::ostringstream m;

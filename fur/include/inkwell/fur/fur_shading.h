@@ -20,6 +20,9 @@
 // S_min clamped to [0, 1].
 #pragma once
 
+#include <inkwell/gbuffer/fields.h>
+#include <inkwell/gbuffer/status.h>
+
 #include <array>
 
 namespace inkwell::fur {
@@ -32,12 +35,18 @@ float sin_power(float cos_angle, float p);
 /// max(0, 2 |sin(V, N)| - 1); 0 when either vector is zero or not finite. O(1).
 float fin_alpha(const Vec3f& view_dir, const Vec3f& surface_normal);
 
+// K's weights and exponents (above). Their ranges, units and docs are fur_lighting_fields()
+// (fur/src/fur_fields.cpp), which validate() and the render_fur node use; fur_lighting itself
+// takes any values (below).
 struct FurLighting {
-  float kd = 0.8f;   // diffuse weight, >= 0
-  float pd = 2.f;    // diffuse exponent, >= 0
-  float ks = 0.2f;   // specular weight, >= 0
-  float ps = 32.f;   // specular exponent, >= 0
+  float kd = 0.8f;
+  float pd = 2.f;
+  float ks = 0.2f;
+  float ps = 32.f;
 };
+const gbuffer::FieldTable<FurLighting>& fur_lighting_fields();
+/// Every field in its range: "FurLighting.kd = -1 is outside [0, 1e6]". O(fields).
+Status validate(const FurLighting& p);
 /// K for normal n, direction toward the light l and toward the eye v (any lengths). No light for a
 /// zero n or l; no specular for a zero v or L = -V (no half vector); a negative or non-finite
 /// weight gives no term. O(1).

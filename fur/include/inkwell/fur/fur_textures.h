@@ -17,6 +17,7 @@
 // tint = 1 - color_variation * u3.
 #pragma once
 
+#include <inkwell/gbuffer/fields.h>
 #include <inkwell/gbuffer/plane.h>
 #include <inkwell/gbuffer/status.h>
 
@@ -26,15 +27,18 @@
 
 namespace inkwell::fur {
 
+// Each parameter's key, range, unit and doc is its line in strand_fields()
+// (fur/src/fur_fields.cpp); the defaults are these initializers.
 struct StrandParams {
-  std::uint64_t seed = 1;          // any value; equal seeds give equal textures bit for bit
-  int texture_size = 128;          // shell tile side, texels, [8, 4096]
-  float density = 0.25f;           // strands per texel of the tile, (0, 4]
-  float thickness_texels = 1.2f;   // strand radius at the root, texels, (0, 16]
-  float length_variation = 0.4f;   // share of the length that varies between strands, [0, 1)
-  float color_variation = 0.3f;    // share of the brightness that varies between strands, [0, 1]
+  std::uint64_t seed = 1;  // equal seeds give equal textures bit for bit
+  int texture_size = 128;
+  float density = 0.25f;
+  float thickness_texels = 1.2f;
+  float length_variation = 0.4f;
+  float color_variation = 0.3f;
 };
-/// Usage error naming the field, the value and the range ("StrandParams.density = 0: ..."). O(1).
+const gbuffer::FieldTable<StrandParams>& strand_fields();
+/// Every field in its range; the Usage error names it: "StrandParams.density = 0 is outside (0, 4]". O(fields).
 Status validate(const StrandParams& p);
 
 struct Strands {

@@ -25,8 +25,7 @@
 // planar depth; ids; valid), so image-space inks outline the furry silhouette.
 #pragma once
 
-#include <inkwell/fur/fur_shading.h>
-#include <inkwell/fur/fur_textures.h>
+#include <inkwell/fur/fur_pass_params.h>
 #include <inkwell/gbuffer/gbuffer.h>
 #include <inkwell/gbuffer/status.h>
 #include <inkwell/gl/context.h>
@@ -34,33 +33,14 @@
 
 #include <array>
 #include <cstddef>
-#include <optional>
 #include <string>
 #include <vector>
 
 namespace inkwell::gl {
 
-struct FurPassParams {
-  int shells = 16;               // shell count, [1, 512]; cost ~ shells x fur area (fill rate)
-  bool fins = true;              // draw the fins (silhouette hair)
-  float length = 0.05f;          // fur length, scene units, (0, 1e6]
-  float texture_scale = 2.f;     // shell tiles per scene unit along the planar projection, (0, 1e6]
-  fur::StrandParams strands;     // the procedural texture (ignored when shell_images is set)
-  std::vector<std::string> shell_images;  // optional: one image per level, skin first (shells = count - 1)
-  int fin_texture_height = 32;   // fin texture rows, [2, 4096]
-  fur::FurLighting lighting;     // Kd, Pd, Ks, Ps
-  float shadow_min = 0.35f;      // S_min, shell shadow at the skin, [0, 1]
-  std::array<float, 3> fur_color{0.62f, 0.46f, 0.30f};  // scene-linear RGB >= 0
-  float skin_tint = 0.45f;       // brightness of the skin between roots (level 0), [0, 1]
-  bool skin = true;              // draw the skin's colour (lecture); false: depth only, so the fur
-                                 // composites over another pass of the same mesh (e.g. render_toon)
-  std::optional<std::array<double, 3>> light;  // toward the light, world; unset: as render_toon
-  bool gbuffer = true;           // also render the G-buffer planes (one more draw of every layer)
-  float gbuffer_alpha = 0.5f;    // shell/fin texels at or above this alpha are surface in it, (0, 1]
-  float background_depth = 1e10f;  // depth plane value where nothing was hit, scene units
-};
-/// Usage error naming the field, value and range ("FurPassParams.shells = 0: ..."). O(1).
-Status validate(const FurPassParams& p);
+// The parameters are fur's (fur/fur_pass_params.h: a build without GL knows them too).
+using fur::FurPassParams;
+using fur::validate;
 
 /// The GL state of one draw as glGet* reported it just before the draw call.
 struct FurDrawRecord {
