@@ -14,7 +14,6 @@
 #include <inkwell/gl/pass_textures.h>
 
 #include <chrono>
-#include <cfloat>
 #include <climits>
 #include <cmath>
 #include <new>
@@ -185,22 +184,6 @@ Status read_targets(Context& ctx, const detail::GBufferTargetNames& names, const
 }
 
 }  // namespace
-
-Status validate(const GBufferPassParams& p) {
-  if (filters::gbuffer_format_bits(p.format) == 0) {
-    return Status::usage_error("GBufferPassParams.format = " + std::to_string(static_cast<int>(p.format)) +
-                               " is not one of float32, rgba16, rgba8");
-  }
-  if (p.normals != gbuffer::NormalSpace::World && p.normals != gbuffer::NormalSpace::View) {
-    return Status::usage_error(std::string("GBufferPassParams.normals = ") + gbuffer::to_string(p.normals) +
-                               " must be world or view");
-  }
-  if (!(p.background_depth > 0 && p.background_depth <= FLT_MAX)) {
-    return Status::usage_error("GBufferPassParams.background_depth = " + num(p.background_depth) +
-                               " must be in (0, FLT_MAX] scene units");
-  }
-  return {};
-}
 
 Status render_gbuffer(Context& ctx, const scene::Scene& scene, const gbuffer::Camera& camera,
                       const GBufferPassParams& p, gbuffer::GBuffer& out, GBufferPassTimings* timings) {

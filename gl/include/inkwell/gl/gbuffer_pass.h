@@ -23,6 +23,7 @@
 // size's framebuffer between calls (freed with the context).
 #pragma once
 
+#include <inkwell/filters/gbuffer_pass_params.h>
 #include <inkwell/filters/packed_format.h>
 #include <inkwell/gbuffer/gbuffer.h>
 #include <inkwell/gbuffer/status.h>
@@ -31,15 +32,9 @@
 
 namespace inkwell::gl {
 
-struct GBufferPassParams {
-  filters::GBufferFormat format = filters::GBufferFormat::Float32;  // render target: float32 | rgba16 | rgba8
-  bool ids = true;  // render object_id and material_id (two R32UI targets); off: an R8 coverage target only
-  gbuffer::NormalSpace normals = gbuffer::NormalSpace::World;  // World (Blender's Normal pass) or View
-  bool renormalize = true;  // rgba16/rgba8: decoded normals rescaled to unit length (filters::UnpackParams)
-  float background_depth = 1e10f;  // depth plane value where nothing was hit, scene units, (0, FLT_MAX]
-};
-/// Usage error naming the field and value ("GBufferPassParams.normals = unknown: ..."). O(1).
-Status validate(const GBufferPassParams& p);
+// The parameters are filters' (filters/gbuffer_pass_params.h: a build without GL knows them too).
+using filters::GBufferPassParams;
+using filters::validate;
 
 /// Where the time of one call went, in milliseconds (glFinish between phases). Building the
 /// program (first call on a context) is not counted.
