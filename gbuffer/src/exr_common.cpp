@@ -13,6 +13,16 @@
 
 namespace inkwell::gbuffer {
 
+const FieldTable<ReadLimits>& read_limits_fields() {
+  using P = ReadLimits;
+  static const FieldTable<P> table = {
+      number_field("max_pixels", &P::max_pixels, closed(1, 1e15), "", "refuse files declaring more pixels than this"),
+      number_field("max_bytes", &P::max_bytes, closed(1, 9007199254740992.0), "bytes",
+                   "largest allocation of one decode (all decoded channels as float)"),
+  };
+  return table;
+}
+
 namespace {
 // Per-dimension ceilings handed to OpenEXR. They are process-wide (OpenEXR
 // keeps them in statics), so they are fixed and generous; the per-call

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 namespace inkwell::gbuffer {
@@ -33,13 +34,15 @@ size_t GBuffer::bytes() const {
   return total;
 }
 
-Status validate(const BackgroundParams& p) {
-  if (!(p.depth_cutoff > 0) || !std::isfinite(p.depth_cutoff)) {
-    return Status::usage_error("BackgroundParams.depth_cutoff = " + std::to_string(p.depth_cutoff) +
-                               " must be finite and > 0 (scene units)");
-  }
-  return {};
+const FieldTable<BackgroundParams>& background_fields() {
+  static const FieldTable<BackgroundParams> table = {
+      number_field("depth_cutoff", &BackgroundParams::depth_cutoff, open(0, std::numeric_limits<double>::infinity()),
+                   "scene units", "depth at or above this is background (Blender writes 1e10, Arnold 1e30)"),
+  };
+  return table;
 }
+
+Status validate(const BackgroundParams& p) { return validate_fields(p, background_fields(), "BackgroundParams."); }
 
 namespace {
 

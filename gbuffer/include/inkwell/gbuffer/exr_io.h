@@ -29,12 +29,12 @@
 
 namespace inkwell::gbuffer {
 
+/// Guards against absurd headers (described in read_limits_fields()).
 struct ReadLimits {
-  /// Largest display or data window accepted, in pixels (width * height); guards absurd headers.
   std::uint64_t max_pixels = 268'435'456;  // 16384 x 16384
-  /// Largest number of bytes one decode may allocate (all decoded channels as float).
-  std::uint64_t max_bytes = 8ull << 30;  // 8 GiB
+  std::uint64_t max_bytes = 8ull << 30;    // 8 GiB
 };
+const FieldTable<ReadLimits>& read_limits_fields();
 
 struct ChannelInfo {
   std::string name;

@@ -10,6 +10,7 @@
 // `valid` is 1 where a surface was hit, 0 on background.
 #pragma once
 
+#include <inkwell/gbuffer/fields.h>
 #include <inkwell/gbuffer/plane.h>
 #include <inkwell/gbuffer/status.h>
 
@@ -58,11 +59,12 @@ struct GBuffer {
   size_t bytes() const;
 };
 
-/// How background pixels are recognised.
+/// How background pixels are recognised (described in background_fields()).
 struct BackgroundParams {
-  /// Depth at or above this counts as background (Blender writes 1e10, Arnold AI_BIG 1e30). Scene units, > 0.
   double depth_cutoff = 1e9;
 };
+const FieldTable<BackgroundParams>& background_fields();
+/// "BackgroundParams.depth_cutoff = 0 is outside (0, inf)". O(1).
 Status validate(const BackgroundParams& p);
 
 /// Make a GBuffer that a renderer filled by hand obey the invariants above:
