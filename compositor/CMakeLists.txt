@@ -7,7 +7,7 @@ target_include_directories(inkwell_compositor PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(inkwell_compositor PUBLIC inkwell_gbuffer inkwell_filters inkwell_scene
-                      PRIVATE inkwell_toon nlohmann_json::nlohmann_json TBB::tbb)
+                      PRIVATE inkwell_toon inkwell_fur nlohmann_json::nlohmann_json TBB::tbb)
 # The GL backend (render verb, backend=gl on ink nodes) when inkwell::gl is built; without it
 # those features answer with a clear error and everything else works.
 if(TARGET inkwell_gl)

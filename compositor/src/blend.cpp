@@ -119,11 +119,16 @@ Status multiply(const PlaneF& a, const PlaneF& b, PlaneF& out) {
   return {};
 }
 
+const gbuffer::FieldTable<MixParams>& mix_fields() {
+  static const gbuffer::FieldTable<MixParams> table = {
+      gbuffer::number_field("factor", &MixParams::factor, gbuffer::closed(0, 1), "", "weight of b"),
+  };
+  return table;
+}
+
 Status mix(const PlaneF& a, const PlaneF& b, float factor, PlaneF& out) {
   INKWELL_TRY(check_rgba_pair("mix", a, b));
-  if (!(factor >= 0.0f && factor <= 1.0f)) {
-    return Status::usage_error("mix: factor = " + std::to_string(factor) + " is outside [0, 1]");
-  }
+  INKWELL_TRY(gbuffer::validate_fields(MixParams{factor}, mix_fields(), "mix: "));
   out = PlaneF(a.width, a.height, 4);
   for_each_index(a.data.size(), [&](size_t i) { out.data[i] = saturate(a.data[i] * (1.0f - factor) + b.data[i] * factor); });
   return {};

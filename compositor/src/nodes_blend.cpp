@@ -78,9 +78,9 @@ void add_blend_nodes(std::map<std::string, NodeType>& types) {
                                   });
   NodeType m = binary_node("mix", "a*(1-factor) + b*factor", "a", "b",
                            [](const PlaneF& x, const PlaneF& y, const ParamSet& p, PlaneF& o) {
-                             return mix(x, y, static_cast<float>(p.number("factor")), o);
+                             return mix(x, y, fill_params(p, mix_fields()).factor, o);
                            });
-  m.params = {number_param("factor", 0.5, 0, 1, "weight of b, [0, 1]")};
+  m.params = param_specs(mix_fields());
   types["mix"] = m;
 }
 

@@ -7,6 +7,8 @@
 #include "node_helpers.h"
 #include "scene_source.h"
 
+#include <inkwell/fur/fur_pass_params.h>
+
 #ifdef INKWELL_HAVE_GL
 #include <inkwell/gl/fur_pass.h>
 #endif
@@ -19,7 +21,6 @@ namespace {
 
 using namespace detail;
 
-#ifdef INKWELL_HAVE_GL
 std::vector<std::string> split_files(const std::string& s) {
   std::vector<std::string> out;
   std::stringstream in(s);
@@ -29,35 +30,45 @@ std::vector<std::string> split_files(const std::string& s) {
   return out;
 }
 
-gl::FurPassParams fur_params(const ParamSet& p) {
-  gl::FurPassParams f;
-  f.shells = static_cast<int>(p.number("shells"));
-  f.fins = p.flag("fins");
-  f.length = static_cast<float>(p.number("length"));
-  f.texture_scale = static_cast<float>(p.number("texture_scale"));
-  f.strands.seed = static_cast<std::uint64_t>(p.number("seed"));
-  f.strands.density = static_cast<float>(p.number("density"));
-  f.strands.thickness_texels = static_cast<float>(p.number("thickness"));
-  f.strands.length_variation = static_cast<float>(p.number("length_variation"));
-  f.strands.color_variation = static_cast<float>(p.number("color_variation"));
+// The FurPassParams fields the node exposes, the strand and lighting ones flattened.
+const gbuffer::FieldTable<fur::FurPassParams>& fur_node_fields() {
+  using namespace gbuffer;
+  using P = fur::FurPassParams;
+  const auto& pass = fur::fur_pass_fields();
+  const auto& strand = fur::strand_fields();
+  const auto& light = fur::fur_lighting_fields();
+  static const FieldTable<P> table = {
+      pick_field(pass, "shells"),
+      pick_field(pass, "fins"),
+      pick_field(pass, "length"),
+      pick_field(pass, "texture_scale"),
+      nested_field(&P::strands, pick_field(strand, "seed")),
+      nested_field(&P::strands, pick_field(strand, "density")),
+      renamed(nested_field(&P::strands, pick_field(strand, "thickness_texels")), "thickness"),
+      nested_field(&P::strands, pick_field(strand, "length_variation")),
+      nested_field(&P::strands, pick_field(strand, "color_variation")),
+      pick_field(pass, "shadow_min"),
+      pick_field(pass, "fur_color"),
+      pick_field(pass, "skin"),
+      pick_field(pass, "skin_tint"),
+      nested_field(&P::lighting, pick_field(light, "kd")),
+      nested_field(&P::lighting, pick_field(light, "pd")),
+      nested_field(&P::lighting, pick_field(light, "ks")),
+      nested_field(&P::lighting, pick_field(light, "ps")),
+      pick_field(pass, "gbuffer_alpha"),
+  };
+  return table;
+}
+
+fur::FurPassParams fur_params(const ParamSet& p) {
+  fur::FurPassParams f = fill_params(p, fur_node_fields());
   f.shell_images = split_files(p.text("shell_images"));
-  f.shadow_min = static_cast<float>(p.number("shadow_min"));
-  const std::vector<double> c = p.color("fur_color");
-  f.fur_color = {static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])};
-  f.skin = p.flag("skin");
-  f.skin_tint = static_cast<float>(p.number("skin_tint"));
-  f.lighting.kd = static_cast<float>(p.number("kd"));
-  f.lighting.pd = static_cast<float>(p.number("pd"));
-  f.lighting.ks = static_cast<float>(p.number("ks"));
-  f.lighting.ps = static_cast<float>(p.number("ps"));
-  f.gbuffer_alpha = static_cast<float>(p.number("gbuffer_alpha"));
   return f;
 }
-#endif
 
 Status run_render_fur(NodeContext& ctx) {
 #ifdef INKWELL_HAVE_GL
-  gl::FurPassParams fp = fur_params(*ctx.params);
+  fur::FurPassParams fp = fur_params(*ctx.params);
   fp.gbuffer = ctx.uses("gbuffer");
   auto context = thread_gl_context("render_fur");
   if (!context) return context.status();
@@ -95,39 +106,15 @@ void add_fur_nodes(std::map<std::string, NodeType>& types) {
   t.outputs = {{"image", ValueType::Image, "fur colour, premultiplied (the skin opaque unless skin=false)"},
                {"coverage", ValueType::Mask, "the image's alpha"},
                {"gbuffer", ValueType::GBuffer, "normal (world), depth, ids, valid of skin + texels >= gbuffer_alpha"}};
-  ParamSpec shells = number_param("shells", 16, 1, 512, "shell count (cost ~ shells x fur area)");
-  shells.type = ParamType::Integer;
-  ParamSpec seed = number_param("seed", 1, 0, 9007199254740992.0, "texture seed (equal seeds: equal textures)");
-  seed.type = ParamType::Integer;
   t.params = scene_source_params();
   t.scene_source = true;
-  t.params.insert(t.params.end(), {
-      shells,
-      bool_param("fins", true, "draw the fins (hair seen side-on at the silhouette)"),
-      number_param("length", 0.05, 0, 1e6, "fur length, scene units", true),
-      number_param("texture_scale", 2, 0, 1e6, "shell texture tiles per scene unit", true),
-      seed,
-      number_param("density", 0.25, 0, 4, "strands per texel of the 128x128 tile", true),
-      number_param("thickness", 1.2, 0, 16, "strand radius at the root, texels", true),
-      number_param("length_variation", 0.4, 0, 1, "share of the strand length that varies", false, true),
-      number_param("color_variation", 0.3, 0, 1, "share of the strand brightness that varies"),
-      string_param("shell_images", "", "image files for the levels instead, skin first, ';'-separated"),
-      number_param("shadow_min", 0.35, 0, 1, "shell shadow at the skin (1 at the tips)"),
-      color_param("fur_color", {0.62, 0.46, 0.30}, "fur colour, scene-linear RGB"),
-      bool_param("skin", true, "draw the skin's colour; false: depth only, to put the fur over a render_toon image"),
-      number_param("skin_tint", 0.45, 0, 1, "brightness of the skin between the roots"),
-      number_param("kd", 0.8, 0, 1e6, "diffuse weight of sin(N,L)^pd"),
-      number_param("pd", 2, 0, 1e4, "diffuse exponent"),
-      number_param("ks", 0.2, 0, 1e6, "specular weight of sin(N,H)^ps"),
-      number_param("ps", 32, 0, 1e4, "specular exponent"),
-      number_param("gbuffer_alpha", 0.5, 0, 1, "texels at or above this alpha are surface in the G-buffer", true),
-  });
-#ifdef INKWELL_HAVE_GL
+  append_params(t.params, param_specs(fur_node_fields()));
+  insert_after(t.params, "color_variation",
+               {string_param("shell_images", "", "image files for the levels instead, skin first, ';'-separated")});
   t.validate = [](const ParamSet& p) {
     INKWELL_TRY(check_scene_size(p));
-    return gl::validate(fur_params(p));
+    return fur::validate(fur_params(p));
   };
-#endif
   t.run = run_render_fur;
   types[t.name] = t;
 }

@@ -28,17 +28,26 @@ Expected<std::map<std::string, std::string>> parse_channels_param(const std::str
   return gbuffer::parse_channel_overrides(items);
 }
 
+// The ReadParams fields the node exposes (the depth cutoff under its graph name).
+const gbuffer::FieldTable<gbuffer::ReadParams>& read_node_fields() {
+  using namespace gbuffer;
+  using P = ReadParams;
+  static const FieldTable<P> table = {
+      renamed(nested_field(&P::background, pick_field(background_fields(), "depth_cutoff")), "background_depth"),
+      nested_field(&P::limits, pick_field(read_limits_fields(), "max_pixels")),
+  };
+  return table;
+}
+
 Status run_read_exr(NodeContext& ctx) {
   const ParamSet& p = *ctx.params;
-  gbuffer::ReadParams rp;
+  gbuffer::ReadParams rp = fill_params(p, read_node_fields());
   rp.preset = p.text("preset");
   auto overrides = parse_channels_param(p.text("channels"));
   if (!overrides) return overrides.status();
   rp.overrides = *overrides;
   rp.semantics = ctx.semantics;
   rp.optional_semantics = ctx.optional_semantics;
-  rp.background.depth_cutoff = p.number("background_depth");
-  rp.limits.max_pixels = static_cast<std::uint64_t>(p.number("max_pixels"));
   auto gb = gbuffer::read_gbuffer(p.text("file"), rp);
   if (!gb) return gb.status();
   std::vector<std::string> planes;
@@ -109,10 +118,8 @@ void add_io_nodes(std::map<std::string, NodeType>& types) {
       string_param("preset", "", "pass-name preset; empty = auto-detect",
                    {"", "blender", "arnold", "nuke", "generic"}),
       string_param("channels", "", "overrides, oiiotool --ch style, ';'-separated: normal=Layer.N;depth=Z"),
-      number_param("background_depth", 1e9, 0, 1e38,
-                   "depth at or above this is background, scene units (Blender 1e10, Arnold 1e30)", true),
-      number_param("max_pixels", 268435456, 1, 1e15, "refuse files declaring more pixels than this"),
   };
+  append_params(read.params, param_specs(read_node_fields()));
   read.run = run_read_exr;
   types[read.name] = read;
 

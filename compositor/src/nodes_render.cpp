@@ -9,6 +9,7 @@
 #include <inkwell/compositor/render.h>
 #include <inkwell/gbuffer/camera.h>
 #include <inkwell/scene/scene.h>
+#include <inkwell/toon/toon_pass_params.h>
 
 #ifdef INKWELL_HAVE_GL
 #include "gpu_values.h"
@@ -24,19 +25,25 @@ namespace {
 
 using namespace detail;
 
-#ifdef INKWELL_HAVE_GL
-gl::ToonPassParams toon_params(const ParamSet& p) {
-  gl::ToonPassParams t;
-  t.shading = p.text("shading") == "gooch" ? gl::ToonShading::Gooch : gl::ToonShading::Cel;
-  t.cel.tones = static_cast<int>(p.number("tones"));
-  t.cel.dark_below = static_cast<float>(p.number("dark_below"));
-  t.cel.highlight_at = static_cast<float>(p.number("highlight_at"));
-  t.gooch.highlight = p.flag("gooch_highlight");
-  t.surface_angle = static_cast<float>(p.number("surface_angle"));
-  return t;
+// The ToonPassParams fields the node exposes, the cel ones flattened.
+const gbuffer::FieldTable<toon::ToonPassParams>& toon_node_fields() {
+  using namespace gbuffer;
+  using P = toon::ToonPassParams;
+  const auto& pass = toon::toon_pass_fields();
+  const auto& cel = toon::cel_fields();
+  static const FieldTable<P> table = {
+      pick_field(pass, "shading"),
+      nested_field(&P::cel, pick_field(cel, "tones")),
+      nested_field(&P::cel, pick_field(cel, "dark_below")),
+      nested_field(&P::cel, pick_field(cel, "highlight_at")),
+      renamed(nested_field(&P::gooch, pick_field(toon::gooch_fields(), "highlight")), "gooch_highlight",
+              "gooch: add the white Phong highlight (at GoochParams' default shininess)"),
+      pick_field(pass, "surface_angle"),
+  };
+  return table;
 }
 
-#endif
+toon::ToonPassParams toon_params(const ParamSet& p) { return fill_params(p, toon_node_fields()); }
 
 Status run_render_toon(NodeContext& ctx) {
 #ifdef INKWELL_HAVE_GL
@@ -85,25 +92,15 @@ void add_render_nodes(std::map<std::string, NodeType>& types) {
           "gives the image and the pass's own G-buffer.";
   t.outputs = {{"image", ValueType::Image, "shaded colour, premultiplied, alpha 0 on background"},
                {"gbuffer", ValueType::GBuffer, "normal (view space by default), depth, ids, valid; color = the image"}};
-  ParamSpec tones = number_param("tones", 2, 1, 3, "cel: 1 flat, 2 light/dark, 3 light/dark/highlight");
-  tones.type = ParamType::Integer;
   t.params = scene_source_params();
   t.scene_source = true;
-  t.params.insert(t.params.end(), {
-      string_param("shading", "cel", "cel (N.L bands) or gooch (warm-to-cool ramp)", {"cel", "gooch"}),
-      tones,
-      number_param("dark_below", 0.3, -1, 1, "cel: N.L below this is dark"),
-      number_param("highlight_at", 0.95, -1, 1, "cel: N.L at or above this is the highlight (3 tones)"),
-      bool_param("gooch_highlight", false, "gooch: add the white max(N.H,0)^32 highlight"),
-      number_param("surface_angle", 0, 0, 1, "|V.N| below this is painted as silhouette (0 = off)", false, true),
-      bool_param("view_normals", true, "rotate the G-buffer's normals into view space (borders need it)"),
-  });
-#ifdef INKWELL_HAVE_GL
+  append_params(t.params, param_specs(toon_node_fields()));
+  t.params.push_back(
+      bool_param("view_normals", true, "rotate the G-buffer's normals into view space (borders need it)"));
   t.validate = [](const ParamSet& p) {
     INKWELL_TRY(check_scene_size(p));
-    return gl::validate(toon_params(p));
+    return toon::validate(toon_params(p));
   };
-#endif
   t.run = run_render_toon;
   types[t.name] = t;
 }

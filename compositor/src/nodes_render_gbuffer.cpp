@@ -6,6 +6,7 @@
 #include "node_helpers.h"
 #include "scene_source.h"
 
+#include <inkwell/filters/gbuffer_pass_params.h>
 #include <inkwell/filters/packed_format.h>
 #include <inkwell/gbuffer/camera.h>
 #include <inkwell/scene/scene.h>
@@ -24,19 +25,17 @@ namespace {
 
 using namespace detail;
 
-#ifdef INKWELL_HAVE_GL
-gl::GBufferPassParams pass_params(const ParamSet& p) {
-  gl::GBufferPassParams g;
-  const std::string& f = p.text("format");
-  g.format = f == "rgba8" ? filters::GBufferFormat::Rgba8
-             : f == "rgba16" ? filters::GBufferFormat::Rgba16
-                             : filters::GBufferFormat::Float32;
-  g.ids = p.flag("ids");
+// The GBufferPassParams fields the node exposes; the normal space is its own view_normals switch.
+const gbuffer::FieldTable<filters::GBufferPassParams>& pass_node_fields() {
+  static const auto table = gbuffer::pick_fields(filters::gbuffer_pass_fields(), {"format", "ids", "renormalize"});
+  return table;
+}
+
+filters::GBufferPassParams pass_params(const ParamSet& p) {
+  filters::GBufferPassParams g = fill_params(p, pass_node_fields());
   g.normals = p.flag("view_normals") ? gbuffer::NormalSpace::View : gbuffer::NormalSpace::World;
-  g.renormalize = p.flag("renormalize");
   return g;
 }
-#endif
 
 Status run_render_gbuffer(NodeContext& ctx) {
 #ifdef INKWELL_HAVE_GL
@@ -46,7 +45,7 @@ Status run_render_gbuffer(NodeContext& ctx) {
   scene::Scene loaded;
   gbuffer::Camera camera;
   INKWELL_TRY(load_scene_source(ctx, loaded, camera));
-  const gl::GBufferPassParams gp = pass_params(*ctx.params);
+  const filters::GBufferPassParams gp = pass_params(*ctx.params);
   ctx.notes.push_back("render_gbuffer: " + file + " (" + std::to_string(camera.width) + "x" +
                       std::to_string(camera.height) + " " + filters::to_string(gp.format) + ", camera " +
                       camera.source + ", " + (*context)->renderer() + ")");
@@ -78,19 +77,14 @@ void add_render_gbuffer_nodes(std::map<std::string, NodeType>& types) {
   t.outputs = {{"gbuffer", ValueType::GBuffer, "normal, depth, valid; ids unless ids = false"}};
   t.params = scene_source_params();
   t.scene_source = true;
-  t.params.insert(t.params.end(), {
-      string_param("format", "float32", "render target: float32, or rgba16 / rgba8 (the packed lecture format)",
-                   {"float32", "rgba16", "rgba8"}),
-      bool_param("ids", true, "render object and material ids (two R32UI targets)"),
-      bool_param("view_normals", true, "normals in view space (borders need it); false = world, as Blender's pass"),
-      bool_param("renormalize", true, "rgba16 / rgba8: decoded normals rescaled to unit length"),
-  });
-#ifdef INKWELL_HAVE_GL
+  append_params(t.params, param_specs(pass_node_fields()));
+  insert_after(t.params, "ids",
+               {bool_param("view_normals", true,
+                           "normals in view space (borders need it); false = world, as Blender's pass")});
   t.validate = [](const ParamSet& p) {
     INKWELL_TRY(check_scene_size(p));
-    return gl::validate(pass_params(p));
+    return filters::validate(pass_params(p));
   };
-#endif
   t.run = run_render_gbuffer;
   types[t.name] = t;
 }

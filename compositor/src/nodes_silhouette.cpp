@@ -7,6 +7,8 @@
 #include "node_helpers.h"
 #include "scene_source.h"
 
+#include <inkwell/toon/silhouette_params.h>
+
 #ifdef INKWELL_HAVE_GL
 #include <inkwell/gl/silhouette_pass.h>
 #endif
@@ -18,24 +20,23 @@ namespace {
 
 using namespace detail;
 
-#ifdef INKWELL_HAVE_GL
-Status silhouette_params(const ParamSet& p, gl::SilhouetteParams& out) {
-  gl::SilhouetteParams s;
-  INKWELL_TRY(gl::parse_silhouette_method(p.text("method"), s.method));
-  s.width_px = static_cast<float>(p.number("width_px"));
-  s.crease_deg = static_cast<float>(p.number("crease_deg"));
-  s.creases = p.flag("creases");
-  s.surface_angle = static_cast<float>(p.number("surface_angle"));
-  INKWELL_TRY(gl::validate(s));
+const gbuffer::FieldTable<toon::SilhouetteParams>& silhouette_node_fields() {
+  static const auto table =
+      gbuffer::pick_fields(toon::silhouette_fields(), {"method", "width_px", "crease_deg", "creases", "surface_angle"});
+  return table;
+}
+
+Status silhouette_params(const ParamSet& p, toon::SilhouetteParams& out) {
+  const toon::SilhouetteParams s = fill_params(p, silhouette_node_fields());
+  INKWELL_TRY(toon::validate(s));
   out = s;
   return {};
 }
-#endif
 
 Status run_render_silhouettes(NodeContext& ctx) {
 #ifdef INKWELL_HAVE_GL
   const ParamSet& p = *ctx.params;
-  gl::SilhouetteParams sp;
+  toon::SilhouetteParams sp;
   INKWELL_TRY(silhouette_params(p, sp));
   auto context = thread_gl_context("render_silhouettes");
   if (!context) return context.status();
@@ -80,23 +81,15 @@ void add_silhouette_nodes(std::map<std::string, NodeType>& types) {
                {"creases", ValueType::Mask, "creases that are not silhouettes (explicit_edges, image_space)"}};
   t.params = scene_source_params();
   t.scene_source = true;
-  t.params.insert(t.params.end(), {
-      string_param("method", "explicit_edges", "which silhouette method draws the lines",
-                   {"surface_angle", "backface_bias", "shell", "edge_expansion", "image_space", "explicit_edges"}),
-      number_param("width_px", 2, 0, 64, "line width in pixels (image_space: >= 0.5; surface_angle: unused)", true),
-      number_param("crease_deg", 60, 0, 180, "angle between normals that counts as a crease, degrees", true, true),
-      bool_param("creases", true, "draw creases (explicit_edges, image_space)"),
-      number_param("surface_angle", 0.25, 0, 1, "surface_angle: |V.N| below this is silhouette", true, true),
-      color_param("line_color", {0, 0, 0}, "silhouettes and borders, scene-linear RGB (Gooch: black)"),
-      color_param("crease_color", {1, 1, 1}, "creases, scene-linear RGB (Gooch: white)"),
-  });
-#ifdef INKWELL_HAVE_GL
+  append_params(t.params, param_specs(silhouette_node_fields()));
+  append_params(t.params,
+                {color_param("line_color", {0, 0, 0}, "silhouettes and borders, scene-linear RGB (Gooch: black)"),
+                 color_param("crease_color", {1, 1, 1}, "creases, scene-linear RGB (Gooch: white)")});
   t.validate = [](const ParamSet& p) {
     INKWELL_TRY(check_scene_size(p));
-    gl::SilhouetteParams s;
+    toon::SilhouetteParams s;
     return silhouette_params(p, s);
   };
-#endif
   t.run = run_render_silhouettes;
   types[t.name] = t;
 }

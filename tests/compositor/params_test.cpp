@@ -1,5 +1,9 @@
 #include <inkwell/compositor/graph.h>
+#include <inkwell/compositor/node_type.h>
 #include <inkwell/compositor/params.h>
+#include <inkwell/fur/fur_pass_params.h>
+#include <inkwell/gbuffer/gbuffer.h>
+#include <inkwell/toon/shading.h>
 
 #include <gtest/gtest.h>
 
@@ -73,4 +77,56 @@ TEST(ApplySet, ErrorsNameNodeAndKey) {
   EXPECT_NE(bad_value.message().find("expects a number"), std::string::npos) << bad_value.message();
   Status no_eq = apply_set(g, "ink.crease_deg");
   EXPECT_EQ(no_eq.kind(), ErrorKind::Usage);
+}
+
+namespace {
+
+const ParamSpec& spec_of(const char* type, const char* key) {
+  const NodeType* t = find_node_type(type);
+  EXPECT_NE(t, nullptr) << type;
+  for (const ParamSpec& s : t->params)
+    if (s.key == key) return s;
+  ADD_FAILURE() << type << " has no param " << key;
+  static const ParamSpec none;
+  return none;
+}
+
+// Every declared param at its default, then `changes`.
+ParamSet defaults_of(const char* type, std::map<std::string, ParamValue> changes) {
+  std::map<std::string, ParamValue> values;
+  for (const ParamSpec& s : find_node_type(type)->params) values[s.key] = s.default_value;
+  for (auto& [k, v] : changes) values[k] = v;
+  return ParamSet(values);
+}
+
+}  // namespace
+
+TEST(NodeParams, DefaultsAndRangesAreTheStructsOwn) {
+  // Built with or without GL: the scene nodes' params come from toon/ and fur/.
+  const ParamSpec& thickness = spec_of("render_fur", "thickness");
+  EXPECT_EQ(std::get<double>(thickness.default_value), double(fur::StrandParams{}.thickness_texels));
+  EXPECT_TRUE(thickness.min_exclusive);
+  EXPECT_EQ(thickness.max, 16);
+  EXPECT_EQ(std::get<double>(spec_of("render_fur", "kd").default_value), double(fur::FurLighting{}.kd));
+  const ParamSpec& tones = spec_of("render_toon", "tones");
+  EXPECT_EQ(tones.type, ParamType::Integer);
+  EXPECT_EQ(std::get<double>(tones.default_value), toon::CelParams{}.tones);
+  EXPECT_NE(tones.doc.find("[1, 3]"), std::string::npos) << tones.doc;
+  EXPECT_EQ(spec_of("render_toon", "shading").choices, (std::vector<std::string>{"cel", "gooch"}));
+  EXPECT_EQ(std::get<std::string>(spec_of("render_silhouettes", "method").default_value), "explicit_edges");
+  EXPECT_EQ(spec_of("render_silhouettes", "method").choices.size(), 6u);
+  EXPECT_EQ(std::get<double>(spec_of("gooch_shade", "shininess").default_value), double(toon::GoochParams{}.shininess));
+  EXPECT_EQ(spec_of("cel_shade", "light").max, 65504);
+  EXPECT_EQ(std::get<double>(spec_of("mix", "factor").default_value), 0.5);
+  EXPECT_EQ(std::get<double>(spec_of("read_exr", "background_depth").default_value),
+            gbuffer::BackgroundParams{}.depth_cutoff);
+}
+
+TEST(NodeParams, SceneNodesCheckCrossFieldRulesWithoutRunning) {
+  const ParamSet bands = defaults_of("render_toon", {{"file", std::string("x.json")}, {"highlight_at", 0.1}});
+  const Status st = find_node_type("render_toon")->validate(bands);
+  EXPECT_EQ(st.kind(), ErrorKind::Usage);
+  EXPECT_NE(st.message().find("highlight_at = 0.1 is below dark_below = 0.3"), std::string::npos) << st.message();
+  const ParamSet fur_defaults = defaults_of("render_fur", {{"file", std::string("x.json")}});
+  EXPECT_TRUE(find_node_type("render_fur")->validate(fur_defaults).ok());
 }

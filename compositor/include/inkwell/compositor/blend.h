@@ -8,6 +8,7 @@
 
 #include <vector>
 
+#include <inkwell/gbuffer/fields.h>
 #include <inkwell/gbuffer/plane.h>
 #include <inkwell/gbuffer/status.h>
 
@@ -22,8 +23,13 @@ Status over_in_place(PlaneF& fg, const PlaneF& bg);
 /// out.a = a.a + b.a - a.a * b.a (the W3C/PDF separable multiply on premultiplied data).
 Status multiply(const PlaneF& a, const PlaneF& b, PlaneF& out);
 
-/// Linear mix: out = a * (1 - factor) + b * factor, factor in [0, 1].
+/// Linear mix: out = a * (1 - factor) + b * factor, factor within mix_fields()'s range.
 Status mix(const PlaneF& a, const PlaneF& b, float factor, PlaneF& out);
+/// mix's parameter, as the mix node declares it.
+struct MixParams {
+  float factor = 0.5f;
+};
+const gbuffer::FieldTable<MixParams>& mix_fields();
 
 /// A premultiplied RGBA image of colour `rgb` (linear) with alpha = coverage (1 channel, [0,1]).
 Status colorize(const PlaneF& coverage, const float rgb[3], PlaneF& out);
