@@ -117,6 +117,7 @@ TEST(NodeParams, DefaultsAndRangesAreTheStructsOwn) {
   EXPECT_EQ(spec_of("render_silhouettes", "method").choices.size(), 6u);
   EXPECT_EQ(std::get<double>(spec_of("gooch_shade", "shininess").default_value), double(toon::GoochParams{}.shininess));
   EXPECT_EQ(spec_of("cel_shade", "light").max, 65504);
+  EXPECT_EQ(spec_of("render_gbuffer", "format").choices, (std::vector<std::string>{"float32", "rgba16", "rgba8"}));
   EXPECT_EQ(std::get<double>(spec_of("mix", "factor").default_value), 0.5);
   EXPECT_EQ(std::get<double>(spec_of("read_exr", "background_depth").default_value),
             gbuffer::BackgroundParams{}.depth_cutoff);
