@@ -14,6 +14,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -149,6 +150,17 @@ inline void row_taps(const float* src, int channels, size_t n, const std::vector
   weighted_sum(rows, w, count, n, dst);
 }
 
+/// Row yy of the image, clamped to [0, height) (replicate border), in a block of consecutive
+/// rows of row_size values that starts at image row `first`: the row_at of column_taps.
+struct ClampedRows {
+  const float* rows;
+  int first, height;
+  size_t row_size;
+  const float* operator()(int yy) const {
+    return &rows[static_cast<size_t>(std::clamp(yy, 0, height - 1) - first) * row_size];
+  }
+};
+
 /// dst[e] = sum over taps, in order, of weight * row_at(y + offset)[e], e in [0, n).
 template <class RowAt>
 void column_taps(const RowAt& row_at, int y, size_t n, const std::vector<Tap>& taps, float* dst) {
@@ -205,5 +217,18 @@ inline void note_non_finite(const float* v, size_t n, size_t base, FirstNonFinit
 /// separable_filter's finite-check message for f (sobel.cpp): "sobel: <what> value <v> at pixel
 /// (x, y) channel c", plus the overflow remark for outputs.
 Status non_finite_error(const char* what, const FirstNonFinite& f, int width, int channels);
+
+/// The first check that found a non-finite value in any band, as non_finite_error (check 0 is
+/// the input, the others outputs), with `context` ("depth", "normal"); ok when none did.
+template <size_t kChecks>
+Status first_non_finite_error(const std::vector<std::array<FirstNonFinite, kChecks>>& per_band, int width,
+                              int channels, const char* context) {
+  for (size_t check = 0; check < kChecks; ++check) {
+    FirstNonFinite first;
+    for (const auto& band : per_band) first.merge(band[check]);
+    if (first.found()) return non_finite_error(check == 0 ? "input" : "output", first, width, channels).with_context(context);
+  }
+  return {};
+}
 
 }  // namespace inkwell::filters::detail

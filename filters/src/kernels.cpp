@@ -96,4 +96,12 @@ DerivativeHalves derivative_halves(const SeparableKernel& k, int stride) {
   return h;
 }
 
+std::vector<float> normalized_smoothing(const SeparableKernel& k) {
+  std::vector<float> smooth = k.smoothing;
+  float sum = 0;
+  for (float s : smooth) sum += s;
+  for (float& s : smooth) s /= sum;
+  return smooth;
+}
+
 }  // namespace inkwell::filters

@@ -15,6 +15,7 @@
 #include "ink_rules.h"
 #include "vector_isa_dispatch.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -159,140 +160,177 @@ void note_non_finite_planar(const float* v, size_t stride, int w, int y, FirstNo
     }
 }
 
-}  // namespace
+using Checks = std::array<FirstNonFinite, kChecks>;
 
-Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footprint, const SeparableKernel& k,
-                      int span, float crease_deg, Mask& out) {
-  const int w = normal.width, h = normal.height, r = k.radius(), reach = r * span;  // px the derivative halves read
-  const size_t n = static_cast<size_t>(w) * 3;
-  const DerivativeHalves halves = derivative_halves(k, span);
-  const std::vector<Tap> smooth = taps_of(k.smoothing), plus = taps_of(halves.plus), minus = taps_of(halves.minus);
-  const double cos_t = crease_cos(crease_deg);
+// The rows a band [y0, y1) reads: the y-axis halves reach `reach` rows (s0..s1), the x-axis
+// smoothing r rows (p0..p1).
+struct BandRows {
+  int y0, y1, s0, s1, p0, p1;
+};
 
-  // Turn between adjacent pixels along an axis (rules::ink_turn; 0 where either is not surface):
-  // the crease sits where it peaks, which thins the span-wide band to one pixel.
-  auto turn = [&](int x, int y, int dx, int dy) -> double {
-    const int x1 = x + dx, y1 = y + dy;
-    if (x1 >= w || y1 >= h || x < 0 || y < 0) return 0;
-    const size_t p = static_cast<size_t>(y) * w + x, q = static_cast<size_t>(y1) * w + x1;
-    if (!valid.data[p] || !valid.data[q]) return 0;
-    const float* a = &normal.data[p * 3];
-    const float* b = &normal.data[q * 3];
-    return rules::ink_turn(a[0], a[1], a[2], b[0], b[1], b[2]);
-  };
-  auto peak = [&](int px, int py, int dx, int dy) {  // pair (px, px + dx): is its turn a local maximum?
-    return rules::ink_turn_peaks(turn(px, py, dx, dy), turn(px - dx, py - dy, dx, dy), turn(px + dx, py + dy, dx, dy));
-  };
+// normal_creases' inputs and the taps derived from them. A band is filtered by one of two
+// schedules (unit_halves_band, general_band); both hand each row's two sides to decide_row.
+class CreaseBands {
+ public:
+  CreaseBands(const PlaneF& normal, const Mask& valid, const Mask& footprint, const SeparableKernel& k, int span,
+              float crease_deg, Mask& out)
+      : m_normal(normal), m_valid(valid), m_footprint(footprint), m_out(out), m_w(normal.width), m_h(normal.height),
+        m_r(k.radius()), m_reach(m_r * span), m_n(static_cast<size_t>(m_w) * 3), m_cos_t(crease_cos(crease_deg)) {
+    const DerivativeHalves halves = derivative_halves(k, span);
+    m_smooth = taps_of(k.smoothing);
+    m_plus = taps_of(halves.plus);
+    m_minus = taps_of(halves.minus);
+    m_unit_halves = m_plus.size() == 1 && m_minus.size() == 1 && m_plus[0].weight == 1.f && m_minus[0].weight == 1.f;
+  }
 
-  // One row's decision from the two sides along x (ax, bx) and along y (ay, by): planar rows,
-  // channel c of pixel x at [c * stride + x].
-  auto decide_row = [&](int y, const float* ax, const float* bx, size_t sx, const float* ay, const float* by,
-                        size_t sy, std::array<FirstNonFinite, kChecks>& f, RowScratch& work) {
-    const size_t base = static_cast<size_t>(y) * n;
-    const float* in = normal.row(y);
-    if (any_non_finite(in, n)) {  // only surface normals enter the filters
-      for (size_t e = 0; e < n; ++e)
-        if (valid.data[(base + e) / 3] && !std::isfinite(in[e])) {
-          f[kInput].merge({base + e, in[e]});
-          break;
-        }
+  // Line mask rows [y0, y1); what the checks find goes to f.
+  void decide_band(int y0, int y1, Checks& f) const {
+    const BandRows b{y0, y1, std::max(0, y0 - m_reach), std::min(m_h, y1 + m_reach), std::max(0, y0 - m_r),
+                     std::min(m_h, y1 + m_r)};
+    RowScratch work(m_w);
+    if (m_unit_halves) {
+      unit_halves_band(b, f, work);
+    } else {
+      general_band(b, f, work);
     }
-    // The filter outputs are searched for a non-finite value only where the band test could
-    // not prove them finite.
-    if (band_test(ax, bx, sx, footprint.row(y), w, cos_t, work.band_x, work.bands)) {
-      note_non_finite_planar(ax, sx, w, y, f[kPlusX]);
-      note_non_finite_planar(bx, sx, w, y, f[kMinusX]);
-    }
-    if (band_test(ay, by, sy, footprint.row(y), w, cos_t, work.band_y, work.bands)) {
-      note_non_finite_planar(ay, sy, w, y, f[kPlusY]);
-      note_non_finite_planar(by, sy, w, y, f[kMinusY]);
-    }
-    const std::uint8_t* band_x = work.band_x;
-    const std::uint8_t* band_y = work.band_y;
-    std::uint8_t* o = out.row(y);
-    for (int x = 0; x < w; ++x) {
-      if (!(band_x[x] | band_y[x])) continue;
-      const bool along_x = band_x[x] && (peak(x, y, 1, 0) || peak(x - 1, y, 1, 0));
-      const bool along_y = !along_x && band_y[x] && (peak(x, y, 0, 1) || peak(x, y - 1, 0, 1));
-      if (along_x || along_y) o[x] = 1;
-    }
-  };
+  }
+
+ private:
+  // Values per padded planar channel row: the derivative halves read `reach` px beyond each edge.
+  size_t padded_stride() const { return static_cast<size_t>(m_w + 2 * m_reach); }
 
   // The 3-tap kernels' halves are one tap of weight 1 each: then A and B along x are the normals
   // smoothed along y, read span px to either side, and along y the normals smoothed along x,
   // read span rows up and down. Each is computed once per row and read at both offsets instead
   // of filtered once per half: the same values bit for bit (1 * v added to 0 is v, and the
   // padding replicates the edge as the halves' own padding does), half the filter work.
-  const bool unit_halves = plus.size() == 1 && minus.size() == 1 && plus[0].weight == 1.f && minus[0].weight == 1.f;
-
-  out = Mask(w, h, 1, 0);
-  std::vector<std::array<FirstNonFinite, kChecks>> bad(static_cast<size_t>(band_count(h, kBandRows)));
-  for_each_band(h, kBandRows, [&](int band, int y0, int y1) {
-    // Image rows feeding the band: the y-axis halves read `reach` rows, the x-axis smoothing r rows.
-    const int s0 = std::max(0, y0 - reach), s1 = std::min(h, y1 + reach);
-    const int p0 = std::max(0, y0 - r), p1 = std::min(h, y1 + r);
-    const size_t stride = static_cast<size_t>(w + 2 * reach);
-    auto rows_of = [h](const float* rows, int first, size_t row_size) {
-      return [rows, first, h, row_size](int yy) {
-        return &rows[static_cast<size_t>(std::clamp(yy, 0, h - 1) - first) * row_size];
-      };
-    };
-    auto& f = bad[static_cast<size_t>(band)];
-    RowScratch row_scratch(w);
-    // Float scratch slots: 0 across, then 1-3 (one-tap halves) or 1-7 (general).
-    float* across = scratch<float>(0, static_cast<size_t>(s1 - s0) * n);
-    if (unit_halves) {
-      // Masked, padded rows p0..p1 (all 3 channels, stride apart) and their y smoothing.
-      float* masked = scratch<float>(1, static_cast<size_t>(p1 - p0) * 3 * stride);
-      float* padded = scratch<float>(2, stride * 3);
-      float* smooth_y = scratch<float>(3, stride * 3);
-      for (int y = s0; y < s1; ++y) {
-        // Rows the y smoothing reads are kept; the others only feed the x smoothing.
-        float* row = y >= p0 && y < p1 ? &masked[static_cast<size_t>(y - p0) * 3 * stride] : padded;
-        masked_padded_row(normal, valid, y, reach, row);
-        for (int c = 0; c < 3; ++c)
-          row_taps(row + static_cast<size_t>(c) * stride + reach, 1, static_cast<size_t>(w), smooth,
-                   &across[static_cast<size_t>(y - s0) * n + static_cast<size_t>(c) * w]);
-      }
-      const auto across_row = rows_of(across, s0, n);
-      for (int y = y0; y < y1; ++y) {
-        column_taps(rows_of(masked, p0, 3 * stride), y, 3 * stride, smooth, smooth_y);
-        const float* centre = smooth_y + reach;
-        decide_row(y, centre + plus[0].offset, centre + minus[0].offset, stride, across_row(y + plus[0].offset),
-                   across_row(y + minus[0].offset), static_cast<size_t>(w), f, row_scratch);
-      }
-      return;
+  // Float scratch slots 0-3.
+  void unit_halves_band(const BandRows& b, Checks& f, RowScratch& work) const {
+    const size_t stride = padded_stride(), w = static_cast<size_t>(m_w);
+    float* across = scratch<float>(0, static_cast<size_t>(b.s1 - b.s0) * m_n);
+    // Masked, padded rows p0..p1 (all 3 channels, stride apart) and their y smoothing.
+    float* masked = scratch<float>(1, static_cast<size_t>(b.p1 - b.p0) * 3 * stride);
+    float* padded = scratch<float>(2, stride * 3);
+    float* smooth_y = scratch<float>(3, stride * 3);
+    for (int y = b.s0; y < b.s1; ++y) {
+      // Rows the y smoothing reads are kept; the others only feed the x smoothing.
+      float* row = y >= b.p0 && y < b.p1 ? &masked[static_cast<size_t>(y - b.p0) * 3 * stride] : padded;
+      masked_padded_row(m_normal, m_valid, y, m_reach, row);
+      for (int c = 0; c < 3; ++c)
+        row_taps(row + static_cast<size_t>(c) * stride + m_reach, 1, w, m_smooth,
+                 &across[static_cast<size_t>(y - b.s0) * m_n + static_cast<size_t>(c) * w]);
     }
+    const ClampedRows across_rows{across, b.s0, m_h, m_n}, masked_rows{masked, b.p0, m_h, 3 * stride};
+    for (int y = b.y0; y < b.y1; ++y) {
+      column_taps(masked_rows, y, 3 * stride, m_smooth, smooth_y);
+      const float* centre = smooth_y + m_reach;
+      decide_row(y, centre + m_plus[0].offset, centre + m_minus[0].offset, stride, across_rows(y + m_plus[0].offset),
+                 across_rows(y + m_minus[0].offset), w, f, work);
+    }
+  }
+
+  // Any kernel: each half filtered on its own. Float scratch slots 0-7.
+  void general_band(const BandRows& b, Checks& f, RowScratch& work) const {
+    const size_t stride = padded_stride(), w = static_cast<size_t>(m_w), n = m_n;
+    float* across = scratch<float>(0, static_cast<size_t>(b.s1 - b.s0) * n);
     float* padded = scratch<float>(1, stride * 3);
-    float* xplus = scratch<float>(2, static_cast<size_t>(p1 - p0) * n);
-    float* xminus = scratch<float>(3, static_cast<size_t>(p1 - p0) * n);
+    float* xplus = scratch<float>(2, static_cast<size_t>(b.p1 - b.p0) * n);
+    float* xminus = scratch<float>(3, static_cast<size_t>(b.p1 - b.p0) * n);
     float *ax = scratch<float>(4, n), *bx = scratch<float>(5, n), *ay = scratch<float>(6, n), *by = scratch<float>(7, n);
-    for (int y = s0; y < s1; ++y) {
-      masked_padded_row(normal, valid, y, reach, padded);
+    for (int y = b.s0; y < b.s1; ++y) {
+      masked_padded_row(m_normal, m_valid, y, m_reach, padded);
       for (int c = 0; c < 3; ++c) {
-        const float* src = padded + static_cast<size_t>(c) * stride + reach;
+        const float* src = padded + static_cast<size_t>(c) * stride + m_reach;
         const size_t at = static_cast<size_t>(c) * w;
-        row_taps(src, 1, static_cast<size_t>(w), smooth, &across[static_cast<size_t>(y - s0) * n + at]);
-        if (y >= p0 && y < p1) {
-          row_taps(src, 1, static_cast<size_t>(w), plus, &xplus[static_cast<size_t>(y - p0) * n + at]);
-          row_taps(src, 1, static_cast<size_t>(w), minus, &xminus[static_cast<size_t>(y - p0) * n + at]);
+        row_taps(src, 1, w, m_smooth, &across[static_cast<size_t>(y - b.s0) * n + at]);
+        if (y >= b.p0 && y < b.p1) {
+          row_taps(src, 1, w, m_plus, &xplus[static_cast<size_t>(y - b.p0) * n + at]);
+          row_taps(src, 1, w, m_minus, &xminus[static_cast<size_t>(y - b.p0) * n + at]);
         }
       }
     }
-    for (int y = y0; y < y1; ++y) {
-      column_taps(rows_of(xplus, p0, n), y, n, smooth, ax);
-      column_taps(rows_of(xminus, p0, n), y, n, smooth, bx);
-      column_taps(rows_of(across, s0, n), y, n, plus, ay);
-      column_taps(rows_of(across, s0, n), y, n, minus, by);
-      decide_row(y, ax, bx, static_cast<size_t>(w), ay, by, static_cast<size_t>(w), f, row_scratch);
+    const ClampedRows across_rows{across, b.s0, m_h, n}, xplus_rows{xplus, b.p0, m_h, n},
+        xminus_rows{xminus, b.p0, m_h, n};
+    for (int y = b.y0; y < b.y1; ++y) {
+      column_taps(xplus_rows, y, n, m_smooth, ax);
+      column_taps(xminus_rows, y, n, m_smooth, bx);
+      column_taps(across_rows, y, n, m_plus, ay);
+      column_taps(across_rows, y, n, m_minus, by);
+      decide_row(y, ax, bx, w, ay, by, w, f, work);
     }
-  });
-  for (int check = 0; check < kChecks; ++check) {
-    FirstNonFinite first;
-    for (const auto& b : bad) first.merge(b[static_cast<size_t>(check)]);
-    if (first.found()) return non_finite_error(check == kInput ? "input" : "output", first, w, 3).with_context("normal");
   }
-  return {};
+
+  // Row y of the line mask from the two sides along x (ax, bx) and along y (ay, by): planar
+  // rows, channel c of pixel x at [c * stride + x].
+  void decide_row(int y, const float* ax, const float* bx, size_t sx, const float* ay, const float* by, size_t sy,
+                  Checks& f, RowScratch& work) const {
+    const size_t base = static_cast<size_t>(y) * m_n;
+    const float* in = m_normal.row(y);
+    if (any_non_finite(in, m_n)) {  // only surface normals enter the filters
+      for (size_t e = 0; e < m_n; ++e)
+        if (m_valid.data[(base + e) / 3] && !std::isfinite(in[e])) {
+          f[kInput].merge({base + e, in[e]});
+          break;
+        }
+    }
+    // The filter outputs are searched for a non-finite value only where the band test could
+    // not prove them finite.
+    if (band_test(ax, bx, sx, m_footprint.row(y), m_w, m_cos_t, work.band_x, work.bands)) {
+      note_non_finite_planar(ax, sx, m_w, y, f[kPlusX]);
+      note_non_finite_planar(bx, sx, m_w, y, f[kMinusX]);
+    }
+    if (band_test(ay, by, sy, m_footprint.row(y), m_w, m_cos_t, work.band_y, work.bands)) {
+      note_non_finite_planar(ay, sy, m_w, y, f[kPlusY]);
+      note_non_finite_planar(by, sy, m_w, y, f[kMinusY]);
+    }
+    const std::uint8_t* band_x = work.band_x;
+    const std::uint8_t* band_y = work.band_y;
+    std::uint8_t* o = m_out.row(y);
+    for (int x = 0; x < m_w; ++x) {
+      if (!(band_x[x] | band_y[x])) continue;
+      const bool along_x = band_x[x] && (peak(x, y, 1, 0) || peak(x - 1, y, 1, 0));
+      const bool along_y = !along_x && band_y[x] && (peak(x, y, 0, 1) || peak(x, y - 1, 0, 1));
+      if (along_x || along_y) o[x] = 1;
+    }
+  }
+
+  // Turn between adjacent pixels along an axis (rules::ink_turn; 0 where either is not surface):
+  // the crease sits where it peaks, which thins the span-wide band to one pixel.
+  double turn(int x, int y, int dx, int dy) const {
+    const int x1 = x + dx, y1 = y + dy;
+    if (x1 >= m_w || y1 >= m_h || x < 0 || y < 0) return 0;
+    const size_t p = static_cast<size_t>(y) * m_w + x, q = static_cast<size_t>(y1) * m_w + x1;
+    if (!m_valid.data[p] || !m_valid.data[q]) return 0;
+    const float* a = &m_normal.data[p * 3];
+    const float* b = &m_normal.data[q * 3];
+    return rules::ink_turn(a[0], a[1], a[2], b[0], b[1], b[2]);
+  }
+  // Pair (px, px + dx): is its turn a local maximum?
+  bool peak(int px, int py, int dx, int dy) const {
+    return rules::ink_turn_peaks(turn(px, py, dx, dy), turn(px - dx, py - dy, dx, dy), turn(px + dx, py + dy, dx, dy));
+  }
+
+  const PlaneF& m_normal;
+  const Mask& m_valid;
+  const Mask& m_footprint;
+  Mask& m_out;  // rows written by their own band only
+  int m_w, m_h, m_r, m_reach;  // m_reach: px the derivative halves read
+  size_t m_n;                  // values per normal row
+  double m_cos_t;
+  std::vector<Tap> m_smooth, m_plus, m_minus;
+  bool m_unit_halves = false;
+};
+
+}  // namespace
+
+Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footprint, const SeparableKernel& k,
+                      int span, float crease_deg, Mask& out) {
+  out = Mask(normal.width, normal.height, 1, 0);
+  const CreaseBands bands(normal, valid, footprint, k, span, crease_deg, out);
+  std::vector<Checks> bad(static_cast<size_t>(band_count(normal.height, kBandRows)));
+  for_each_band(normal.height, kBandRows,
+                [&](int band, int y0, int y1) { bands.decide_band(y0, y1, bad[static_cast<size_t>(band)]); });
+  return first_non_finite_error(bad, normal.width, 3, "normal");
 }
 
 }  // namespace inkwell::filters::detail

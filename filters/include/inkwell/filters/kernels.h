@@ -47,6 +47,11 @@ struct DerivativeHalves {
 };
 DerivativeHalves derivative_halves(const SeparableKernel& k, int stride = 1);
 
+/// k.smoothing scaled to sum 1 (summed, then divided, in float and tap order), the smoothing
+/// across the depth second difference on every backend: a step from a to b then reads b - a.
+/// Cost: O(taps).
+std::vector<float> normalized_smoothing(const SeparableKernel& k);
+
 /// The weights of `kind` (integer-valued, as published; not normalised). Cost: O(taps).
 SeparableKernel kernel_weights(KernelKind kind);
 
