@@ -211,7 +211,7 @@ Status detect_ink_gl(Context& ctx, const gbuffer::GBuffer& source, filters::InkM
     src.material = pl.material ? cache.ink.tex[kInMaterial] : 0;
     filters::InkParams scaled = p;  // the reference depth moves with the depths (exact: a power of two)
     scaled.width_ref_depth = p.width_ref_depth * staged.depth_scale;
-    INKWELL_TRY(run_ink_passes(gl, cache, src, scaled, plan, gb.intrinsics, false, w, h));
+    INKWELL_TRY(run_ink_passes(gl, cache, {src, scaled, plan, gb.intrinsics, false, w, h}));
     if (timings) gl.Finish();
     t.passes_ms = ms_since(t0);
 

@@ -65,9 +65,18 @@ class GlStateGuard {
 /// Allocates (on a new size) the pass textures and framebuffers, builds the programs.
 Status ensure_ink_targets(const GlApi& gl, PassCache& cache, int w, int h);
 
-/// Passes 1-6 into cache.ink at w x h. The caller holds a GlStateGuard. Needs ensure_ink_targets.
-Status run_ink_passes(const GlApi& gl, PassCache& cache, const InkSources& src, const filters::InkParams& p,
-                      const filters::InkPlan& plan, const gbuffer::Intrinsics& k, bool flip_rows, int w, int h);
+/// What the passes draw from and how: detect_ink's parameters and plan, as the CPU runs them.
+struct InkPassInputs {
+  const InkSources& sources;
+  const filters::InkParams& params;
+  const filters::InkPlan& plan;
+  const gbuffer::Intrinsics& camera;  // for the border type's view vectors
+  bool flip_rows = false;             // texel row 0 is the image's bottom row (GL order)
+  int width = 0, height = 0;          // of the sources and the pass targets, px
+};
+
+/// Passes 1-6 into cache.ink. The caller holds a GlStateGuard. Needs ensure_ink_targets.
+Status run_ink_passes(const GlApi& gl, PassCache& cache, const InkPassInputs& in);
 
 /// Pass 7: styled masks into `texture` (attached to kFboOut for the draw only).
 Status compose_ink(const GlApi& gl, PassCache& cache, GLuint texture, int mode, const float colors[][3], int w,

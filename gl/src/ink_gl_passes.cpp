@@ -92,6 +92,111 @@ Uniforms begin(const GlApi& gl, PassCache& cache, InkFbo fbo, GLuint prog) {
 
 void draw(const GlApi& gl) { gl.DrawArrays(GL_TRIANGLES, 0, 3); }
 
+// Pass 1: the sources into kSurface (normal, valid) and kDepthTex (1/z, z, ids).
+void prepare_pass(const GlApi& gl, PassCache& cache, GLuint prog, const InkSources& src) {
+  Uniforms u = begin(gl, cache, kFboPrepare, prog);
+  u.i("u_packed", src.packed ? 1 : 0);
+  u.tex("u_depth", 0, src.depth);
+  u.tex("u_normal", 1, src.normal);
+  u.tex("u_code", 2, src.packed);
+  u.tex("u_valid", 3, src.valid);
+  u.tex("u_object", 4, src.object);
+  u.tex("u_material", 5, src.material);
+  u.i("u_has_depth", src.depth ? 1 : 0);
+  u.i("u_has_normal", src.normal ? 1 : 0);
+  u.i("u_has_valid", src.valid ? 1 : 0);
+  u.i("u_has_object", src.object ? 1 : 0);
+  u.i("u_has_material", src.material ? 1 : 0);
+  u.f("u_cutoff", src.background_depth);
+  u.f("u_code_max", src.code_max);
+  const double near_d = src.range.near_depth, far_d = src.range.far_depth;
+  u.f("u_near", static_cast<float>(near_d));
+  u.f("u_far", static_cast<float>(far_d));
+  u.f("u_inv_near", near_d > 0 ? static_cast<float>(1.0 / near_d) : 0.f);
+  u.f("u_inv_far", far_d > 0 ? static_cast<float>(1.0 / far_d) : 0.f);
+  draw(gl);
+}
+
+// Passes 2 and 3: the separable filters, row then column, with the taps the CPU's band
+// filters use (filters/src/depth_edges.cpp, normal_edges.cpp).
+void filter_passes(const GlApi& gl, PassCache& cache, GLuint prog_x, GLuint prog_y, const InkPassInputs& in,
+                   const filters::SeparableKernel& kern) {
+  const InkPassCache& c = cache.ink;
+  const filters::InkParams& p = in.params;
+  const std::vector<float> smooth_n = filters::normalized_smoothing(kern);
+  const filters::DerivativeHalves halves = filters::derivative_halves(kern, p.crease_span_px);
+  for (int pass = 1; pass <= 2; ++pass) {
+    Uniforms u = begin(gl, cache, pass == 1 ? kFboFilterX : kFboFilterY, pass == 1 ? prog_x : prog_y);
+    if (pass == 1) {
+      u.tex("u_surface", 0, c.tex[kSurface]);
+      u.tex("u_depth", 1, c.tex[kDepthTex]);
+    } else {
+      u.tex("u_x_depth", 0, c.tex[kX0]);
+      u.tex("u_x_plus", 1, c.tex[kX1]);
+      u.tex("u_x_minus", 2, c.tex[kX2]);
+      u.tex("u_x_smooth", 3, c.tex[kX3]);
+      const double cos_t = filters::crease_cos(p.crease_deg);
+      u.f("u_cos", static_cast<float>(cos_t));
+      u.d("u_cos2_d", cos_t * cos_t);
+    }
+    u.i("u_r", kern.radius());
+    u.i("u_span", p.crease_span_px);
+    u.fv("u_second", kern.second);
+    u.fv("u_smooth_n", smooth_n);
+    u.fv("u_smooth", kern.smoothing);
+    u.fv("u_plus", halves.plus);
+    u.fv("u_minus", halves.minus);
+    u.i("u_do_depth", in.plan.depth_jumps ? 1 : 0);
+    u.i("u_do_normal", in.plan.run(filters::EdgeType::Crease) ? 1 : 0);
+    draw(gl);
+  }
+}
+
+// Pass 4: each pixel's edge type (and the filters' overflow bits) into kClass.
+void classify_pass(const GlApi& gl, PassCache& cache, GLuint prog, const InkPassInputs& in, int radius) {
+  using filters::EdgeType;
+  const InkPassCache& c = cache.ink;
+  const filters::InkPlan& plan = in.plan;
+  const gbuffer::Intrinsics& k = in.camera;
+  Uniforms u = begin(gl, cache, kFboClassify, prog);
+  u.tex("u_surface", 0, c.tex[kSurface]);
+  u.tex("u_depth", 1, c.tex[kDepthTex]);
+  u.tex("u_y", 2, c.tex[kY]);
+  u.i("u_r", radius);
+  u.f("u_depth_rel", in.params.depth_rel);
+  u.i("u_sil_or_border", plan.depth_jumps ? 1 : 0);
+  u.i("u_silhouette", plan.run(EdgeType::Silhouette) ? 1 : 0);
+  u.i("u_border_ok", plan.run(EdgeType::Border) ? 1 : 0);
+  u.i("u_crease", plan.run(EdgeType::Crease) ? 1 : 0);
+  u.i("u_material", plan.run(EdgeType::Material) ? 1 : 0);
+  u.i("u_object", plan.run(EdgeType::Object) ? 1 : 0);
+  u.i("u_has_depth", plan.depth_orders ? 1 : 0);
+  u.f("u_facing", in.params.border_facing);
+  gl.Uniform4f(gl.GetUniformLocation(prog, "u_camera"), static_cast<float>(k.fx), static_cast<float>(k.fy),
+               static_cast<float>(k.cx), static_cast<float>(k.cy));
+  u.d4("u_camera_d", k.fx, k.fy, k.cx, k.cy);
+  u.i("u_flip_rows", in.flip_rows ? 1 : 0);
+  draw(gl);
+}
+
+// Passes 5 and 6: the styled masks, vertical then horizontal.
+void stroke_passes(const GlApi& gl, PassCache& cache, GLuint prog_v, GLuint prog_h, const InkPassInputs& in) {
+  const InkPassCache& c = cache.ink;
+  Uniforms u = begin(gl, cache, kFboStrokeV, prog_v);
+  u.tex("u_class", 0, c.tex[kClass]);
+  u.i("u_radius", in.plan.stroke_radius);
+  draw(gl);
+  u = begin(gl, cache, kFboStrokeH, prog_h);
+  u.tex("u_dy14", 0, c.tex[kX0]);
+  u.tex("u_dy5", 1, c.tex[kX1]);
+  u.tex("u_depth", 2, c.tex[kDepthTex]);
+  u.i("u_radius", in.plan.stroke_radius);
+  u.f("u_width", in.params.width_px);
+  u.f("u_ref_depth", in.params.width_ref_depth);
+  u.i("u_scaled", in.plan.scaled_width ? 1 : 0);
+  draw(gl);
+}
+
 }  // namespace
 
 std::string ink_gl_error(const GlApi& gl, const char* step) {
@@ -132,111 +237,18 @@ Status ensure_ink_targets(const GlApi& gl, PassCache& cache, int w, int h) {
   return {};
 }
 
-Status run_ink_passes(const GlApi& gl, PassCache& cache, const InkSources& src, const filters::InkParams& p,
-                      const filters::InkPlan& plan, const gbuffer::Intrinsics& k, bool flip_rows, int w, int h) {
+Status run_ink_passes(const GlApi& gl, PassCache& cache, const InkPassInputs& in) {
   const InkPassCache& c = cache.ink;
   GLuint prog[6];
   for (int i = 0; i < 6; ++i) INKWELL_TRY(program(gl, cache, kPasses[i].name, prog[i]));
   gl.BindVertexArray(c.vao);
-  gl.Viewport(0, 0, w, h);
+  gl.Viewport(0, 0, in.width, in.height);
   for (int u = 0; u < kInkUnits; ++u) gl.BindSampler(static_cast<GLuint>(u), c.sampler);
-
-  // The taps, as filters/src/depth_edges.cpp and normal_edges.cpp build them.
-  const filters::SeparableKernel kern = filters::kernel_weights(p.kernel);
-  std::vector<float> smooth_n = kern.smoothing;
-  float sum = 0;
-  for (float s : smooth_n) sum += s;
-  for (float& s : smooth_n) s /= sum;
-  const filters::DerivativeHalves halves = filters::derivative_halves(kern, p.crease_span_px);
-  const bool do_depth = plan.depth_jumps;
-  const bool do_normal = plan.run(filters::EdgeType::Crease);
-
-  // 1. prepare
-  Uniforms u = begin(gl, cache, kFboPrepare, prog[0]);
-  u.i("u_packed", src.packed ? 1 : 0);
-  u.tex("u_depth", 0, src.depth);
-  u.tex("u_normal", 1, src.normal);
-  u.tex("u_code", 2, src.packed);
-  u.tex("u_valid", 3, src.valid);
-  u.tex("u_object", 4, src.object);
-  u.tex("u_material", 5, src.material);
-  u.i("u_has_depth", src.depth ? 1 : 0);
-  u.i("u_has_normal", src.normal ? 1 : 0);
-  u.i("u_has_valid", src.valid ? 1 : 0);
-  u.i("u_has_object", src.object ? 1 : 0);
-  u.i("u_has_material", src.material ? 1 : 0);
-  u.f("u_cutoff", src.background_depth);
-  u.f("u_code_max", src.code_max);
-  const double near_d = src.range.near_depth, far_d = src.range.far_depth;
-  u.f("u_near", static_cast<float>(near_d));
-  u.f("u_far", static_cast<float>(far_d));
-  u.f("u_inv_near", near_d > 0 ? static_cast<float>(1.0 / near_d) : 0.f);
-  u.f("u_inv_far", far_d > 0 ? static_cast<float>(1.0 / far_d) : 0.f);
-  draw(gl);
-
-  // 2. and 3. the separable filters, row then column
-  for (int pass = 1; pass <= 2; ++pass) {
-    u = begin(gl, cache, pass == 1 ? kFboFilterX : kFboFilterY, prog[pass]);
-    if (pass == 1) {
-      u.tex("u_surface", 0, c.tex[kSurface]);
-      u.tex("u_depth", 1, c.tex[kDepthTex]);
-    } else {
-      u.tex("u_x_depth", 0, c.tex[kX0]);
-      u.tex("u_x_plus", 1, c.tex[kX1]);
-      u.tex("u_x_minus", 2, c.tex[kX2]);
-      u.tex("u_x_smooth", 3, c.tex[kX3]);
-      const double cos_t = filters::crease_cos(p.crease_deg);
-      u.f("u_cos", static_cast<float>(cos_t));
-      u.d("u_cos2_d", cos_t * cos_t);
-    }
-    u.i("u_r", kern.radius());
-    u.i("u_span", p.crease_span_px);
-    u.fv("u_second", kern.second);
-    u.fv("u_smooth_n", smooth_n);
-    u.fv("u_smooth", kern.smoothing);
-    u.fv("u_plus", halves.plus);
-    u.fv("u_minus", halves.minus);
-    u.i("u_do_depth", do_depth ? 1 : 0);
-    u.i("u_do_normal", do_normal ? 1 : 0);
-    draw(gl);
-  }
-
-  // 4. classify
-  u = begin(gl, cache, kFboClassify, prog[3]);
-  u.tex("u_surface", 0, c.tex[kSurface]);
-  u.tex("u_depth", 1, c.tex[kDepthTex]);
-  u.tex("u_y", 2, c.tex[kY]);
-  u.i("u_r", kern.radius());
-  u.f("u_depth_rel", p.depth_rel);
-  using filters::EdgeType;
-  u.i("u_sil_or_border", plan.depth_jumps ? 1 : 0);
-  u.i("u_silhouette", plan.run(EdgeType::Silhouette) ? 1 : 0);
-  u.i("u_border_ok", plan.run(EdgeType::Border) ? 1 : 0);
-  u.i("u_crease", plan.run(EdgeType::Crease) ? 1 : 0);
-  u.i("u_material", plan.run(EdgeType::Material) ? 1 : 0);
-  u.i("u_object", plan.run(EdgeType::Object) ? 1 : 0);
-  u.i("u_has_depth", plan.depth_orders ? 1 : 0);
-  u.f("u_facing", p.border_facing);
-  gl.Uniform4f(gl.GetUniformLocation(prog[3], "u_camera"), static_cast<float>(k.fx), static_cast<float>(k.fy),
-               static_cast<float>(k.cx), static_cast<float>(k.cy));
-  u.d4("u_camera_d", k.fx, k.fy, k.cx, k.cy);
-  u.i("u_flip_rows", flip_rows ? 1 : 0);
-  draw(gl);
-
-  // 5. and 6. stroke
-  u = begin(gl, cache, kFboStrokeV, prog[4]);
-  u.tex("u_class", 0, c.tex[kClass]);
-  u.i("u_radius", plan.stroke_radius);
-  draw(gl);
-  u = begin(gl, cache, kFboStrokeH, prog[5]);
-  u.tex("u_dy14", 0, c.tex[kX0]);
-  u.tex("u_dy5", 1, c.tex[kX1]);
-  u.tex("u_depth", 2, c.tex[kDepthTex]);
-  u.i("u_radius", plan.stroke_radius);
-  u.f("u_width", p.width_px);
-  u.f("u_ref_depth", p.width_ref_depth);
-  u.i("u_scaled", plan.scaled_width ? 1 : 0);
-  draw(gl);
+  const filters::SeparableKernel kern = filters::kernel_weights(in.params.kernel);
+  prepare_pass(gl, cache, prog[0], in.sources);
+  filter_passes(gl, cache, prog[1], prog[2], in, kern);
+  classify_pass(gl, cache, prog[3], in, kern.radius());
+  stroke_passes(gl, cache, prog[4], prog[5], in);
   if (const std::string e = ink_gl_error(gl, "the ink passes"); !e.empty()) return Status::internal_error(e);
   return {};
 }

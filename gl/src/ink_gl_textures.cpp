@@ -144,7 +144,7 @@ Status detect_ink_textures(Context& ctx, const InkTextureInputs& in, const filte
   src.code_max = in.packed_format == filters::GBufferFormat::Rgba16 ? 65535.f : 255.f;
   src.range = in.packed_range;
   INKWELL_TRY(ensure_ink_targets(gl, cache, w, h));
-  INKWELL_TRY(run_ink_passes(gl, cache, src, p, plan, in.intrinsics, !in.top_row_first, w, h));
+  INKWELL_TRY(run_ink_passes(gl, cache, {src, p, plan, in.intrinsics, !in.top_row_first, w, h}));
   INKWELL_TRY(compose_ink(gl, cache, ink_texture_out, style.output == InkTextureOutput::Coverage ? 1 : 0,
                           style.colors, w, h));
   if (notes) *notes = std::move(plan.notes);
