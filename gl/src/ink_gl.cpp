@@ -146,27 +146,34 @@ void read(const GlApi& gl, GLuint fbo, int attachment, GLenum channel, int w, in
   gl.ReadPixels(0, 0, w, h, channel, GL_FLOAT, out);
 }
 
-}  // namespace
+// What detect_ink_gl prepares on the CPU before any GL call. Not movable: `planes` points into *gb.
+struct Prepared {
+  gbuffer::GBuffer quantized;            // the packed formats' decoded planes (unused for float32)
+  const gbuffer::GBuffer* gb = nullptr;  // the planes the passes see: the source or `quantized`
+  Planes planes;
+  Staged staged;
+  filters::InkPlan plan;
+  Prepared() = default;
+  Prepared(const Prepared&) = delete;
+  Prepared& operator=(const Prepared&) = delete;
+};
 
-Status detect_ink_gl(Context& ctx, const gbuffer::GBuffer& source, filters::InkMasks& out, const filters::InkParams& p,
-                     InkGlTimings* timings) {
-  using namespace detail;
-  InkGlTimings t;
-  auto t0 = Clock::now();
+// filters::detect_ink's checks, in its order and with its messages, then the GL size limit,
+// the staged uploads and the plan.
+Status prepare(Context& ctx, const gbuffer::GBuffer& source, const filters::InkParams& p, Prepared& out) {
   INKWELL_TRY(filters::validate(p));
   // The packed formats: the CPU's quantize_through, so both backends see the same decoded planes.
-  gbuffer::GBuffer quantized;
   if (p.format != filters::GBufferFormat::Float32) {
-    INKWELL_TRY(filters::quantize_through(source, p.format, quantized)
+    INKWELL_TRY(filters::quantize_through(source, p.format, out.quantized)
                     .with_context("ink: format " + std::string(filters::to_string(p.format))));
   }
-  const gbuffer::GBuffer& gb = p.format == filters::GBufferFormat::Float32 ? source : quantized;
+  out.gb = p.format == filters::GBufferFormat::Float32 ? &source : &out.quantized;
+  const gbuffer::GBuffer& gb = *out.gb;
   const int w = gb.width, h = gb.height;
   if (w <= 0 || h <= 0) {
     return Status::input_error("ink: the G-buffer is empty (" + std::to_string(w) + "x" + std::to_string(h) + ")");
   }
-  Planes pl;
-  INKWELL_TRY(filters::find_ink_planes(gb, p, pl));
+  INKWELL_TRY(filters::find_ink_planes(gb, p, out.planes));
   INKWELL_TRY(filters::check_valid_mask(gb));
   const SizeLimit lim = ctx.max_size();
   if (w > lim.width || h > lim.height) {
@@ -174,72 +181,65 @@ Status detect_ink_gl(Context& ctx, const gbuffer::GBuffer& source, filters::InkM
                                " G-buffer exceeds the GL limit " + std::to_string(lim.width) + "x" +
                                std::to_string(lim.height) + " of " + ctx.renderer());
   }
-  filters::InkMasks m;
-  Staged staged;
-  filters::InkPlan plan;
   try {
-    stage(gb, pl, staged);
-    INKWELL_TRY(check_filter_inputs(gb, pl, p, staged.valid));
-    filters::InkInputs present = filters::ink_inputs_of(gb, pl);
-    present.min_depth = staged.min_depth;
-    plan = filters::plan_ink(p, present);
+    stage(gb, out.planes, out.staged);
+    INKWELL_TRY(check_filter_inputs(gb, out.planes, p, out.staged.valid));
+    filters::InkInputs present = filters::ink_inputs_of(gb, out.planes);
+    present.min_depth = out.staged.min_depth;
+    out.plan = filters::plan_ink(p, present);
   } catch (const std::bad_alloc&) {
     return Status::input_error("ink: out of memory staging a " + std::to_string(w) + "x" + std::to_string(h) +
                                " G-buffer for OpenGL");
   }
-  t.prepare_ms = ms_since(t0);
+  return {};
+}
 
-  INKWELL_TRY(ctx.make_current());
-  const GlApi& gl = ctx.api();
-  PassCache& cache = ctx.cache();
-  std::vector<float> cls;
-  {
-    GlStateGuard guard(gl);
-    t0 = Clock::now();
-    INKWELL_TRY(ensure_ink_targets(gl, cache, w, h));
-    upload(gl, cache.ink, staged, w, h);
-    if (const std::string e = ink_gl_error(gl, "upload"); !e.empty()) return Status::input_error(e);
-    if (timings) gl.Finish();
-    t.upload_ms = ms_since(t0);
+// Passes 1-6 over the uploaded planes.
+Status run_passes(const GlApi& gl, detail::PassCache& cache, const Prepared& pre, const filters::InkParams& p) {
+  using namespace detail;
+  const Planes& pl = pre.planes;
+  InkSources src;
+  src.depth = pl.depth ? cache.ink.tex[kInDepth] : 0;
+  src.normal = pl.normal ? cache.ink.tex[kInNormal] : 0;
+  src.valid = cache.ink.tex[kInValid];
+  src.object = pl.object ? cache.ink.tex[kInObject] : 0;
+  src.material = pl.material ? cache.ink.tex[kInMaterial] : 0;
+  filters::InkParams scaled = p;  // the reference depth moves with the depths (exact: a power of two)
+  scaled.width_ref_depth = p.width_ref_depth * pre.staged.depth_scale;
+  return run_ink_passes(gl, cache, {src, scaled, pre.plan, pre.gb->intrinsics, false, pre.gb->width, pre.gb->height});
+}
 
-    t0 = Clock::now();
-    InkSources src;
-    src.depth = pl.depth ? cache.ink.tex[kInDepth] : 0;
-    src.normal = pl.normal ? cache.ink.tex[kInNormal] : 0;
-    src.valid = cache.ink.tex[kInValid];
-    src.object = pl.object ? cache.ink.tex[kInObject] : 0;
-    src.material = pl.material ? cache.ink.tex[kInMaterial] : 0;
-    filters::InkParams scaled = p;  // the reference depth moves with the depths (exact: a power of two)
-    scaled.width_ref_depth = p.width_ref_depth * staged.depth_scale;
-    INKWELL_TRY(run_ink_passes(gl, cache, {src, scaled, plan, gb.intrinsics, false, w, h}));
-    if (timings) gl.Finish();
-    t.passes_ms = ms_since(t0);
-
-    // Read back: the type channel, and each styled mask straight into its plane (R, G or B of
-    // the stroke targets: no repacking on the CPU).
-    t0 = Clock::now();
-    try {
-      cls.resize(static_cast<size_t>(w) * h);
-      if (p.keep_coverage) m.coverage = PlaneF(w, h, 1);
-      for (int type = 0; type < filters::kEdgeTypeCount; ++type) {
-        if (!plan.runs[type]) continue;
-        if (p.keep_lines) m.lines[type] = PlaneF(w, h, 1);
-        m.styled[type] = PlaneF(w, h, 1);
-      }
-    } catch (const std::bad_alloc&) {
-      return Status::input_error("ink: out of memory for the masks of a " + std::to_string(w) + "x" +
-                                 std::to_string(h) + " G-buffer");
-    }
-    read(gl, cache.ink.fbo[kFboClassify], 0, GL_RED, w, h, cls.data());
-    const GLenum channel[3] = {GL_RED, GL_GREEN, GL_BLUE};
+// The type channel into `cls`, and each styled mask straight into its plane of m (R, G or B of
+// the stroke targets: no repacking on the CPU).
+Status read_back(const GlApi& gl, const detail::InkPassCache& c, const filters::InkPlan& plan,
+                 const filters::InkParams& p, int w, int h, filters::InkMasks& m, std::vector<float>& cls) {
+  using namespace detail;
+  try {
+    cls.resize(static_cast<size_t>(w) * h);
+    if (p.keep_coverage) m.coverage = PlaneF(w, h, 1);
     for (int type = 0; type < filters::kEdgeTypeCount; ++type) {
-      if (plan.runs[type])
-        read(gl, cache.ink.fbo[kFboStrokeH], type < 3 ? 0 : 1, channel[type % 3], w, h, m.styled[type].data.data());
+      if (!plan.runs[type]) continue;
+      if (p.keep_lines) m.lines[type] = PlaneF(w, h, 1);
+      m.styled[type] = PlaneF(w, h, 1);
     }
-    if (p.keep_coverage) read(gl, cache.ink.fbo[kFboStrokeH], 1, GL_BLUE, w, h, m.coverage.data.data());
-    if (const std::string e = ink_gl_error(gl, "glReadPixels"); !e.empty()) return Status::internal_error(e);
+  } catch (const std::bad_alloc&) {
+    return Status::input_error("ink: out of memory for the masks of a " + std::to_string(w) + "x" +
+                               std::to_string(h) + " G-buffer");
   }
-  // The filters' overflow, reported as detect_ink does (depth first).
+  read(gl, c.fbo[kFboClassify], 0, GL_RED, w, h, cls.data());
+  const GLenum channel[3] = {GL_RED, GL_GREEN, GL_BLUE};
+  for (int type = 0; type < filters::kEdgeTypeCount; ++type) {
+    if (plan.runs[type])
+      read(gl, c.fbo[kFboStrokeH], type < 3 ? 0 : 1, channel[type % 3], w, h, m.styled[type].data.data());
+  }
+  if (p.keep_coverage) read(gl, c.fbo[kFboStrokeH], 1, GL_BLUE, w, h, m.coverage.data.data());
+  if (const std::string e = ink_gl_error(gl, "glReadPixels"); !e.empty()) return Status::internal_error(e);
+  return {};
+}
+
+// The filters' overflow flags of the type channel (bits 3 and 4), reported as detect_ink does
+// (depth first).
+Status filter_overflow(const std::vector<float>& cls, int w) {
   for (int bit = 1; bit <= 2; ++bit) {
     for (size_t i = 0; i < cls.size(); ++i) {
       if (((static_cast<int>(cls[i] + 0.5f) >> 3) & bit) == 0) continue;
@@ -248,13 +248,58 @@ Status detect_ink_gl(Context& ctx, const gbuffer::GBuffer& source, filters::InkM
                                  " (the input is finite: the filter overflowed float)");
     }
   }
+  return {};
+}
+
+// The centre lines of each type that ran (keep_lines): the pixels whose type code (bits 0-2) is
+// type + 1.
+void lines_of_types(const std::vector<float>& cls, const filters::InkPlan& plan, const filters::InkParams& p,
+                    filters::InkMasks& m) {
   for (int type = 0; type < filters::kEdgeTypeCount; ++type) {
     if (!plan.runs[type] || !p.keep_lines) continue;
     const int code = type + 1;
     float* lines = m.lines[type].data.data();
     for (size_t i = 0; i < cls.size(); ++i) lines[i] = (static_cast<int>(cls[i] + 0.5f) & 7) == code ? 1.f : 0.f;
   }
-  m.notes = std::move(plan.notes);
+}
+
+}  // namespace
+
+Status detect_ink_gl(Context& ctx, const gbuffer::GBuffer& source, filters::InkMasks& out, const filters::InkParams& p,
+                     InkGlTimings* timings) {
+  using namespace detail;
+  InkGlTimings t;
+  auto t0 = Clock::now();
+  Prepared pre;
+  INKWELL_TRY(prepare(ctx, source, p, pre));
+  const int w = pre.gb->width, h = pre.gb->height;
+  t.prepare_ms = ms_since(t0);
+
+  INKWELL_TRY(ctx.make_current());
+  const GlApi& gl = ctx.api();
+  PassCache& cache = ctx.cache();
+  filters::InkMasks m;
+  std::vector<float> cls;
+  {
+    GlStateGuard guard(gl);
+    t0 = Clock::now();
+    INKWELL_TRY(ensure_ink_targets(gl, cache, w, h));
+    upload(gl, cache.ink, pre.staged, w, h);
+    if (const std::string e = ink_gl_error(gl, "upload"); !e.empty()) return Status::input_error(e);
+    if (timings) gl.Finish();
+    t.upload_ms = ms_since(t0);
+
+    t0 = Clock::now();
+    INKWELL_TRY(run_passes(gl, cache, pre, p));
+    if (timings) gl.Finish();
+    t.passes_ms = ms_since(t0);
+
+    t0 = Clock::now();
+    INKWELL_TRY(read_back(gl, cache.ink, pre.plan, p, w, h, m, cls));
+  }
+  INKWELL_TRY(filter_overflow(cls, w));
+  lines_of_types(cls, pre.plan, p, m);
+  m.notes = std::move(pre.plan.notes);
   t.readback_ms = ms_since(t0);
   out = std::move(m);
   if (timings) *timings = t;
