@@ -4,7 +4,7 @@ if(TARGET inkwell_gl)
   target_link_libraries(inkwell_bench_gl_sobel PRIVATE inkwell::gl inkwell::filters)
   inkwell_target_defaults(inkwell_bench_gl_sobel)
 endif()
-# CPU detect_ink vs GLSL detect_ink_gl on the public scenes (total and upload / passes / readback).
+# CPU detect_ink vs GLSL gl::detect_ink on the public scenes (total and upload / passes / readback).
 if(TARGET inkwell_gl)
   add_executable(inkwell_bench_gl_ink gl_ink_bench.cpp)
   target_link_libraries(inkwell_bench_gl_ink PRIVATE inkwell::gl inkwell::filters inkwell::gbuffer)

@@ -1,4 +1,4 @@
-// filters::detect_ink (CPU: OpenCV + TBB) vs gl::detect_ink_gl (GLSL on the offscreen context)
+// filters::detect_ink (CPU: OpenCV + TBB) vs gl::detect_ink (GLSL on the offscreen context)
 // on the public scenes, default params with the scene's camera (view normals: borders on):
 // median of 5 runs each after one warm-up (program builds and allocation not counted), GL split
 // into prepare / upload / passes / readback, plus how many centre-line pixels differ.
@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
     for (int r = 0; r <= kRuns; ++r) {
       inkwell::gl::InkGlTimings t;
       gpu = {};
-      const inkwell::Status s = inkwell::gl::detect_ink_gl(**ctx, *gb, gpu, {}, &t);
+      const inkwell::Status s = inkwell::gl::detect_ink(**ctx, *gb, gpu, {}, &t);
       if (!s.ok()) {
         std::fprintf(stderr, "%s: %s\n", scene, s.message().c_str());
         return 4;

@@ -42,7 +42,7 @@ Status detect_ink_on(const std::string& backend, const gbuffer::GBuffer& gb, fil
   auto context = thread_gl_context("backend gl");
   if (!context) return Status::input_error(context.status().message() + "; backend cpu needs none");
   notes.push_back("backend: gl (" + (*context)->renderer() + ", " + (*context)->version() + ")");
-  INKWELL_TRY(gl::detect_ink_gl(**context, gb, out, p));
+  INKWELL_TRY(gl::detect_ink(**context, gb, out, p));
   if (sink)
     for (int t = filters::kEdgeTypeCount - 1; t >= 0; --t)
       if (!out.styled[t].empty()) INKWELL_TRY(sink(static_cast<filters::EdgeType>(t), out.styled[t]));

@@ -1,5 +1,5 @@
 // Where ink_lines computes its masks: the CPU (filters::detect_ink) or the GL twin
-// (gl::detect_ink_gl on an offscreen context per thread). Private to the compositor.
+// (gl::detect_ink on an offscreen context per thread). Private to the compositor.
 #pragma once
 
 #include <inkwell/filters/ink.h>

@@ -1,5 +1,5 @@
-// detect_ink_gl: detect_ink's checks and preparation on the CPU (same messages), the planes
-// uploaded sanitized, the shared passes (ink_gl_passes.cpp), the masks read back.
+// gl::detect_ink: filters::detect_ink's checks and preparation on the CPU (same messages), the
+// planes uploaded sanitized, the shared passes (ink_gl_passes.cpp), the masks read back.
 #include "gl_objects.h"
 #include "ink_gl_internal.h"
 
@@ -146,7 +146,7 @@ void read(const GlApi& gl, GLuint fbo, int attachment, GLenum channel, int w, in
   gl.ReadPixels(0, 0, w, h, channel, GL_FLOAT, out);
 }
 
-// What detect_ink_gl prepares on the CPU before any GL call. Not movable: `planes` points into *gb.
+// What detect_ink prepares on the CPU before any GL call. Not movable: `planes` points into *gb.
 struct Prepared {
   gbuffer::GBuffer quantized;            // the packed formats' decoded planes (unused for float32)
   const gbuffer::GBuffer* gb = nullptr;  // the planes the passes see: the source or `quantized`
@@ -265,8 +265,8 @@ void lines_of_types(const std::vector<float>& cls, const filters::InkPlan& plan,
 
 }  // namespace
 
-Status detect_ink_gl(Context& ctx, const gbuffer::GBuffer& source, filters::InkMasks& out, const filters::InkParams& p,
-                     InkGlTimings* timings) {
+Status detect_ink(Context& ctx, const gbuffer::GBuffer& source, filters::InkMasks& out, const filters::InkParams& p,
+                  InkGlTimings* timings) {
   using namespace detail;
   InkGlTimings t;
   auto t0 = Clock::now();

@@ -2,7 +2,7 @@
 // run and what is noted, is filters::plan_ink, the CPU's own):
 //   ink_gl_passes.cpp   the passes themselves, into PassCache::ink
 //   ink_gl_state.cpp    the guard that saves and restores the host's GL state
-//   ink_gl.cpp          detect_ink_gl: CPU preparation, upload, passes, readback
+//   ink_gl.cpp          gl::detect_ink: CPU preparation, upload, passes, readback
 //   ink_gl_textures.cpp detect_ink_textures: checks on the host's textures, passes, compose
 #pragma once
 
@@ -23,7 +23,7 @@ namespace inkwell::gl::detail {
 /// read them: stroke v writes kX0 / kX1, stroke h writes kX2 (styled types 1-3) / kX3 (styled
 /// types 4, 5, coverage).
 enum InkTex {
-  kInDepth, kInNormal, kInValid, kInObject, kInMaterial,  // detect_ink_gl's uploads (R32F / RGBA32F)
+  kInDepth, kInNormal, kInValid, kInObject, kInMaterial,  // gl::detect_ink's uploads (R32F / RGBA32F)
   kSurface, kDepthTex,                                    // pass 1: (normal, valid), (1/z, z, ids)
   kX0, kX1, kX2, kX3,                                     // pass 2
   kY,                                                     // pass 3: (dxx, dyy, bits)
@@ -65,7 +65,7 @@ class GlStateGuard {
 /// Allocates (on a new size) the pass textures and framebuffers, builds the programs.
 Status ensure_ink_targets(const GlApi& gl, PassCache& cache, int w, int h);
 
-/// What the passes draw from and how: detect_ink's parameters and plan, as the CPU runs them.
+/// What the passes draw from and how: filters::detect_ink's parameters and plan, as the CPU runs them.
 struct InkPassInputs {
   const InkSources& sources;
   const filters::InkParams& params;

@@ -1,4 +1,4 @@
-// The ink passes (gl/shaders/ink_*.frag) shared by detect_ink_gl and detect_ink_textures, and
+// The ink passes (gl/shaders/ink_*.frag) shared by gl::detect_ink and detect_ink_textures, and
 // the textures and framebuffers they draw into.
 #include "gl_objects.h"
 #include "ink_gl_internal.h"

@@ -13,7 +13,7 @@ constexpr GLenum kEnables[kGuardEnables] = {
     GL_RASTERIZER_DISCARD,                GL_COLOR_LOGIC_OP, GL_CLIP_DISTANCE0, GL_CLIP_DISTANCE1,
     GL_CLIP_DISTANCE2, GL_CLIP_DISTANCE3, GL_CLIP_DISTANCE4, GL_CLIP_DISTANCE5, GL_CLIP_DISTANCE6,
     GL_CLIP_DISTANCE7};
-// Pixel store parameters detect_ink_gl sets for its uploads and readbacks.
+// Pixel store parameters gl::detect_ink sets for its uploads and readbacks.
 constexpr GLenum kStore[8] = {GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_PIXELS,
                               GL_PACK_ALIGNMENT,   GL_PACK_ROW_LENGTH,   GL_PACK_SKIP_ROWS,   GL_PACK_SKIP_PIXELS};
 

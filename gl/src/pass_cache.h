@@ -27,7 +27,7 @@ struct InkPassCache {
   GLuint fbo[kFramebuffers] = {};
   GLuint sampler = 0, vao = 0;
   int width = 0, height = 0;  ///< what tex[] holds (0 = nothing yet)
-  int upload_width = 0, upload_height = 0;  ///< what the upload slots hold (detect_ink_gl only)
+  int upload_width = 0, upload_height = 0;  ///< what the upload slots hold (gl::detect_ink only)
 };
 
 /// toon_pass.cpp: vertex buffer, the last size's targets (colour, normal+depth, object id,

@@ -1,4 +1,4 @@
-# GLSL ink detector (gl::detect_ink_gl, gl::detect_ink_textures) against filters::detect_ink:
+# GLSL ink detector (gl::detect_ink, gl::detect_ink_textures) against filters::detect_ink:
 # every public scene x format x kernel, the hard cases, and the in-renderer texture path on a
 # context the test creates itself (as a host would). Tolerances: README.md in this folder.
 if(TARGET inkwell_gl)

@@ -1,4 +1,4 @@
-// Comparing gl::detect_ink_gl with filters::detect_ink, and the tolerances of README.md.
+// Comparing gl::detect_ink with filters::detect_ink, and the tolerances of README.md.
 //
 // What is compared, per edge type: the centre lines (pixels that differ), the styled masks and
 // the coverage (max |gl - cpu|), the latter also restricted to pixels with no differing line

@@ -1,4 +1,4 @@
-// detect_ink_gl vs detect_ink on the ink hard-case table every backend runs
+// gl::detect_ink vs filters::detect_ink on the ink hard-case table every backend runs
 // (<inkwell/test/ink_hard_cases.h>: background values, all background, half-float and broken
 // normals, 1xN / Nx1, extreme depths, grazing planes, an open tube's lip, id steps, the OpenEXR
 // test images as planes). Every kernel x format: both succeed with tests/gl_ink/README.md's
@@ -40,7 +40,7 @@ void expect_same(const InkHardCase& c) {
     SCOPED_TRACE(label);
     filters::InkMasks cpu, gl;
     const inkwell::Status cs = filters::detect_ink(c.gb, cpu, p);
-    const inkwell::Status gs = inkwell::gl::detect_ink_gl(*ctx, c.gb, gl, p);
+    const inkwell::Status gs = inkwell::gl::detect_ink(*ctx, c.gb, gl, p);
     if (!cs.ok() || !gs.ok()) {
       std::printf("  [hard] %s: cpu \"%s\" | gl \"%s\"\n", label.c_str(), cs.message().c_str(), gs.message().c_str());
       ASSERT_EQ(cs.ok(), gs.ok()) << "one backend failed alone";
@@ -106,8 +106,8 @@ TEST(GlInkHardCases, DroppingLinesAndCoverageLeavesTheStyledMasksAlone) {
   lean.keep_lines = false;
   lean.keep_coverage = false;
   filters::InkMasks gl_all, gl_lean, cpu_lean;
-  ASSERT_TRUE(inkwell::gl::detect_ink_gl(*ctx, gb, gl_all, all).ok());
-  ASSERT_TRUE(inkwell::gl::detect_ink_gl(*ctx, gb, gl_lean, lean).ok());
+  ASSERT_TRUE(inkwell::gl::detect_ink(*ctx, gb, gl_all, all).ok());
+  ASSERT_TRUE(inkwell::gl::detect_ink(*ctx, gb, gl_lean, lean).ok());
   ASSERT_TRUE(filters::detect_ink(gb, cpu_lean, lean).ok());
   int present = 0;
   for (int t = 0; t < filters::kEdgeTypeCount; ++t) {

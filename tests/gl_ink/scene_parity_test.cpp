@@ -1,4 +1,4 @@
-// detect_ink_gl vs detect_ink on every public scene (read with OpenImageIO, with the object and
+// gl::detect_ink vs filters::detect_ink on every public scene (read with OpenImageIO, with the object and
 // material ids: tests/filters/ink_scene_read.h), world normals (border off) and view normals
 // through the scene's camera.json (border on): float32 with every kernel in both spaces,
 // rgba16 and rgba8 with every kernel in view space, plus a wide stroke (9.5 px, radius 6) and
@@ -34,7 +34,7 @@ void run_pair(inkwell::gl::Context& ctx, const GBuffer& gb, const filters::InkPa
               bool scaled = false) {
   filters::InkMasks cpu, gl;
   const inkwell::Status c = filters::detect_ink(gb, cpu, p);
-  const inkwell::Status g = inkwell::gl::detect_ink_gl(ctx, gb, gl, p);
+  const inkwell::Status g = inkwell::gl::detect_ink(ctx, gb, gl, p);
   ASSERT_TRUE(c.ok()) << what << ": " << c.message();
   ASSERT_TRUE(g.ok()) << what << ": " << g.message();
   const int radius = scaled ? 33 : stroke_radius(p.width_px);

@@ -1,5 +1,5 @@
 // The ink detector's hard cases: each input goes through filters::detect_ink and, in GL builds,
-// gl::detect_ink_gl (ink_everywhere): both must give clean masks, satisfy the analytic
+// gl::detect_ink (ink_everywhere): both must give clean masks, satisfy the analytic
 // expectation, and agree within kInkCoverageTol. The inputs shared with tests/filters and
 // tests/gl_ink come from their one table (<inkwell/test/ink_hard_cases.h>).
 #include <inkwell/gbuffer/exr_io.h>
@@ -248,7 +248,7 @@ void ink_extreme_depths() {
       InkMasks glm;
       gl::Context* ctx = test::test_context();
       ASSERT_NE(ctx, nullptr);
-      const Status g = gl::detect_ink_gl(*ctx, gb, glm, p);
+      const Status g = gl::detect_ink(*ctx, gb, glm, p);
       ASSERT_EQ(c.ok(), g.ok()) << "cpu: " << c.message() << " | gl: " << g.message();
       if (g.ok()) {
         EXPECT_EQ(mask_problems(glm, 8, 8), "");
@@ -321,7 +321,7 @@ void ink_openexr_test_images() {
       if (!im.w) cpu_w = cpu;
       gl::Context* ctx = test::test_context();
       ASSERT_NE(ctx, nullptr);
-      const Status g = gl::detect_ink_gl(*ctx, window, glm, p);
+      const Status g = gl::detect_ink(*ctx, window, glm, p);
       ASSERT_EQ(cw.ok(), g.ok()) << "cpu: " << cw.message() << " | gl: " << g.message();
       if (g.ok()) {
         EXPECT_EQ(mask_problems(glm, window.width, window.height), "");

@@ -25,7 +25,7 @@ void sobel_tiny_sizes();
 void sobel_rejects_non_finite();
 void sobel_cancellation_parity();
 void packed_zero_normal_and_background();
-// ink: filters::detect_ink and, in GL builds, gl::detect_ink_gl (cases_ink.cpp)
+// ink: filters::detect_ink and, in GL builds, gl::detect_ink (cases_ink.cpp)
 void ink_background_values();
 void ink_all_background();
 void ink_constant_surface();

@@ -60,7 +60,7 @@ const std::vector<HardCase> kCases = {
      "the codec by hand (packed_format.h): code = round((n+1)/2 N) = (N+1)/2 for 0, n' = 2 code/N - 1 = 1/N; "
      "1/z linear over [near, far] = [2, 4] is exact at both ends",
      packed_zero_normal_and_background},
-    // ---- ink: filters::detect_ink and gl::detect_ink_gl, every kernel x float32/rgba16/rgba8 ----
+    // ---- ink: filters::detect_ink and gl::detect_ink, every kernel x float32/rgba16/rgba8 ----
     {"ink_background_value_invariance", "ink cpu+glsl",
      "20x16, depth 2 | 2.4, normals +z | +x, a 6x6 hole of depth 1e10, 1e30, FLT_MAX, +Inf, -Inf, NaN",
      "every line type identical to the 1e10 hole's; masks finite in [0, 1]; GLSL = CPU within T_INK",

@@ -112,7 +112,7 @@ inline std::string ink_parity(const filters::InkMasks& cpu, const filters::InkMa
 
 using InkCheck = std::function<void(const filters::InkMasks&, const std::string& backend)>;
 
-/// detect_ink on gb (must succeed, clean masks, `check` holds), then, in GL builds, detect_ink_gl
+/// filters::detect_ink on gb (must succeed, clean masks, `check` holds), then, in GL builds, gl::detect_ink
 /// on the same: must succeed, clean masks, `check` holds for it too, and equals the CPU within
 /// the tolerance above.
 inline void ink_everywhere(const gbuffer::GBuffer& gb, const filters::InkParams& p, const std::string& what,
@@ -127,7 +127,7 @@ inline void ink_everywhere(const gbuffer::GBuffer& gb, const filters::InkParams&
   gl::Context* ctx = test::test_context();
   ASSERT_NE(ctx, nullptr);
   filters::InkMasks glm;
-  const Status g = gl::detect_ink_gl(*ctx, gb, glm, p);
+  const Status g = gl::detect_ink(*ctx, gb, glm, p);
   ASSERT_TRUE(g.ok()) << g.message();
   ASSERT_EQ(mask_problems(glm, gb.width, gb.height), "") << "gl";
   if (check) check(glm, "gl");

@@ -1,9 +1,9 @@
-// The GLSL backend of filters::detect_ink, for planes (detect_ink_gl: upload, passes, read back)
+// The GLSL backend of filters::detect_ink, for planes (gl::detect_ink: upload, passes, read back)
 // and for a renderer's own textures (detect_ink_textures: the same passes, no copy).
 // Semantics are the CPU's: the same params, validate() and plan (filters::plan_ink), the rules
 // and constants of filters/shaders/ink_rules.glsl (in double where the context has
 // GL_ARB_gpu_shader_fp64), the taps of filters::kernel_weights as uniforms, replicated borders
-// (GL_CLAMP_TO_EDGE). No NaN reaches an output; detect_ink_gl rescales depths far from 1 by a
+// (GL_CLAMP_TO_EDGE). No NaN reaches an output; gl::detect_ink rescales depths far from 1 by a
 // power of two (exact) so that no GPU flushes a denormal 1/z (host textures: keep depths within
 // [2^-60, 2^60]). Differences from the CPU: a driver's fused multiply-add may move a test that
 // sits within ~1e-6 of its threshold; depth-scaled strokes take the width of the Euclidean-nearest
@@ -21,7 +21,7 @@
 
 namespace inkwell::gl {
 
-/// Where one detect_ink_gl call's time went, milliseconds. With a timings pointer the phases
+/// Where one gl::detect_ink call's time went, milliseconds. With a timings pointer the phases
 /// are separated by glFinish (honest, but they no longer overlap); without one there is none.
 struct InkGlTimings {
   double prepare_ms = 0;   // CPU: validate, quantize_through (packed formats), finite checks, packing
@@ -34,8 +34,8 @@ struct InkGlTimings {
 /// detect_ink on the GPU: same outputs, notes and errors (Input / Usage, "ink: ..."). The planes
 /// must fit ctx.max_size(). Cost: 6 fullscreen passes, O(pixels * taps) and O(pixels * width)
 /// for the stroke; uploads ~25 bytes and reads back ~24 bytes per pixel.
-Status detect_ink_gl(Context& ctx, const gbuffer::GBuffer& gb, filters::InkMasks& out,
-                     const filters::InkParams& p = {}, InkGlTimings* timings = nullptr);
+Status detect_ink(Context& ctx, const gbuffer::GBuffer& gb, filters::InkMasks& out,
+                  const filters::InkParams& p = {}, InkGlTimings* timings = nullptr);
 
 /// A renderer's G-buffer as GL_TEXTURE_2D names in its own context (0 = absent). Every texture
 /// is read at level 0 with texelFetch through a NEAREST sampler of our own (its filtering and
@@ -88,7 +88,7 @@ struct InkTextureStyle {
 /// for all draw buffers: per-buffer glColorMaski masks come back as buffer 0's).
 /// `notes` (optional) receives detect_ink's notes ("border: off (...)").
 /// Not reported here (no readback): a filter that overflows float draws no line there.
-/// Cost: as detect_ink_gl without upload and readback, plus one compose pass.
+/// Cost: as gl::detect_ink without upload and readback, plus one compose pass.
 Status detect_ink_textures(Context& ctx, const InkTextureInputs& in, const filters::InkParams& p,
                            unsigned ink_texture_out, const InkTextureStyle& style = {},
                            std::vector<std::string>* notes = nullptr);

@@ -1,5 +1,5 @@
 // The ink detector's hard inputs, one table for every backend: tests/filters runs it through
-// detect_ink (clean masks or a clean Input error), tests/gl_ink through detect_ink_gl against
+// detect_ink (clean masks or a clean Input error), tests/gl_ink through gl::detect_ink against
 // detect_ink (0 differing line pixels), tests/stability with its analytic expectations on top.
 // Each G-buffer is prepared as the reader leaves it: finalize_gbuffer marks non-finite and >= 1e9
 // depth as background and replaces NaN / Inf by 0 (a normal with a bad component becomes the
