@@ -93,24 +93,11 @@ Status read_lights(const json* list, const Where& w, Scene& scene) {
   return {};
 }
 
-}  // namespace
-
-Expected<Scene> load_blender_scene(const std::string& path, const json& j) {
-  const Where w{path, "", false};
-  Scene scene;
-  const json* files = member(j, "files");
-  auto geometry = get_string(files ? member(*files, "geometry") : nullptr, w.key("files.geometry"));
-  if (!geometry) return geometry.status();
-
-  // Objects and their materials' pass indices.
-  std::map<std::string, int> global_materials;
-  INKWELL_TRY(read_materials(member(j, "materials"), w.key("materials"), global_materials, &scene));
-  const json* objects = member(j, "objects");
-  if (!objects || !objects->is_array() || objects->empty()) return w.key("objects").error("expected a non-empty array");
-  std::vector<BlenderObject> objs;
+Status read_objects(const json* objects, const Where& w, std::vector<BlenderObject>& out) {
+  if (!objects || !objects->is_array() || objects->empty()) return w.error("expected a non-empty array");
   for (size_t i = 0; i < objects->size(); ++i) {
     const json& o = (*objects)[i];
-    const Where wo = w.key("objects").at(i);
+    const Where wo = w.at(i);
     BlenderObject b;
     auto name = get_string(member(o, "name"), wo.key("name"));
     if (!name) return name.status();
@@ -123,90 +110,142 @@ Expected<Scene> load_blender_scene(const std::string& path, const json& j) {
     b.pass_index = *id;
     INKWELL_TRY(read_materials(member(o, "materials"), wo.key("materials"), b.materials, nullptr));
     b.triangles = member(o, "triangles");
-    objs.push_back(std::move(b));
+    out.push_back(std::move(b));
   }
+  return {};
+}
+
+// The OBJ's triangles per `o` group, and which object claims each group.
+struct Groups {
+  explicit Groups(const TriangleMesh& mesh)
+      : names(mesh.object_names), triangles(names.size()), claimed(names.size(), -1) {
+    for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t) triangles[size_t(mesh.object_id[t] - 1)].push_back(t);
+  }
+  const std::vector<std::string>& names;
+  std::vector<std::vector<std::uint32_t>> triangles;
+  std::vector<int> claimed;  // objects[] index, -1 = none
+};
+
+// What the objects become: the mesh, its materials' pass indices, and the names so far.
+struct Instancing {
+  const TriangleMesh& mesh;
+  const std::string& geometry;  // the OBJ's name in messages
+  const std::map<std::string, int>& global_materials;
+  Groups groups;
+  std::vector<std::pair<int, std::string>> object_names, material_names;  // (id, name)
+};
+
+// usemtl index -> pass_index (0 = none): the object's own list, then materials[]; a group without
+// usemtl ("default") takes the object's single material.
+std::vector<int> material_remap(const Instancing& in, const BlenderObject& b) {
+  std::vector<int> remap(in.mesh.material_names.size(), 0);
+  for (size_t m = 0; m < remap.size(); ++m) {
+    const std::string& name = in.mesh.material_names[m];
+    if (auto it = b.materials.find(name); it != b.materials.end()) {
+      remap[m] = it->second;
+    } else if (auto g = in.global_materials.find(name); g != in.global_materials.end()) {
+      remap[m] = g->second;
+    } else if (name == "default" && b.materials.size() == 1) {
+      remap[m] = b.materials.begin()->second;
+    }
+  }
+  return remap;
+}
+
+// objects[i]: the triangles of its group, with its pass index and its materials' pass indices.
+Status add_instance(Instancing& in, const BlenderObject& b, size_t i, const Where& wo, Scene& scene) {
+  const std::vector<std::string>& groups = in.groups.names;
+  size_t g = 0;
+  while (g < groups.size() && groups[g] != b.group) ++g;
+  if (g == groups.size()) {
+    return wo.key("obj_group").error("\"" + b.group + "\" is not an `o` group of " + in.geometry + suggestion(b.group, groups));
+  }
+  if (in.groups.claimed[g] >= 0) return wo.key("obj_group").error("\"" + b.group + "\" is claimed by objects[" + std::to_string(in.groups.claimed[g]) + "] too");
+  in.groups.claimed[g] = static_cast<int>(i);
+  in.object_names.emplace_back(b.pass_index, b.name);
+  for (const auto& [name, id] : b.materials) in.material_names.emplace_back(id, name);
+
+  const std::vector<int> remap = material_remap(in, b);
+  MeshInstance inst;
+  inst.name = b.name;
+  inst.mesh = subset(in.mesh, in.groups.triangles[g]);
+  for (size_t t = 0; t < inst.mesh.triangle_count(); ++t) {
+    const int src = inst.mesh.material_id[t];
+    if (remap[size_t(src - 1)] == 0) {
+      return wo.error("material \"" + in.mesh.material_names[size_t(src - 1)] + "\" (usemtl in " + in.geometry +
+                      ") has no pass_index in objects[" + std::to_string(i) + "].materials or materials[]");
+    }
+    inst.mesh.material_id[t] = remap[size_t(src - 1)];
+    inst.mesh.object_id[t] = b.pass_index;
+  }
+  if (b.triangles && b.triangles->is_number_integer() && b.triangles->get<long>() != long(inst.mesh.triangle_count())) {
+    scene.notes.push_back(wo.str() + ": lists " + b.triangles->dump() + " triangles, " + in.geometry + " has " +
+                          std::to_string(inst.mesh.triangle_count()));
+  }
+  scene.meshes.push_back(std::move(inst));
+  return {};
+}
+
+// One instance per object, every non-empty group claimed, then the scene's id -> name tables
+// and a material for each pass index the objects name that materials[] does not.
+Status add_instances(Instancing& in, const std::vector<BlenderObject>& objs, const Where& w, Scene& scene) {
+  for (const auto& [name, id] : in.global_materials) in.material_names.emplace_back(id, name);
+  for (size_t i = 0; i < objs.size(); ++i) INKWELL_TRY(add_instance(in, objs[i], i, w.key("objects").at(i), scene));
+  const Groups& groups = in.groups;
+  for (size_t g = 0; g < groups.names.size(); ++g) {
+    if (groups.claimed[g] < 0 && !groups.triangles[g].empty()) {
+      return w.key("objects").error("no object has obj_group \"" + groups.names[g] + "\", but " + in.geometry + " has " +
+                                    std::to_string(groups.triangles[g].size()) + " triangles in that group");
+    }
+  }
+  const std::vector<std::string> onames = name_table(in.object_names), mnames = name_table(in.material_names);
+  for (MeshInstance& inst : scene.meshes) {
+    inst.mesh.object_names = onames;
+    inst.mesh.material_names = mnames;
+  }
+  for (const auto& [id, name] : in.material_names) {
+    bool known = false;
+    for (const Material& m : scene.materials) known = known || m.name == name;
+    if (!known) scene.materials.push_back({name, id, Material{}.base_color});
+  }
+  return {};
+}
+
+Status read_camera(const json* files, const std::string& path, const Where& w, Scene& scene) {
+  const json* cam = files ? member(*files, "camera") : nullptr;
+  if (!cam) return {};
+  auto file = get_string(cam, w.key("files.camera"));
+  if (!file) return file.status();
+  auto camera = gbuffer::load_camera_json(resolve_path(path, *file), gbuffer::CameraUse::Render);
+  if (!camera) return camera.status().with_context(w.key("files.camera").str());
+  scene.camera = *camera;
+  return {};
+}
+
+}  // namespace
+
+Expected<Scene> load_blender_scene(const std::string& path, const json& j) {
+  const Where w{path, "", false};
+  Scene scene;
+  const json* files = member(j, "files");
+  auto geometry = get_string(files ? member(*files, "geometry") : nullptr, w.key("files.geometry"));
+  if (!geometry) return geometry.status();
+
+  // Objects and their materials' pass indices.
+  std::map<std::string, int> global_materials;
+  INKWELL_TRY(read_materials(member(j, "materials"), w.key("materials"), global_materials, &scene));
+  std::vector<BlenderObject> objs;
+  INKWELL_TRY(read_objects(member(j, "objects"), w.key("objects"), objs));
 
   auto mesh = load_mesh(resolve_path(path, *geometry));
   if (!mesh) return mesh.status().with_context(w.key("files.geometry").str());
   scene.notes = mesh->notes;
   scene.notes.push_back(path + ": " + *geometry + " is in world space: objects[].matrix_world not applied");
-
-  // Triangles per `o` group, then one instance per object that claims a group.
-  const std::vector<std::string>& groups = mesh->object_names;
-  std::vector<std::vector<std::uint32_t>> by_group(groups.size());
-  for (std::uint32_t t = 0; t < mesh->triangle_count(); ++t) by_group[size_t(mesh->object_id[t] - 1)].push_back(t);
-  std::vector<int> claimed(groups.size(), -1);
-  std::vector<std::pair<int, std::string>> object_names, material_names;
-  for (const auto& [name, id] : global_materials) material_names.emplace_back(id, name);
-  for (size_t i = 0; i < objs.size(); ++i) {
-    const BlenderObject& b = objs[i];
-    const Where wo = w.key("objects").at(i);
-    size_t g = 0;
-    while (g < groups.size() && groups[g] != b.group) ++g;
-    if (g == groups.size()) {
-      return wo.key("obj_group").error("\"" + b.group + "\" is not an `o` group of " + *geometry + suggestion(b.group, groups));
-    }
-    if (claimed[g] >= 0) return wo.key("obj_group").error("\"" + b.group + "\" is claimed by objects[" + std::to_string(claimed[g]) + "] too");
-    claimed[g] = static_cast<int>(i);
-    object_names.emplace_back(b.pass_index, b.name);
-    for (const auto& [name, id] : b.materials) material_names.emplace_back(id, name);
-
-    // usemtl name -> pass_index: the object's own list, then materials[]; a group without
-    // usemtl ("default") takes the object's single material.
-    std::vector<int> remap(mesh->material_names.size(), 0);
-    for (size_t m = 0; m < remap.size(); ++m) {
-      const std::string& name = mesh->material_names[m];
-      if (auto it = b.materials.find(name); it != b.materials.end()) {
-        remap[m] = it->second;
-      } else if (auto g2 = global_materials.find(name); g2 != global_materials.end()) {
-        remap[m] = g2->second;
-      } else if (name == "default" && b.materials.size() == 1) {
-        remap[m] = b.materials.begin()->second;
-      }
-    }
-    MeshInstance inst;
-    inst.name = b.name;
-    inst.mesh = subset(*mesh, by_group[g]);
-    for (size_t t = 0; t < inst.mesh.triangle_count(); ++t) {
-      const int src = inst.mesh.material_id[t];
-      if (remap[size_t(src - 1)] == 0) {
-        return wo.error("material \"" + mesh->material_names[size_t(src - 1)] + "\" (usemtl in " + *geometry +
-                        ") has no pass_index in objects[" + std::to_string(i) + "].materials or materials[]");
-      }
-      inst.mesh.material_id[t] = remap[size_t(src - 1)];
-      inst.mesh.object_id[t] = b.pass_index;
-    }
-    if (b.triangles && b.triangles->is_number_integer() && b.triangles->get<long>() != long(inst.mesh.triangle_count())) {
-      scene.notes.push_back(wo.str() + ": lists " + b.triangles->dump() + " triangles, " + *geometry + " has " +
-                            std::to_string(inst.mesh.triangle_count()));
-    }
-    scene.meshes.push_back(std::move(inst));
-  }
-  for (size_t g = 0; g < groups.size(); ++g) {
-    if (claimed[g] < 0 && !by_group[g].empty()) {
-      return w.key("objects").error("no object has obj_group \"" + groups[g] + "\", but " + *geometry + " has " +
-                                    std::to_string(by_group[g].size()) + " triangles in that group");
-    }
-  }
-  const std::vector<std::string> onames = name_table(object_names), mnames = name_table(material_names);
-  for (MeshInstance& inst : scene.meshes) {
-    inst.mesh.object_names = onames;
-    inst.mesh.material_names = mnames;
-  }
-  for (const auto& [id, name] : material_names) {
-    bool known = false;
-    for (const Material& m : scene.materials) known = known || m.name == name;
-    if (!known) scene.materials.push_back({name, id, Material{}.base_color});
-  }
+  Instancing in{*mesh, *geometry, global_materials, Groups(*mesh), {}, {}};
+  INKWELL_TRY(add_instances(in, objs, w, scene));
 
   INKWELL_TRY(read_lights(member(j, "lights"), w.key("lights"), scene));
-  if (const json* cam = files ? member(*files, "camera") : nullptr) {
-    auto file = get_string(cam, w.key("files.camera"));
-    if (!file) return file.status();
-    auto camera = gbuffer::load_camera_json(resolve_path(path, *file), gbuffer::CameraUse::Render);
-    if (!camera) return camera.status().with_context(w.key("files.camera").str());
-    scene.camera = *camera;
-  }
+  INKWELL_TRY(read_camera(files, path, w, scene));
   return scene;
 }
 
