@@ -2,7 +2,8 @@
 // by hand: the split per obj_group, pass_index remapping, world-space geometry, errors.
 #include <inkwell/scene/scene.h>
 
-#include "scene_test_util.h"
+#include <inkwell/test/scratch_dir.h>
+#include <inkwell/test/text.h>
 
 namespace {
 

@@ -2,7 +2,8 @@
 // OpenMesh formats (PLY ASCII/binary, OFF, STL ASCII/binary) on files written here by hand.
 #include <inkwell/scene/mesh.h>
 
-#include "scene_test_util.h"
+#include <inkwell/test/scratch_dir.h>
+#include <inkwell/test/text.h>
 
 #include <cstring>
 

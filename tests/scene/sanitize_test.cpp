@@ -2,7 +2,8 @@
 // bad indices and normals, empty meshes, non-manifold edges, inconsistent winding.
 #include <inkwell/scene/mesh.h>
 
-#include "scene_test_util.h"
+#include <inkwell/test/scratch_dir.h>
+#include <inkwell/test/text.h>
 
 #include <cmath>
 #include <limits>

@@ -2,7 +2,8 @@
 // errors (unknown keys with suggestions, missing files, bad transforms).
 #include <inkwell/scene/scene.h>
 
-#include "scene_test_util.h"
+#include <inkwell/test/scratch_dir.h>
+#include <inkwell/test/text.h>
 #include <inkwell/test/shared_data.h>
 
 #include <cmath>

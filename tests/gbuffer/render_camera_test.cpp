@@ -1,11 +1,12 @@
 // gbuffer::Camera as a render camera: look-at against hand-derived matrices, Blender's
 // camera.json read for rendering, resizing, validation messages.
 #include <inkwell/gbuffer/camera.h>
-#include <inkwell/scene/scene.h>
 
-#include "scene_test_util.h"
+#include <inkwell/test/scratch_dir.h>
+#include <inkwell/test/text.h>
 #include <inkwell/test/shared_data.h>
 
+#include <array>
 #include <cmath>
 
 namespace {

@@ -1,14 +1,7 @@
-// Test helpers for the scene module: a scratch folder per test and text files in it.
+// Text checks for error-message tests.
 #pragma once
 
-#include <inkwell/test/scratch_dir.h>
-
-#include <gtest/gtest.h>
-
-#include <filesystem>
-#include <fstream>
 #include <string>
-#include <unistd.h>
 
 namespace inkwell::test {
 
