@@ -1,17 +1,11 @@
 // The whole `inkwell render` job as one library call: load a scene (inkwell or Blender-export
 // JSON, or a bare mesh file), pick its camera, rasterise a G-buffer on the GPU
-// (gl::render_gbuffer through an offscreen OSMesa context) and write it as a multilayer EXR
-// in Blender's channel layout, plus a Blender-style camera.json beside it, so that
-// `inkwell composite out.exr --camera out.camera.json` inks it like a Cycles render.
-//
-// EXR channels (float32): ViewLayer.Combined.{R,G,B,A} (the material base colour, unlit,
-// premultiplied, alpha = coverage: a beauty for the default graph), ViewLayer.Normal.{X,Y,Z}
-// (world-space shading normals), ViewLayer.Depth.Z (planar depth, background 1e10),
-// ViewLayer.IndexOB.X and ViewLayer.IndexMA.X (ids, 0 = background). Row 0 = top.
-// The camera sidecar has Blender's keys (resolution, intrinsics_px, view_matrix,
-// camera_to_world, clip_start, clip_end) plus the depth convention and the render's notes.
-// Both files are written through temporary names and renamed, so a failure leaves neither
-// half-written. Built without inkwell::gl, render_file answers with an Input error.
+// (gl::render_gbuffer through an offscreen OSMesa context) and write it with
+// gbuffer::write_gbuffer (<inkwell/gbuffer/exr_io.h>: the channels, in Blender's layout, and the
+// camera.json sidecar are listed there), so that `inkwell composite out.exr --camera
+// out.camera.json` inks it like a Cycles render. The beauty (Combined) is the material base
+// colour, unlit, premultiplied, alpha = coverage: a beauty for the default graph.
+// Built without inkwell::gl, render_file answers with an Input error.
 #pragma once
 
 #include <inkwell/filters/packed_format.h>
