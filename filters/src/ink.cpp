@@ -4,11 +4,11 @@
 
 #include "band_filter.h"
 #include "ink_internal.h"
+#include "plane_shape.h"
 
 #include <algorithm>
 #include <cstdint>
 #include <new>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,14 +19,7 @@ namespace {
 
 // A plane the params need: present, width x height, `channels` channels, sized consistently.
 Status check_plane(const gbuffer::GBuffer& gb, const PlaneF* plane, const char* semantic, int channels) {
-  if (!plane->same_size(gb.width, gb.height) || plane->channels != channels ||
-      plane->data.size() != plane->pixel_count() * static_cast<size_t>(channels)) {
-    std::ostringstream s;
-    s << "ink: the " << semantic << " plane is " << plane->width << "x" << plane->height << "x" << plane->channels
-      << ", expected " << gb.width << "x" << gb.height << "x" << channels;
-    return Status::input_error(s.str());
-  }
-  return {};
+  return detail::check_shape(gb, *plane, std::string(semantic) + " plane", channels).with_context("ink");
 }
 
 Status require_plane(const gbuffer::GBuffer& gb, const char* semantic, int channels, const char* reason,
@@ -93,14 +86,7 @@ Status find_ink_planes(const gbuffer::GBuffer& gb, const InkParams& p, InkPlanes
 
 Status check_valid_mask(const gbuffer::GBuffer& gb) {
   if (gb.valid.empty()) return {};
-  if (!gb.valid.same_size(gb.width, gb.height) || gb.valid.channels != 1 ||
-      gb.valid.data.size() != gb.valid.pixel_count()) {
-    std::ostringstream s;
-    s << "ink: the valid mask is " << gb.valid.width << "x" << gb.valid.height << "x" << gb.valid.channels
-      << ", expected " << gb.width << "x" << gb.height << "x1";
-    return Status::input_error(s.str());
-  }
-  return {};
+  return detail::check_shape(gb, gb.valid, "valid mask", 1).with_context("ink");
 }
 
 const char* to_string(EdgeType type) {

@@ -2,6 +2,7 @@
 #include <inkwell/filters/packed_format.h>
 
 #include "packed_format_internal.h"
+#include "plane_shape.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,14 +27,7 @@ bool known_format(GBufferFormat f) { return gbuffer_format_bits(f) != 0; }
 Status check_plane(const gbuffer::GBuffer& gb, const char* semantic, int channels, const PlaneF*& out) {
   out = gb.find(semantic);
   if (!out) return {};
-  if (!out->same_size(gb.width, gb.height) || out->channels != channels ||
-      out->data.size() != out->pixel_count() * static_cast<size_t>(channels)) {
-    std::ostringstream s;
-    s << "the " << semantic << " plane is " << out->width << "x" << out->height << "x" << out->channels
-      << ", expected " << gb.width << "x" << gb.height << "x" << channels;
-    return Status::input_error(s.str());
-  }
-  return {};
+  return detail::check_shape(gb, *out, std::string(semantic) + " plane", channels);
 }
 
 Status check_inputs(const gbuffer::GBuffer& gb, GBufferFormat f, const PlaneF*& normal, const PlaneF*& depth) {
@@ -47,15 +41,8 @@ Status check_inputs(const gbuffer::GBuffer& gb, GBufferFormat f, const PlaneF*& 
   }
   INKWELL_TRY(check_plane(gb, gbuffer::kNormal, 3, normal));
   INKWELL_TRY(check_plane(gb, gbuffer::kDepth, 1, depth));
-  const size_t n = static_cast<size_t>(gb.width) * gb.height;
-  if (!gb.valid.empty() &&
-      (!gb.valid.same_size(gb.width, gb.height) || gb.valid.channels != 1 || gb.valid.data.size() != n)) {
-    std::ostringstream s;
-    s << "the valid mask is " << gb.valid.width << "x" << gb.valid.height << "x" << gb.valid.channels
-      << ", expected " << gb.width << "x" << gb.height << "x1";
-    return Status::input_error(s.str());
-  }
-  return {};
+  if (gb.valid.empty()) return {};
+  return detail::check_shape(gb, gb.valid, "valid mask", 1);
 }
 
 // Every valid pixel: finite normal, depth > 0 and finite; min / max of the valid depths.
