@@ -25,14 +25,20 @@ Mask threshold(const PlaneF& p, float level) {
   return m;
 }
 
+/// `mask` as an 8-bit cv::Mat: `on` where set, `off` elsewhere.
+cv::Mat mat_of(const Mask& mask, std::uint8_t on, std::uint8_t off) {
+  cv::Mat m(mask.height, mask.width, CV_8U);
+  for (int y = 0; y < mask.height; ++y) {
+    const std::uint8_t* src = mask.row(y);
+    auto* dst = m.ptr<std::uint8_t>(y);
+    for (int x = 0; x < mask.width; ++x) dst[x] = src[x] ? on : off;
+  }
+  return m;
+}
+
 /// For each set pixel of `skeleton`: is a set pixel of `other` within tol (OpenCV DIST_L2, mask 5)?
 size_t matched(const Mask& skeleton, const Mask& other, float tol) {
-  cv::Mat not_other(other.height, other.width, CV_8U);
-  for (int y = 0; y < other.height; ++y) {
-    const std::uint8_t* src = other.row(y);
-    auto* dst = not_other.ptr<std::uint8_t>(y);
-    for (int x = 0; x < other.width; ++x) dst[x] = src[x] ? 0 : 1;
-  }
+  const cv::Mat not_other = mat_of(other, 0, 1);
   cv::Mat dist;
   cv::distanceTransform(not_other, dist, cv::DIST_L2, 5, CV_32F);
   size_t n = 0;
@@ -66,12 +72,7 @@ Status validate(const LineScoreParams& p) {
 void thin_zhang_suen(Mask& mask) {
   if (mask.empty()) return;
   // OpenCV's contrib thinning: the very routine ink_score.py calls (cv2.ximgproc.thinning).
-  cv::Mat m(mask.height, mask.width, CV_8U);
-  for (int y = 0; y < mask.height; ++y) {
-    const std::uint8_t* src = mask.row(y);
-    auto* dst = m.ptr<std::uint8_t>(y);
-    for (int x = 0; x < mask.width; ++x) dst[x] = src[x] ? 255 : 0;
-  }
+  const cv::Mat m = mat_of(mask, 255, 0);
   cv::Mat thin;
   cv::ximgproc::thinning(m, thin, cv::ximgproc::THINNING_ZHANGSUEN);
   for (int y = 0; y < mask.height; ++y) {
