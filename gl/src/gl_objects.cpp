@@ -125,24 +125,30 @@ Status check_target_allocation(const GlApi& gl, const char* who, int w, int h) {
   return Status::internal_error(std::string(who) + ": OpenGL failed at render target allocation: " + e);
 }
 
-Status attach_render_targets(const GlApi& gl, GLuint fbo, const GLuint* colours, int count, GLuint depth, int w,
-                             int h, const char* who) {
+void attach_colours(const GlApi& gl, GLuint fbo, const GLuint* colours, int count) {
   gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
   GLenum buffers[4];
   for (int i = 0; i < count && i < 4; ++i) {
     gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + i, GL_TEXTURE_2D, colours[i], 0);
     buffers[i] = GL_COLOR_ATTACHMENT0 + i;
   }
-  gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth, 0);
   gl.DrawBuffers(std::min(count, 4), buffers);
-  INKWELL_TRY(check_target_allocation(gl, who, w, h));
+}
+
+Status check_framebuffer_complete(const GlApi& gl, const std::string& what) {
   const GLenum s = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
-  if (s != GL_FRAMEBUFFER_COMPLETE) {
-    std::ostringstream msg;
-    msg << who << ": framebuffer incomplete (status 0x" << std::hex << s << ")";
-    return Status::internal_error(msg.str());
-  }
-  return {};
+  if (s == GL_FRAMEBUFFER_COMPLETE) return {};
+  std::ostringstream msg;
+  msg << what << " (status 0x" << std::hex << s << ")";
+  return Status::internal_error(msg.str());
+}
+
+Status attach_render_targets(const GlApi& gl, GLuint fbo, const GLuint* colours, int count, GLuint depth, int w,
+                             int h, const char* who) {
+  attach_colours(gl, fbo, colours, count);
+  gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth, 0);
+  INKWELL_TRY(check_target_allocation(gl, who, w, h));
+  return check_framebuffer_complete(gl, std::string(who) + ": framebuffer incomplete");
 }
 
 void define_float_texture(const GlApi& gl, GLuint tex, int w, int h, int channels, const float* data) {

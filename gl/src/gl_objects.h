@@ -46,8 +46,15 @@ void define_float_texture(const GlApi& gl, GLuint tex, int w, int h, int channel
 /// upload), NEAREST: integer targets need it and the passes read targets texel for texel.
 void define_target_texture(const GlApi& gl, GLuint tex, int w, int h, GLint internal, GLenum format, GLenum type);
 
-/// Binds `fbo` and attaches colours[0..count) as colour attachments 0..count-1 (the draw
-/// buffers, in that order, count <= 4) and `depth` as the depth attachment, all w x h. Errors:
+/// Binds `fbo` and attaches colours[0..count) as colour attachments 0..count-1, which become
+/// the draw buffers in that order (count <= 4).
+void attach_colours(const GlApi& gl, GLuint fbo, const GLuint* colours, int count);
+
+/// ok when the framebuffer bound to GL_FRAMEBUFFER is complete, else an Internal error
+/// "<what> (status 0x...)", `what` naming the pass ("sobel (gl): float framebuffer incomplete").
+Status check_framebuffer_complete(const GlApi& gl, const std::string& what);
+
+/// attach_colours, with `depth` as the depth attachment, all w x h. Errors:
 /// check_target_allocation's, or (Internal) "<who>: framebuffer incomplete (status 0x...)".
 Status attach_render_targets(const GlApi& gl, GLuint fbo, const GLuint* colours, int count, GLuint depth, int w,
                              int h, const char* who);

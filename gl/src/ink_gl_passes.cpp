@@ -40,24 +40,6 @@ Status program(const GlApi& gl, PassCache& cache, const char* name, GLuint& out)
                         std::string(filters::ink_rules_glsl()) + "\n", out);
 }
 
-Status attach(const GlApi& gl, GLuint fbo, const std::vector<GLuint>& textures) {
-  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-  std::vector<GLenum> buffers;
-  for (size_t i = 0; i < textures.size(); ++i) {
-    const GLenum at = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i);
-    gl.FramebufferTexture2D(GL_FRAMEBUFFER, at, GL_TEXTURE_2D, textures[i], 0);
-    buffers.push_back(at);
-  }
-  gl.DrawBuffers(static_cast<GLsizei>(buffers.size()), buffers.data());
-  const GLenum s = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
-  if (s != GL_FRAMEBUFFER_COMPLETE) {
-    std::ostringstream msg;
-    msg << "ink (gl): float framebuffer incomplete (status 0x" << std::hex << s << ")";
-    return Status::internal_error(msg.str());
-  }
-  return {};
-}
-
 // Uniform setters by name (a name the compiler dropped has location -1, which GL ignores).
 struct Uniforms {
   const GlApi* gl;
@@ -229,7 +211,9 @@ Status ensure_ink_targets(const GlApi& gl, PassCache& cache, int w, int h) {
   for (const PassSpec& pass : kPasses) {
     std::vector<GLuint> names;
     for (InkTex t : pass.targets) names.push_back(c.tex[t]);
-    if (!names.empty()) INKWELL_TRY(attach(gl, c.fbo[pass.fbo], names));
+    if (names.empty()) continue;
+    attach_colours(gl, c.fbo[pass.fbo], names.data(), static_cast<int>(names.size()));
+    INKWELL_TRY(check_framebuffer_complete(gl, "ink (gl): float framebuffer incomplete"));
   }
   if (const std::string e = ink_gl_error(gl, "texture allocation"); !e.empty()) return Status::input_error(e);
   c.width = w;

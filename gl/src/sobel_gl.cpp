@@ -172,17 +172,8 @@ class Runner {
 
  private:
   Status attach(GLuint fbo, GLuint tex) {
-    m_gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-    m_gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
-    const GLenum buffers[] = {GL_COLOR_ATTACHMENT0};
-    m_gl.DrawBuffers(1, buffers);
-    const GLenum s = m_gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
-    if (s != GL_FRAMEBUFFER_COMPLETE) {
-      std::ostringstream msg;
-      msg << m_name << ": float framebuffer incomplete (status 0x" << std::hex << s << ")";
-      return Status::internal_error(msg.str());
-    }
-    return {};
+    detail::attach_colours(m_gl, fbo, &tex, 1);
+    return detail::check_framebuffer_complete(m_gl, std::string(m_name) + ": float framebuffer incomplete");
   }
 
   void draw(GLuint fbo, GLuint tex, const std::vector<float>& taps, int dx, int dy, float divisor) {
