@@ -1,7 +1,6 @@
 // adopt_current_context: a Context over the host's own current GL context. It owns nothing but
 // the GL objects inkwell's passes create in it, and deletes those when destroyed.
-#include "gl_api.h"
-#include "pass_cache.h"
+#include "context_base.h"
 
 #include <inkwell/gl/host_context.h>
 
@@ -12,7 +11,7 @@ namespace inkwell::gl {
 
 namespace {
 
-class HostContext final : public Context {
+class HostContext final : public detail::ContextBase {
  public:
   ~HostContext() override {
     // Deleting names in a context other than the one they were made in would delete that
@@ -59,14 +58,7 @@ class HostContext final : public Context {
     return Status::input_error("OpenGL: the adopted host context (" + m_renderer +
                                ") is not current on this thread: make it current before calling inkwell");
   }
-  const std::string& renderer() const override { return m_renderer; }
-  const std::string& version() const override { return m_version; }
   const char* backend() const override { return "host"; }
-  int width() const override { return m_width; }
-  int height() const override { return m_height; }
-  SizeLimit max_size() const override { return m_limit; }
-  const detail::GlApi& api() const override { return m_api; }
-  detail::PassCache& cache() override { return m_cache; }
 
  private:
   // Every GL name a PassCache member holds (glDelete* skips 0). A pass that adds a member to
@@ -98,11 +90,6 @@ class HostContext final : public Context {
 
   CurrentContextQuery m_query = nullptr;
   void* m_native = nullptr;
-  detail::GlApi m_api;
-  detail::PassCache m_cache;
-  std::string m_renderer, m_version;
-  SizeLimit m_limit;
-  int m_width = 0, m_height = 0;
 };
 
 }  // namespace

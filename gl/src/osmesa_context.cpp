@@ -4,10 +4,7 @@
 // 42 MiB resident once relocated) and a dozen other libraries into every process that links
 // inkwell::gl, and most runs (a CPU composite) never draw. Linked, every `inkwell` process paid
 // for it at start-up; now only the ones that create a context do.
-#include "gl_api.h"  // before GL/osmesa.h (glcorearb.h first)
-#include "pass_cache.h"
-
-#include <inkwell/gl/context.h>
+#include "context_base.h"  // gl_api.h before GL/osmesa.h (glcorearb.h first)
 
 #include <GL/osmesa.h>
 #include <dlfcn.h>
@@ -130,7 +127,7 @@ std::string creation_failure_detail() {
   return detail;
 }
 
-class OsmesaContext final : public Context {
+class OsmesaContext final : public detail::ContextBase {
  public:
   ~OsmesaContext() override {
     if (m_ctx) osmesa().destroy_context(m_ctx);
@@ -190,14 +187,7 @@ class OsmesaContext final : public Context {
   }
 
   Status make_current() override { return bind(m_width, m_height); }
-  const std::string& renderer() const override { return m_renderer; }
-  const std::string& version() const override { return m_version; }
   const char* backend() const override { return "osmesa"; }
-  int width() const override { return m_width; }
-  int height() const override { return m_height; }
-  SizeLimit max_size() const override { return m_limit; }
-  const detail::GlApi& api() const override { return m_api; }
-  detail::PassCache& cache() override { return m_cache; }
 
  private:
   Status bind(int w, int h) {
@@ -217,11 +207,6 @@ class OsmesaContext final : public Context {
 
   OSMesaContext m_ctx = nullptr;
   std::vector<unsigned char> m_buffer;
-  int m_width = 0, m_height = 0;
-  SizeLimit m_limit;
-  detail::GlApi m_api;
-  detail::PassCache m_cache;
-  std::string m_renderer, m_version;
 };
 
 }  // namespace
