@@ -1,8 +1,9 @@
+#include "output_path.h"
+
 #include <inkwell/compositor/composite.h>
 #include <inkwell/gbuffer/exr_io.h>
 
 #include <filesystem>
-#include <unistd.h>
 
 namespace inkwell::compositor {
 namespace {
@@ -18,18 +19,12 @@ std::string join(const std::vector<std::string>& items, const char* sep) {
 /// The output must be writable and must not be one of the inputs; checked before any pixel work.
 Status check_output_path(const std::string& output, const Graph& g) {
   if (output.empty()) return Status::usage_error("no output file given (-o OUT.png|OUT.exr)");
-  const fs::path out(output);
-  const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) return Status::input_error(output + ": folder " + dir.string() + " does not exist");
-  if (::access(dir.c_str(), W_OK) != 0) return Status::input_error(output + ": folder " + dir.string() + " is not writable");
-  if (fs::is_directory(out, ec)) return Status::input_error(output + ": is a folder");
+  INKWELL_TRY(detail::check_output_folder(output));
   for (const auto& n : g.nodes) {
     if (n.type != "read_exr") continue;
     auto it = n.params.find("file");
     if (it == n.params.end() || !std::holds_alternative<std::string>(it->second)) continue;
-    const fs::path in(std::get<std::string>(it->second));
-    if (fs::exists(out, ec) && fs::exists(in, ec) && fs::equivalent(out, in, ec)) {
+    if (detail::same_existing_file(output, std::get<std::string>(it->second))) {
       return Status::usage_error(output + ": is the input of node \"" + n.name + "\"; refusing to overwrite it");
     }
   }

@@ -1,11 +1,10 @@
 // run_sweep: check and plan everything, read the shared G-buffer once, then run,
 // measure, score and draw each combination.
+#include "output_path.h"
 #include "sweep_internal.h"
 
 #include <inkwell/gbuffer/exr_io.h>
 #include <inkwell/gbuffer/image_read.h>
-
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -40,14 +39,9 @@ Status check_output_file(const std::string& flag, const std::string& path, const
     for (const auto& e : exts) list += (list.empty() ? "" : ", ") + e;
     return Status::usage_error(flag + " " + path + ": unknown extension \"" + ext + "\" (use " + list + ")");
   }
-  const fs::path out(path);
-  const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) return Status::input_error(path + ": folder " + dir.string() + " does not exist");
-  if (::access(dir.c_str(), W_OK) != 0) return Status::input_error(path + ": folder " + dir.string() + " is not writable");
-  if (fs::is_directory(out, ec)) return Status::input_error(path + ": is a folder");
+  INKWELL_TRY(detail::check_output_folder(path));
   for (const auto& in : inputs) {
-    if (!in.empty() && fs::exists(out, ec) && fs::exists(in, ec) && fs::equivalent(out, in, ec)) {
+    if (!in.empty() && detail::same_existing_file(path, in)) {
       return Status::usage_error(flag + " " + path + ": is an input (" + in + "); refusing to overwrite it");
     }
   }
