@@ -34,6 +34,21 @@ json param_to_json(const ParamValue& v) {
   return std::get<std::vector<double>>(v);
 }
 
+// An object of "name": "node.port" entries (a node's inputs, the graph's outputs), the value of
+// `key`, into `out`; `entry` names one entry in messages ("input", "output").
+Status parse_sources(const json& j, const std::string& where, const char* key, const char* entry,
+                     std::map<std::string, Source>& out) {
+  if (!j.is_object()) return Status::usage_error(where + ": key \"" + key + "\" expects an object");
+  for (auto e = j.begin(); e != j.end(); ++e) {
+    const std::string at = where + ": " + entry + " \"" + e.key() + "\"";
+    if (!e->is_string()) return Status::usage_error(at + " expects \"node.port\"");
+    auto s = parse_source(e->get<std::string>(), at);
+    if (!s) return s.status();
+    out[e.key()] = *s;
+  }
+  return {};
+}
+
 Status parse_node(const std::string& src, const std::string& name, const json& j, NodeDecl& node) {
   const std::string where = src + ": node \"" + name + "\"";
   if (!j.is_object()) return Status::usage_error(where + ": expects an object");
@@ -51,15 +66,7 @@ Status parse_node(const std::string& src, const std::string& name, const json& j
         node.params[p.key()] = *value;
       }
     } else if (key == "inputs") {
-      if (!it->is_object()) return Status::usage_error(where + ": key \"inputs\" expects an object");
-      for (auto p = it->begin(); p != it->end(); ++p) {
-        if (!p->is_string()) {
-          return Status::usage_error(where + ": input \"" + p.key() + "\" expects \"node.port\"");
-        }
-        auto s = parse_source(p->get<std::string>(), where + ": input \"" + p.key() + "\"");
-        if (!s) return s.status();
-        node.inputs[p.key()] = *s;
-      }
+      INKWELL_TRY(parse_sources(*it, where, "inputs", "input", node.inputs));
     } else {
       return Status::usage_error(where + ": unknown key \"" + key + "\" (expected type, params, inputs)");
     }
@@ -111,15 +118,7 @@ Expected<Graph> parse_graph_json(const std::string& text, const std::string& sou
         g.nodes.push_back(std::move(node));
       }
     } else if (it.key() == "outputs") {
-      if (!it->is_object()) return Status::usage_error(source_name + ": key \"outputs\" expects an object");
-      for (auto o = it->begin(); o != it->end(); ++o) {
-        if (!o->is_string()) {
-          return Status::usage_error(source_name + ": output \"" + o.key() + "\" expects \"node.port\"");
-        }
-        auto s = parse_source(o->get<std::string>(), source_name + ": output \"" + o.key() + "\"");
-        if (!s) return s.status();
-        g.outputs[o.key()] = *s;
-      }
+      INKWELL_TRY(parse_sources(*it, source_name, "outputs", "output", g.outputs));
     } else if (it.key() == "description") {
       if (!it->is_string()) return Status::usage_error(source_name + ": key \"description\" expects a string");
     } else {
