@@ -5,6 +5,7 @@ project(inkwell VERSION 0.1.0 LANGUAGES CXX)
 # install layout); each module folder adds exactly one library target.
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(InkwellOptions)
+include(InkwellModule)
 
 find_package(OpenImageIO CONFIG REQUIRED)
 find_package(OpenEXR CONFIG REQUIRED)
@@ -14,6 +15,12 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(TBB CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)
+# GLM, header-only: the shading GLSL of toon and fur also compiles as C++ with it.
+find_path(INKWELL_GLM_INCLUDE_DIR glm/glm.hpp)
+if(NOT INKWELL_GLM_INCLUDE_DIR)
+  message(FATAL_ERROR "inkwell::toon and inkwell::fur need GLM's headers (glm/glm.hpp; Debian: libglm-dev, "
+                      "scripts/setup.sh installs it)")
+endif()
 
 add_subdirectory(gbuffer)
 add_subdirectory(filters)

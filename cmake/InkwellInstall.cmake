@@ -2,12 +2,9 @@
 # own project can `find_package(inkwell)` and link `inkwell::compositor`.
 include(CMakePackageConfigHelpers)
 
-set(INKWELL_INSTALLED_LIBS inkwell_gbuffer inkwell_filters inkwell_scene inkwell_toon inkwell_fur inkwell_compositor)
-set(INKWELL_INSTALLED_MODULES gbuffer filters scene toon fur compositor)
-if(TARGET inkwell_gl)
-  list(APPEND INKWELL_INSTALLED_LIBS inkwell_gl)
-  list(APPEND INKWELL_INSTALLED_MODULES gl)
-endif()
+# Every module inkwell_add_module made (InkwellModule.cmake), gl only where it was built.
+get_property(INKWELL_INSTALLED_MODULES GLOBAL PROPERTY INKWELL_MODULES)
+list(TRANSFORM INKWELL_INSTALLED_MODULES PREPEND inkwell_ OUTPUT_VARIABLE INKWELL_INSTALLED_LIBS)
 install(TARGETS ${INKWELL_INSTALLED_LIBS}
         EXPORT inkwellTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

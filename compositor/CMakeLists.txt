@@ -1,11 +1,5 @@
 # inkwell::compositor — graph, nodes, evaluation, JSON; and the `inkwell` CLI.
-file(GLOB INKWELL_COMPOSITOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(inkwell_compositor ${INKWELL_COMPOSITOR_SOURCES})
-add_library(inkwell::compositor ALIAS inkwell_compositor)
-set_target_properties(inkwell_compositor PROPERTIES EXPORT_NAME compositor OUTPUT_NAME inkwell_compositor)
-target_include_directories(inkwell_compositor PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+inkwell_add_module(compositor)
 target_link_libraries(inkwell_compositor PUBLIC inkwell_gbuffer inkwell_filters inkwell_scene
                       PRIVATE inkwell_toon nlohmann_json::nlohmann_json TBB::tbb)
 # The GL backend (render verb, backend=gl on ink nodes) when inkwell::gl is built; without it
@@ -14,7 +8,6 @@ if(TARGET inkwell_gl)
   target_link_libraries(inkwell_compositor PRIVATE inkwell_gl)
   target_compile_definitions(inkwell_compositor PRIVATE INKWELL_HAVE_GL=1)
 endif()
-inkwell_target_defaults(inkwell_compositor)
 
 file(GLOB INKWELL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(inkwell ${INKWELL_CLI_SOURCES})

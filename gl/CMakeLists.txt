@@ -15,14 +15,7 @@ endforeach()
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/shaders/embed.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${INKWELL_GL_SHADERS})
 
-file(GLOB INKWELL_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(inkwell_gl ${INKWELL_GL_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.cpp)
-add_library(inkwell::gl ALIAS inkwell_gl)
-set_target_properties(inkwell_gl PROPERTIES EXPORT_NAME gl OUTPUT_NAME inkwell_gl)
-target_include_directories(inkwell_gl PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_include_directories(inkwell_gl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+inkwell_add_module(gl SOURCES ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.cpp)
 target_include_directories(inkwell_gl SYSTEM PRIVATE ${INKWELL_OSMESA_INCLUDE_DIR} ${INKWELL_GLCOREARB_INCLUDE_DIR})
 # libOSMesa is not linked: osmesa_context.cpp opens it with dlopen on the first context (it
 # brings LLVM into the process; a CPU-only run never needs it). Its soname, from the library
@@ -35,6 +28,5 @@ if(NOT inkwell_osmesa_soname)
 endif()
 target_compile_definitions(inkwell_gl PRIVATE INKWELL_OSMESA_SONAME="${inkwell_osmesa_soname}")
 target_link_libraries(inkwell_gl PUBLIC inkwell_gbuffer inkwell_filters inkwell_scene PRIVATE ${CMAKE_DL_LIBS})
-inkwell_target_defaults(inkwell_gl)
 target_link_libraries(inkwell_gl PUBLIC inkwell_toon)  # toon_pass.cpp: the shared cel/Gooch GLSL
 target_link_libraries(inkwell_gl PUBLIC inkwell_fur)   # fur_pass.cpp: textures and the shared fur GLSL
