@@ -8,9 +8,10 @@
 // floor (blend_fill_floor: shells full-screen blended layers of a constant colour) and the
 // ratio of the shell loop's draw time to it. --csv FILE also writes the rows for the plot
 // (bench/plot_fur.py). Prints figures only; nothing is asserted (STYLE.md §7).
-#include <inkwell/gl/context.h>
 #include <inkwell/gl/fur_pass.h>
-#include <inkwell/scene/scene.h>
+
+#include "bench_sample.h"
+#include "bench_util.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -22,20 +23,13 @@
 #include <string>
 #include <vector>
 
-#ifndef INKWELL_BENCH_SOURCE_DIR
-#define INKWELL_BENCH_SOURCE_DIR "."
-#endif
-
 namespace {
 
 namespace gl = inkwell::gl;
 namespace gbuffer = inkwell::gbuffer;
 namespace scene = inkwell::scene;
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using inkwell::bench::median;
 
 // Luminance of the colour composited over white, and alpha.
 void composite(const inkwell::PlaneF& c, cv::Mat& lum, cv::Mat& alpha) {
@@ -101,40 +95,33 @@ int main(int argc, char** argv) {
   const char* csv_path = nullptr;
   for (int i = 1; i + 1 < argc; ++i)
     if (std::strcmp(argv[i], "--csv") == 0) csv_path = argv[i + 1];
-  const std::string file = std::string(INKWELL_BENCH_SOURCE_DIR) + "/samples/scenes/bunny.json";
-  auto s = scene::load_scene(file);
-  if (!s || !s->camera) {
-    std::fprintf(stderr, "cannot load %s: %s\n", file.c_str(), s ? "no camera" : s.status().message().c_str());
-    return 1;
-  }
-  auto ctx = gl::create_offscreen_context();
-  if (!ctx) {
-    std::fprintf(stderr, "%s\n", ctx.status().message().c_str());
-    return 1;
-  }
+  inkwell::bench::Sample sample;
+  if (!inkwell::bench::load_sample("bunny.json", sample)) return 1;
+  const scene::Scene& s = sample.scene;
+  gl::Context& ctx = *sample.ctx;
   FILE* csv = csv_path ? std::fopen(csv_path, "w") : nullptr;
   if (csv) std::fprintf(csv, "width,height,shells,fins,rmse,ssim,coverage_error,rmse_same_fins,draw_ms,total_ms,floor_ms\n");
   std::printf("renderer: %s | %s; scene %s (%zu triangles); reference: 128 shells + fins\n",
-              (*ctx)->renderer().c_str(), (*ctx)->version().c_str(), file.c_str(), s->triangle_count());
+              ctx.renderer().c_str(), ctx.version().c_str(), sample.file.c_str(), s.triangle_count());
   std::printf("%-10s %6s %4s %8s %7s %9s %10s %9s %9s %9s %8s\n", "size", "shells", "fins", "RMSE", "SSIM",
               "cov_err", "RMSE_same", "draw_ms", "total_ms", "floor_ms", "draw/fl");
   const int sizes[2][2] = {{960, 540}, {1920, 1080}};
   for (const auto& wh : sizes) {
-    const gbuffer::Camera cam = gbuffer::resized(*s->camera, wh[0], wh[1]);
+    const gbuffer::Camera cam = gbuffer::resized(*s.camera, wh[0], wh[1]);
     gl::FurPassParams base;
     base.gbuffer = false;
     gl::FurPassParams refp = base;
     refp.shells = 128;
     refp.fins = true;
     gl::FurResult ref, ref_no_fins;
-    if (!gl::render_fur(**ctx, *s, cam, refp, ref).ok()) return 1;
+    if (!gl::render_fur(ctx, s, cam, refp, ref).ok()) return 1;
     refp.fins = false;
-    if (!gl::render_fur(**ctx, *s, cam, refp, ref_no_fins).ok()) return 1;
+    if (!gl::render_fur(ctx, s, cam, refp, ref_no_fins).ok()) return 1;
     for (int shells : {4, 8, 16, 32, 64}) {
       double floor_ms = 0;
       std::vector<double> floors;
       for (int k = 0; k < 3; ++k) {
-        if (!gl::blend_fill_floor(**ctx, wh[0], wh[1], shells, floor_ms).ok()) return 1;
+        if (!gl::blend_fill_floor(ctx, wh[0], wh[1], shells, floor_ms).ok()) return 1;
         floors.push_back(floor_ms);
       }
       floor_ms = median(floors);
@@ -146,9 +133,9 @@ int main(int argc, char** argv) {
         std::vector<double> draw, total;
         for (int k = 0; k < 4; ++k) {
           gl::FurTimings t;
-          const auto t0 = std::chrono::steady_clock::now();
-          if (!gl::render_fur(**ctx, *s, cam, p, r, &t).ok()) return 1;
-          const double all = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+          const auto t0 = inkwell::bench::Clock::now();
+          if (!gl::render_fur(ctx, s, cam, p, r, &t).ok()) return 1;
+          const double all = inkwell::bench::ms_since(t0);
           if (k == 0) continue;
           draw.push_back(t.draw_ms);
           total.push_back(all);

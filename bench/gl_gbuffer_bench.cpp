@@ -12,6 +12,8 @@
 #include <inkwell/gl/gbuffer_pass.h>
 #include <inkwell/scene/scene.h>
 
+#include "bench_util.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -29,10 +31,7 @@ namespace {
 namespace gbuffer = inkwell::gbuffer;
 namespace scene = inkwell::scene;
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using inkwell::bench::median;
 
 // 12 UV spheres of 24x24 quads (~13k triangles) on a ground quad, seen by a look-at camera.
 scene::Scene procedural(gbuffer::Camera& cam) {

@@ -10,6 +10,8 @@
 #include <inkwell/gl/context.h>
 #include <inkwell/gl/ink_gl.h>
 
+#include "bench_util.h"
+
 #include <algorithm>
 #ifdef __GLIBC__
 #include <malloc.h>
@@ -21,18 +23,8 @@
 #include <string>
 #include <vector>
 
-namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
+using inkwell::bench::median;
+using inkwell::bench::ms_since;
 
 int main(int argc, char** argv) {
 #ifdef __GLIBC__
@@ -68,7 +60,7 @@ int main(int argc, char** argv) {
     std::vector<double> c_ms, g_ms, prep, up, passes, down;
     for (int r = 0; r <= kRuns; ++r) {
       cpu = {};  // released first, so that the next run can reuse the pages (see main)
-      const auto t0 = std::chrono::steady_clock::now();
+      const auto t0 = inkwell::bench::Clock::now();
       if (!inkwell::filters::detect_ink(*gb, cpu).ok()) return 4;
       if (r > 0) c_ms.push_back(ms_since(t0));
     }

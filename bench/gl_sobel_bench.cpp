@@ -5,6 +5,8 @@
 #include <inkwell/gl/context.h>
 #include <inkwell/gl/sobel_gl.h>
 
+#include "bench_util.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,14 +14,7 @@
 #include <random>
 #include <vector>
 
-namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-}  // namespace
+using inkwell::bench::median;
 
 int main() {
   auto ctx = inkwell::gl::create_offscreen_context();
@@ -43,9 +38,9 @@ int main() {
     inkwell::PlaneF cx, cy, gx, gy;
     // The two loops run apart: llvmpipe's worker threads and OpenCV's share the cores.
     for (int r = 0; r < kRuns; ++r) {
-      const auto t0 = std::chrono::steady_clock::now();
+      const auto t0 = inkwell::bench::Clock::now();
       if (!inkwell::filters::sobel(src, cx, cy)) return 4;
-      cpu.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      cpu.push_back(inkwell::bench::ms_since(t0));
     }
     for (int r = 0; r < kRuns; ++r) {
       inkwell::gl::GlTimings t;

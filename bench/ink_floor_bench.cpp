@@ -16,6 +16,8 @@
 #include <inkwell/gbuffer/camera.h>
 #include <inkwell/gbuffer/exr_io.h>
 
+#include "bench_util.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -23,16 +25,9 @@
 #include <string>
 #include <vector>
 
-namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-}  // namespace
+using inkwell::bench::Clock;
+using inkwell::bench::median;
+using inkwell::bench::ms_since;
 
 int main(int argc, char** argv) {
   if (argc < 2) {

@@ -13,6 +13,8 @@
 #include <inkwell/gl/silhouette_pass.h>
 #include <inkwell/scene/scene.h>
 
+#include "bench_util.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -34,10 +36,7 @@ namespace gbuffer = inkwell::gbuffer;
 namespace scene = inkwell::scene;
 using M = gl::SilhouetteMethod;
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using inkwell::bench::median;
 
 }  // namespace
 
@@ -86,9 +85,9 @@ int main(int argc, char** argv) {
       bool ok = true;
       for (int i = 0; i < 6 && ok; ++i) {
         gl::SilhouetteTimings t;
-        const auto t0 = std::chrono::steady_clock::now();
+        const auto t0 = inkwell::bench::Clock::now();
         ok = gl::render_silhouettes(**ctx, *s, cam, p, r, &t).ok();
-        const double total = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        const double total = inkwell::bench::ms_since(t0);
         if (i == 0) continue;
         ms.push_back(total), prep.push_back(t.prepare_ms), draw.push_back(t.draw_ms);
         read.push_back(t.readback_ms), ink.push_back(t.ink_ms);

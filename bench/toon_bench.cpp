@@ -1,34 +1,23 @@
 // gl::render_toon time per step (upload / draw / readback / decode) for cel and Gooch shading on
 // the sample trio (samples/scenes/trio.json, in the repository) at 960x540: best of 5 after a
 // warm-up that builds the programs. Prints figures only; nothing is asserted (STYLE.md §7).
-#include <inkwell/gl/context.h>
 #include <inkwell/gl/toon_pass.h>
-#include <inkwell/scene/scene.h>
+
+#include "bench_sample.h"
 
 #include <cstdio>
 #include <string>
-
-#ifndef INKWELL_BENCH_SOURCE_DIR
-#define INKWELL_BENCH_SOURCE_DIR "."
-#endif
 
 namespace gl = inkwell::gl;
 namespace scene = inkwell::scene;
 
 int main() {
-  const std::string file = std::string(INKWELL_BENCH_SOURCE_DIR) + "/samples/scenes/trio.json";
-  auto s = scene::load_scene(file);
-  if (!s || !s->camera) {
-    std::fprintf(stderr, "cannot load %s: %s\n", file.c_str(), s ? "no camera" : s.status().message().c_str());
-    return 1;
-  }
-  auto ctx = gl::create_offscreen_context();
-  if (!ctx) {
-    std::fprintf(stderr, "%s\n", ctx.status().message().c_str());
-    return 1;
-  }
-  const inkwell::gbuffer::Camera cam = inkwell::gbuffer::resized(*s->camera, 960, 540);
-  std::printf("renderer: %s; scene %s at 960x540\n", (*ctx)->renderer().c_str(), file.c_str());
+  inkwell::bench::Sample sample;
+  if (!inkwell::bench::load_sample("trio.json", sample)) return 1;
+  const scene::Scene& s = sample.scene;
+  gl::Context& ctx = *sample.ctx;
+  const inkwell::gbuffer::Camera cam = inkwell::gbuffer::resized(*s.camera, 960, 540);
+  std::printf("renderer: %s; scene %s at 960x540\n", ctx.renderer().c_str(), sample.file.c_str());
   std::printf("%-6s %9s %9s %9s %11s %9s %9s\n", "shade", "triangles", "upload_ms", "draw_ms", "readback_ms",
               "decode_ms", "total_ms");
   for (gl::ToonShading sh : {gl::ToonShading::Cel, gl::ToonShading::Gooch}) {
@@ -39,7 +28,7 @@ int main() {
     gl::ToonPassTimings t, best;
     double best_total = 1e300;
     for (int i = 0; i <= 5; ++i) {  // run 0 is the warm-up
-      const inkwell::Status st = gl::render_toon(**ctx, *s, cam, p, r, &t);
+      const inkwell::Status st = gl::render_toon(ctx, s, cam, p, r, &t);
       if (!st.ok()) {
         std::fprintf(stderr, "render_toon: %s\n", st.message().c_str());
         return 1;
