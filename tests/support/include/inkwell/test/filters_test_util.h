@@ -274,33 +274,48 @@ inline std::vector<double> second_taps(filters::KernelKind kind) {
   return kind == filters::KernelKind::Sobel5 ? std::vector<double>{1, 0, -2, 0, 1} : std::vector<double>{1, -2, 1};
 }
 
+/// What the double-precision depth references share: 1/z of valid pixels with depth > 0 (0
+/// elsewhere), the footprint, the second-difference taps and the smoothing normalised to sum 1.
+struct InverseDepthRef {
+  InverseDepthRef(const PlaneF& depth, const Mask& valid, filters::KernelKind kind)
+      : w(depth.width), h(depth.height), second(second_taps(kind)), smooth(published_taps(kind).smoothing),
+        inv(depth.pixel_count(), 0.0) {
+    r = static_cast<int>(second.size() / 2);
+    double sum = 0;
+    for (double v : smooth) sum += v;
+    for (double& v : smooth) v /= sum;
+    for (size_t i = 0; i < inv.size(); ++i)
+      if (valid.data[i] && depth.data[i] > 0) inv[i] = 1.0 / static_cast<double>(depth.data[i]);
+    fp = footprint_ref(valid, r);
+  }
+  /// 1/z at (x, y), replicate border.
+  double at(int x, int y) const {
+    return inv[static_cast<size_t>(std::clamp(y, 0, h - 1)) * w + std::clamp(x, 0, w - 1)];
+  }
+  /// The second difference along `axis` (0 = x) at (x, y), smoothed across.
+  double d2(int x, int y, int axis) const {
+    double v = 0;
+    for (int j = -r; j <= r; ++j)
+      for (int k = -r; k <= r; ++k)
+        v += (axis == 0 ? second[k + r] * smooth[j + r] : smooth[k + r] * second[j + r]) * at(x + k, y + j);
+    return v;
+  }
+
+  int w, h, r = 0;
+  std::vector<double> second, smooth, inv;
+  std::vector<bool> fp;
+};
+
 /// max over x and y of -D2(1/z) / (1/z) in double on footprint pixels with depth > 0 (else -inf):
 /// the quantity detect_ink compares with depth_rel. Replicate border, smoothing normalised to sum 1.
 inline std::vector<double> relative_d2_ref(const PlaneF& depth, const Mask& valid, filters::KernelKind kind) {
-  const Taps t = published_taps(kind);
-  const std::vector<double> second = second_taps(kind);
-  std::vector<double> smooth = t.smoothing;
-  double sum = 0;
-  for (double s : smooth) sum += s;
-  for (double& s : smooth) s /= sum;
-  const int w = depth.width, h = depth.height, r = static_cast<int>(second.size() / 2);
-  std::vector<double> inv(depth.pixel_count(), 0.0);
-  for (size_t i = 0; i < inv.size(); ++i)
-    if (valid.data[i] && depth.data[i] > 0) inv[i] = 1.0 / static_cast<double>(depth.data[i]);
-  const std::vector<bool> fp = footprint_ref(valid, r);
-  std::vector<double> out(inv.size(), -std::numeric_limits<double>::infinity());
-  auto at = [&](int x, int y) { return inv[static_cast<size_t>(std::clamp(y, 0, h - 1)) * w + std::clamp(x, 0, w - 1)]; };
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const size_t i = static_cast<size_t>(y) * w + x;
-      if (!fp[i] || !(inv[i] > 0)) continue;
-      double dxx = 0, dyy = 0;
-      for (int j = -r; j <= r; ++j)
-        for (int k = -r; k <= r; ++k) {
-          dxx += second[k + r] * smooth[j + r] * at(x + k, y + j);
-          dyy += smooth[k + r] * second[j + r] * at(x + k, y + j);
-        }
-      out[i] = std::max(-dxx, -dyy) / inv[i];
+  const InverseDepthRef ref(depth, valid, kind);
+  std::vector<double> out(ref.inv.size(), -std::numeric_limits<double>::infinity());
+  for (int y = 0; y < ref.h; ++y)
+    for (int x = 0; x < ref.w; ++x) {
+      const size_t i = static_cast<size_t>(y) * ref.w + x;
+      if (!ref.fp[i] || !(ref.inv[i] > 0)) continue;
+      out[i] = std::max(-ref.d2(x, y, 0), -ref.d2(x, y, 1)) / ref.inv[i];
     }
   return out;
 }
@@ -312,47 +327,31 @@ inline std::vector<double> relative_d2_ref(const PlaneF& depth, const Mask& vali
 /// (float rounding may go either way there).
 inline std::vector<float> depth_lines_ref(const PlaneF& depth, const Mask& valid, filters::KernelKind kind,
                                           double depth_rel, std::vector<bool>& borderline) {
-  const Taps t = published_taps(kind);
-  const std::vector<double> second = second_taps(kind);
-  std::vector<double> smooth = t.smoothing;
-  double sum = 0;
-  for (double v : smooth) sum += v;
-  for (double& v : smooth) v /= sum;
-  const int w = depth.width, h = depth.height, r = static_cast<int>(second.size() / 2);
-  std::vector<double> inv(depth.pixel_count(), 0.0);
-  for (size_t i = 0; i < inv.size(); ++i)
-    if (valid.data[i] && depth.data[i] > 0) inv[i] = 1.0 / static_cast<double>(depth.data[i]);
-  const std::vector<bool> fp = footprint_ref(valid, r);
-  auto at = [&](int x, int y) { return inv[static_cast<size_t>(std::clamp(y, 0, h - 1)) * w + std::clamp(x, 0, w - 1)]; };
+  const InverseDepthRef ref(depth, valid, kind);
+  const int w = ref.w, h = ref.h, r = ref.r;
+  const std::vector<double>& inv = ref.inv;
   std::vector<float> out(inv.size(), 0.f);
   borderline.assign(inv.size(), false);
   for (int axis = 0; axis < 2; ++axis) {
     const int dx = axis == 0 ? 1 : 0, dy = 1 - dx;
-    auto d2 = [&](int x, int y) {
-      double v = 0;
-      for (int j = -r; j <= r; ++j)
-        for (int k = -r; k <= r; ++k)
-          v += (axis == 0 ? second[k + r] * smooth[j + r] : smooth[k + r] * second[j + r]) * at(x + k, y + j);
-      return v;
-    };
-    auto central = [&](int x, int y) { return std::fabs(at(x + dx, y + dy) - at(x - dx, y - dy)); };
+    auto central = [&](int x, int y) { return std::fabs(ref.at(x + dx, y + dy) - ref.at(x - dx, y - dy)); };
     auto inside = [&](int x, int y) {
       const int pos = axis == 0 ? x : y, len = axis == 0 ? w : h;
       const size_t i = static_cast<size_t>(y) * w + x;
-      return fp[i] && inv[i] > 0 && pos >= r && pos < len - r;
+      return ref.fp[i] && inv[i] > 0 && pos >= r && pos < len - r;
     };
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
         if (!inside(x, y)) continue;
         const size_t i = static_cast<size_t>(y) * w + x;
-        const double rel = -d2(x, y) / inv[i];
+        const double rel = -ref.d2(x, y, axis) / inv[i];
         if (std::fabs(rel - depth_rel) < 1e-4) borderline[i] = true;
         if (!(rel > depth_rel)) continue;
         bool kept = true;
         for (int sgn = -1; sgn <= 1; sgn += 2) {
           const int nx = x + sgn * dx, ny = y + sgn * dy;
           if (nx < 0 || ny < 0 || nx >= w || ny >= h || !inside(nx, ny)) continue;
-          const double nd2 = d2(nx, ny), ratio = central(nx, ny) / std::max(central(x, y), 1e-300);
+          const double nd2 = ref.d2(nx, ny, axis), ratio = central(nx, ny) / std::max(central(x, y), 1e-300);
           const double near_margin = -1e-3 * inv[static_cast<size_t>(ny) * w + nx];
           if (std::fabs(nd2 - near_margin) < 1e-6 || std::fabs(ratio - 1.01) < 1e-4) borderline[i] = true;
           if (nd2 < near_margin && ratio > 1.01) kept = false;
@@ -381,26 +380,46 @@ inline void crease_sides_ref(const PlaneF& normal, const Mask& valid, const Taps
   }
 }
 
+/// cos(angle(A, B)) of the two sides of (x, y) along `axis` (crease_sides_ref) into cos_ab;
+/// false where a side is zero.
+inline bool crease_cos_ref(const PlaneF& normal, const Mask& valid, const Taps& t, int span, int x, int y, int axis,
+                           double& cos_ab) {
+  double a[3], b[3];
+  crease_sides_ref(normal, valid, t, span, x, y, axis, a, b);
+  double dot = 0, la = 0, lb = 0;
+  for (int c = 0; c < 3; ++c) dot += a[c] * b[c], la += a[c] * a[c], lb += b[c] * b[c];
+  if (!(la > 0 && lb > 0)) return false;
+  cos_ab = dot / std::sqrt(la * lb);
+  return true;
+}
+
+/// What the crease references share: the published taps, cos(crease_deg), and the footprint of
+/// the derivative spread `span` px.
+struct CreaseRef {
+  CreaseRef(const Mask& valid, filters::KernelKind kind, int span, double crease_deg)
+      : t(published_taps(kind)), r(static_cast<int>(t.derivative.size() / 2)),
+        cos_t(std::cos(crease_deg * 3.14159265358979323846 / 180.0)), fp(footprint_ref(valid, r * span)) {}
+  Taps t;
+  int r;
+  double cos_t;
+  std::vector<bool> fp;
+};
+
 /// min over x and y of cos(angle(A, B)) - cos(crease_deg) in double, A and B the smoothed normals
 /// of the derivative's + and - taps spread `span` px (crease where < 0); +inf off the footprint
 /// or where a side is zero.
 inline std::vector<double> crease_margin_ref(const PlaneF& normal, const Mask& valid, filters::KernelKind kind,
                                              int span, double crease_deg) {
-  const Taps t = published_taps(kind);
-  const int w = normal.width, h = normal.height, r = static_cast<int>(t.derivative.size() / 2);
-  const double cos_t = std::cos(crease_deg * 3.14159265358979323846 / 180.0);
-  const std::vector<bool> fp = footprint_ref(valid, r * span);
+  const CreaseRef ref(valid, kind, span, crease_deg);
+  const int w = normal.width, h = normal.height;
   std::vector<double> out(normal.pixel_count(), std::numeric_limits<double>::infinity());
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const size_t p = static_cast<size_t>(y) * w + x;
-      if (!fp[p]) continue;
+      if (!ref.fp[p]) continue;
       for (int axis = 0; axis < 2; ++axis) {
-        double a[3], b[3];
-        crease_sides_ref(normal, valid, t, span, x, y, axis, a, b);
-        double dot = 0, la = 0, lb = 0;
-        for (int c = 0; c < 3; ++c) dot += a[c] * b[c], la += a[c] * a[c], lb += b[c] * b[c];
-        if (la > 0 && lb > 0) out[p] = std::min(out[p], dot / std::sqrt(la * lb) - cos_t);
+        double cos_ab = 0;
+        if (crease_cos_ref(normal, valid, ref.t, span, x, y, axis, cos_ab)) out[p] = std::min(out[p], cos_ab - ref.cos_t);
       }
     }
   return out;
@@ -412,10 +431,8 @@ inline std::vector<double> crease_margin_ref(const PlaneF& normal, const Mask& v
 /// neighbouring pairs, > 0). 1 = line.
 inline std::vector<float> crease_lines_ref(const PlaneF& normal, const Mask& valid, filters::KernelKind kind,
                                            int span, double crease_deg) {
-  const Taps t = published_taps(kind);
-  const int w = normal.width, h = normal.height, r = static_cast<int>(t.derivative.size() / 2);
-  const double cos_t = std::cos(crease_deg * 3.14159265358979323846 / 180.0);
-  const std::vector<bool> fp = footprint_ref(valid, r * span);
+  const CreaseRef ref(valid, kind, span, crease_deg);
+  const int w = normal.width, h = normal.height;
   std::vector<float> out(normal.pixel_count(), 0.f);
   for (int axis = 0; axis < 2; ++axis) {
     const int dx = axis == 0 ? 1 : 0, dy = 1 - dx;
@@ -435,12 +452,9 @@ inline std::vector<float> crease_lines_ref(const PlaneF& normal, const Mask& val
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
         const size_t p = static_cast<size_t>(y) * w + x;
-        if (!fp[p]) continue;
-        double a[3], b[3];
-        crease_sides_ref(normal, valid, t, span, x, y, axis, a, b);
-        double dot = 0, la = 0, lb = 0;
-        for (int c = 0; c < 3; ++c) dot += a[c] * b[c], la += a[c] * a[c], lb += b[c] * b[c];
-        const bool band = la > 0 && lb > 0 && dot / std::sqrt(la * lb) < cos_t;
+        if (!ref.fp[p]) continue;
+        double cos_ab = 0;
+        const bool band = crease_cos_ref(normal, valid, ref.t, span, x, y, axis, cos_ab) && cos_ab < ref.cos_t;
         if (band && (peak(x, y) || peak(x - dx, y - dy))) out[p] = 1.f;
       }
   }
