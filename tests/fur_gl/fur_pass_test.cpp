@@ -173,11 +173,7 @@ TEST(FurPass, MeshWithoutEdgesGetsNoFinsWithoutError) {
 }
 
 TEST(FurPass, DegenerateAndZeroNormalMeshesStayFinite) {
-  scene::TriangleMesh m = quad(-1, 1, -1, 1, -5);
-  const float extra[] = {0, 0, -5, 0.5f, 0, -5, 1, 0, -5, 0.3f, 0.3f, -5};
-  for (float v : extra) m.positions.push_back(v);
-  for (std::uint32_t i : {4u, 5u, 6u, 7u, 7u, 7u}) m.indices.push_back(i);
-  for (int k = 0; k < 2; ++k) m.object_id.push_back(1), m.material_id.push_back(1);
+  const scene::TriangleMesh m = quad_with_degenerates();
   const gl::FurResult r = fur(scene_of({m}), simple_camera(64, 48, 50), params(8, true));
   EXPECT_EQ(non_finite(r.color) + non_finite(r.coverage), 0u);
   EXPECT_GT(sum(r.coverage), 0.0);

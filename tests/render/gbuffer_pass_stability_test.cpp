@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 
+#include <inkwell/test/gbuffer_pass_util.h>
 #include <inkwell/test/gl_test_context.h>
 #include <inkwell/test/render_test_util.h>
 
@@ -20,9 +21,6 @@ using inkwell::ErrorKind;
 
 namespace {
 
-constexpr filters::GBufferFormat kFormats[] = {filters::GBufferFormat::Float32, filters::GBufferFormat::Rgba16,
-                                                filters::GBufferFormat::Rgba8};
-
 inkwell::Status try_render(const scene::Scene& s, const gbuffer::Camera& cam, gbuffer::GBuffer& gb,
                            gl::GBufferPassParams p = {}) {
   gl::Context* ctx = inkwell::test::test_context();
@@ -30,27 +28,9 @@ inkwell::Status try_render(const scene::Scene& s, const gbuffer::Camera& cam, gb
   return gl::render_gbuffer(*ctx, s, cam, p, gb);
 }
 
-// Renders in every format; checks no NaN and returns the float32 result.
-gbuffer::GBuffer render_all_formats(const scene::Scene& s, const gbuffer::Camera& cam) {
-  gbuffer::GBuffer first;
-  for (auto f : kFormats) {
-    SCOPED_TRACE(filters::to_string(f));
-    gl::GBufferPassParams p;
-    p.format = f;
-    gbuffer::GBuffer gb;
-    const inkwell::Status st = try_render(s, cam, gb, p);
-    EXPECT_TRUE(st.ok()) << st.message();
-    EXPECT_EQ(inkwell::test::non_finite_values(gb), 0u);
-    if (f == filters::GBufferFormat::Float32) first = std::move(gb);
-  }
-  return first;
-}
-
-size_t valid_count(const gbuffer::GBuffer& gb) {
-  size_t n = 0;
-  for (auto v : gb.valid.data) n += v;
-  return n;
-}
+using inkwell::test::kGBufferFormats;
+using inkwell::test::render_every_format;
+using inkwell::test::valid_count;
 
 void expect_all_background(const gbuffer::GBuffer& gb) {
   EXPECT_EQ(valid_count(gb), 0u);
@@ -63,10 +43,10 @@ void expect_all_background(const gbuffer::GBuffer& gb) {
 
 TEST(GBufferPassStability, EmptySceneIsAllBackgroundWithANote) {
   const auto cam = inkwell::test::simple_camera();
-  const auto gb = render_all_formats(scene::Scene{}, cam);
+  const auto gb = render_every_format(scene::Scene{}, cam);
   expect_all_background(gb);
   EXPECT_TRUE(inkwell::test::has_note(gb, "no drawable triangles")) << gb.notes.front();
-  const auto empty_mesh = render_all_formats(inkwell::test::scene_of({scene::TriangleMesh{}}), cam);
+  const auto empty_mesh = render_every_format(inkwell::test::scene_of({scene::TriangleMesh{}}), cam);
   expect_all_background(empty_mesh);
 }
 
@@ -76,7 +56,7 @@ TEST(GBufferPassStability, MeshOutsideTheFrustumIsAllBackground) {
                         inkwell::test::quad(-1, 1, -1, 1, -200),     // beyond far (100)
                         inkwell::test::quad(-1, 1, -1, 1, -0.05),    // before near (0.1)
                         inkwell::test::quad(50, 60, -1, 1, -5)}) {   // to the side
-    const auto gb = render_all_formats(inkwell::test::scene_of({m}), cam);
+    const auto gb = render_every_format(inkwell::test::scene_of({m}), cam);
     expect_all_background(gb);
     EXPECT_TRUE(inkwell::test::has_note(gb, "no triangle covers a pixel centre"));
   }
@@ -91,10 +71,10 @@ TEST(GBufferPassStability, DegenerateTrianglesDrawNothing) {
   m.indices = {0, 1, 2, 3, 4, 5, 6, 6, 6};
   m.object_id = {1, 1, 1};
   m.material_id = {1, 1, 1};
-  expect_all_background(render_all_formats(inkwell::test::scene_of({m}), cam));
+  expect_all_background(render_every_format(inkwell::test::scene_of({m}), cam));
   // Smooth degenerate triangles with zero normals: still nothing.
   m.corner_normals.assign(27, 0.f);
-  expect_all_background(render_all_formats(inkwell::test::scene_of({m}), cam));
+  expect_all_background(render_every_format(inkwell::test::scene_of({m}), cam));
 }
 
 TEST(GBufferPassStability, NonFiniteAndHugeCoordinatesAreGuarded) {
@@ -108,7 +88,7 @@ TEST(GBufferPassStability, NonFiniteAndHugeCoordinatesAreGuarded) {
   bad.indices = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 0, 1, 99};  // last: index past the end
   bad.object_id = {1, 1, 1, 1, 1};
   bad.material_id = {1, 1, 1, 1, 1};
-  const auto gb = render_all_formats(inkwell::test::scene_of({bad, inkwell::test::quad(-1, 1, -1, 1, -4, 2, 2)}), cam);
+  const auto gb = render_every_format(inkwell::test::scene_of({bad, inkwell::test::quad(-1, 1, -1, 1, -4, 2, 2)}), cam);
   EXPECT_TRUE(inkwell::test::has_note(gb, "2 triangles dropped: a corner is not finite"));
   EXPECT_TRUE(inkwell::test::has_note(gb, "1 triangles dropped: a corner lies beyond 1e18"));
   EXPECT_TRUE(inkwell::test::has_note(gb, "1 triangles dropped: an index past"));
@@ -130,14 +110,14 @@ TEST(GBufferPassStability, ZeroAndNonFiniteNormalsNeverGiveNaN) {
   auto m = inkwell::test::quad(-1, 1, -1, 1, -5);
   m.corner_normals.assign(18, 0.f);
   m.corner_normals[9] = std::numeric_limits<float>::quiet_NaN();  // second triangle, first corner
-  const auto gb = render_all_formats(inkwell::test::scene_of({m}), cam);
+  const auto gb = render_every_format(inkwell::test::scene_of({m}), cam);
   EXPECT_EQ(gb.valid.at(32, 24), 1);
   for (int k = 0; k < 3; ++k) EXPECT_EQ(gb.planes.at(gbuffer::kNormal).at(32, 24, k), 0.0f);
   EXPECT_TRUE(inkwell::test::has_note(gb, "6 corner normals were zero or not finite"));
   // Opposite corner normals interpolate through zero at some pixel: still no NaN.
   auto opposed = inkwell::test::quad(-1, 1, -1, 1, -5);
   opposed.corner_normals = {1, 0, 0, -1, 0, 0, -1, 0, 0, 1, 0, 0, -1, 0, 0, -1, 0, 0};
-  render_all_formats(inkwell::test::scene_of({opposed}), cam);
+  render_every_format(inkwell::test::scene_of({opposed}), cam);
 }
 
 TEST(GBufferPassStability, BadIdsAreInputErrors) {
@@ -208,7 +188,7 @@ TEST(GBufferPassStability, ReusedTargetsGiveTheSameResult) {
   std::vector<gbuffer::GBuffer> first;
   for (int round = 0; round < 2; ++round) {
     int k = 0;
-    for (auto f : kFormats) {
+    for (auto f : kGBufferFormats) {
       for (bool ids : {true, false}) {
         for (int w : {64, 40}) {
           gl::GBufferPassParams p;

@@ -26,12 +26,7 @@ TEST(SilhouetteStability, EmptySceneGivesNoInk) {
 }
 
 TEST(SilhouetteStability, DegenerateTrianglesNoNaN) {
-  scene::TriangleMesh m = quad(-1, 1, -1, 1, -5);
-  // A zero-area sliver (collinear corners) and a triangle whose corners coincide.
-  const float extra[] = {0, 0, -5, 0.5f, 0, -5, 1, 0, -5, 0.3f, 0.3f, -5};
-  for (float v : extra) m.positions.push_back(v);
-  for (std::uint32_t i : {4u, 5u, 6u, 7u, 7u, 7u}) m.indices.push_back(i);
-  for (int k = 0; k < 2; ++k) m.object_id.push_back(1), m.material_id.push_back(1);
+  const scene::TriangleMesh m = quad_with_degenerates();
   for (M mm : kAll) {
     const gl::SilhouetteResult r = render(scene_of({m}), simple_camera(), method(mm));
     EXPECT_EQ(non_finite(r.lines) + non_finite(r.creases), 0u);

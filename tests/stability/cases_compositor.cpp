@@ -8,6 +8,8 @@
 
 #include <vector>
 
+#include <inkwell/test/hard_gbuffer.h>
+
 #include "hard_case.h"
 #include "stability_util.h"
 
@@ -27,31 +29,9 @@ PlaneF rgba(int w, int h, float alpha, unsigned seed) {
   return p;
 }
 
-/// The 17x9 hard G-buffer: a raised square (depth 2, +z) on a wall at depth 4 whose right half
-/// turns to +x; ids; then NaN and Inf injected into every plane and a background band, finalized.
+/// The 17x9 hard G-buffer (<inkwell/test/hard_gbuffer.h>), finalized as the reader leaves it.
 gbuffer::GBuffer hard_gbuffer() {
-  const int w = 17, h = 9;
-  gbuffer::GBuffer gb;
-  gb.width = w, gb.height = h;
-  PlaneF color = rgba(w, h, -1, 3), normal(w, h, 3, 0.f), depth(w, h, 1, 4.f), obj(w, h, 1, 1.f), mat(w, h, 1, 1.f);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      normal.at(x, y, x < w / 2 ? 2 : 0) = 1.f;
-      if (x >= 4 && x < 12 && y >= 2 && y < 7) {
-        depth.at(x, y) = 2.f, obj.at(x, y) = 2.f, mat.at(x, y) = 3.f;
-        normal.at(x, y, 0) = 0.f, normal.at(x, y, 2) = 1.f;
-      }
-    }
-  for (int y = 0; y < h; ++y) depth.at(w - 1, y) = 1e10f;  // background column
-  depth.at(0, 0) = kNaN, depth.at(1, 0) = kInf, depth.at(2, 0) = -kInf;
-  normal.at(5, 3, 1) = kNaN, normal.at(6, 3, 0) = kInf;
-  color.at(7, 4, 2) = kNaN, color.at(8, 4, 3) = kInf;
-  obj.at(3, 8) = kNaN, mat.at(4, 8) = kInf;
-  gb.planes[gbuffer::kColor] = color;
-  gb.planes[gbuffer::kNormal] = normal;
-  gb.planes[gbuffer::kDepth] = depth;
-  gb.planes[gbuffer::kObjectId] = obj;
-  gb.planes[gbuffer::kMaterialId] = mat;
+  gbuffer::GBuffer gb = test::hard_wall_gbuffer(rgba(17, 9, -1, 3));
   EXPECT_TRUE(gbuffer::finalize_gbuffer(gb).ok());
   return gb;
 }

@@ -16,6 +16,7 @@
 #ifdef INKWELL_STABILITY_HAVE_GL
 #include <inkwell/gl/gbuffer_pass.h>
 
+#include <inkwell/test/gbuffer_pass_util.h>
 #include <inkwell/test/render_test_util.h>
 #endif
 
@@ -172,36 +173,8 @@ void normals_to_view_zero() {
 }
 
 #ifdef INKWELL_STABILITY_HAVE_GL
-namespace {
-
-constexpr filters::GBufferFormat kFormats[] = {filters::GBufferFormat::Float32, filters::GBufferFormat::Rgba16,
-                                               filters::GBufferFormat::Rgba8};
-
-/// Every format: renders, no NaN/Inf in any plane; returns the float32 result.
-gbuffer::GBuffer render_formats(const scene::Scene& s, const gbuffer::Camera& cam, const std::string& what) {
-  gbuffer::GBuffer first;
-  gl::Context* ctx = test::test_context();
-  if (!ctx) return first;
-  for (auto f : kFormats) {
-    SCOPED_TRACE(what + " " + filters::to_string(f));
-    gl::GBufferPassParams p;
-    p.format = f;
-    gbuffer::GBuffer gb;
-    const Status st = gl::render_gbuffer(*ctx, s, cam, p, gb);
-    EXPECT_TRUE(st.ok()) << st.message();
-    EXPECT_EQ(non_finite(gb), 0u);
-    if (f == filters::GBufferFormat::Float32) first = std::move(gb);
-  }
-  return first;
-}
-
-size_t valid_count(const gbuffer::GBuffer& gb) {
-  size_t n = 0;
-  for (auto v : gb.valid.data) n += v;
-  return n;
-}
-
-}  // namespace
+using test::render_every_format;
+using test::valid_count;
 
 void gbuffer_pass_hard_meshes() {
   const gbuffer::Camera cam = test::simple_camera(48, 36, 30);
@@ -215,7 +188,7 @@ void gbuffer_pass_hard_meshes() {
   bad.object_id = {1, 1, 1};
   bad.material_id = {1, 1, 1};
   const gbuffer::GBuffer gb =
-      render_formats(test::scene_of({bad, test::quad(-1, 1, -1, 1, -3, 2, 2)}), cam, "non-finite");
+      render_every_format(test::scene_of({bad, test::quad(-1, 1, -1, 1, -3, 2, 2)}), cam, "non-finite");
   EXPECT_EQ(valid_count(gb), 400u);
   for (size_t i = 0; i < gb.valid.data.size(); ++i)
     if (gb.valid.data[i]) {
@@ -226,14 +199,14 @@ void gbuffer_pass_hard_meshes() {
   scene::TriangleMesh deg;
   deg.positions = {-1, -1, -5, 0, 0, -5, 1, 1, -5, -1, 1, -5, -1, 1, -5, 1, -1, -5, 0, 0, -5};
   deg.indices = {0, 1, 2, 3, 4, 5, 6, 6, 6};
-  EXPECT_EQ(valid_count(render_formats(test::scene_of({deg}), cam, "degenerate")), 0u);
-  EXPECT_EQ(valid_count(render_formats(scene::Scene{}, cam, "empty")), 0u);
+  EXPECT_EQ(valid_count(render_every_format(test::scene_of({deg}), cam, "degenerate")), 0u);
+  EXPECT_EQ(valid_count(render_every_format(scene::Scene{}, cam, "empty")), 0u);
   // A floor y = -1 from z = +5 (behind the camera) to z = -50 (ahead), crossing the near plane:
   // where the ray of pixel row y (ry = -(y + 0.5 - cy) / f < 0) meets it, the planar depth is
   // t = -1 / ry (double); the float pass must give it to 1e-5 relative, background elsewhere.
   scene::Scene floor = test::scene_of({test::quad(-20, 20, -5, 50, 0)});
   floor.meshes[0].model = test::rigid({1, 0, 0}, -90, {0, -1, 0});
-  const gbuffer::GBuffer f = render_formats(floor, cam, "through near plane");
+  const gbuffer::GBuffer f = render_every_format(floor, cam, "through near plane");
   size_t compared = 0;
   for (int y = 0; y < cam.height; ++y)
     for (int x = 0; x < cam.width; ++x) {
@@ -257,7 +230,7 @@ void gbuffer_pass_tiny_images() {
   for (auto [w, h] : {std::pair{1, 1}, std::pair{1, 9}, std::pair{9, 1}}) {
     const std::string what = std::to_string(w) + "x" + std::to_string(h);
     const gbuffer::GBuffer gb =
-        render_formats(test::scene_of({test::quad(-50, 50, -50, 50, -4)}), test::simple_camera(w, h, 10), what);
+        render_every_format(test::scene_of({test::quad(-50, 50, -50, 50, -4)}), test::simple_camera(w, h, 10), what);
     ASSERT_EQ(gb.width, w) << what;
     ASSERT_EQ(gb.height, h) << what;
     EXPECT_EQ(valid_count(gb), size_t(w) * h) << what;
@@ -282,8 +255,8 @@ void gbuffer_pass_winding() {
         for (int k = 0; k < 3; ++k)
           std::swap(flipped.corner_normals[t * 9 + 3 + k], flipped.corner_normals[t * 9 + 6 + k]);
     }
-    const gbuffer::GBuffer a = render_formats(test::scene_of({m}), cam, "consistent");
-    const gbuffer::GBuffer b = render_formats(test::scene_of({flipped}), cam, "flipped");
+    const gbuffer::GBuffer a = render_every_format(test::scene_of({m}), cam, "consistent");
+    const gbuffer::GBuffer b = render_every_format(test::scene_of({flipped}), cam, "flipped");
     ASSERT_EQ(a.valid.data, b.valid.data);
     EXPECT_GT(valid_count(a), 500u);
     for (size_t i = 0; i < a.valid.data.size(); ++i) {

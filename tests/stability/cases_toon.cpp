@@ -17,6 +17,7 @@
 #include <inkwell/gl/toon_pass.h>
 
 #include <inkwell/test/render_test_util.h>
+#include <inkwell/test/toon_cases.h>
 #endif
 
 namespace inkwell::stability {
@@ -192,12 +193,7 @@ void mesh_edges_hard_faces() {
 namespace {
 
 gl::ToonResult draw(const scene::Scene& s, const gbuffer::Camera& cam, const gl::ToonPassParams& p) {
-  gl::ToonResult r;
-  gl::Context* ctx = test::test_context();
-  if (!ctx) return r;
-  const Status st = gl::render_toon(*ctx, s, cam, p, r);
-  EXPECT_TRUE(st.ok()) << st.message();
-  return r;
+  return test::render_toon_here(s, cam, p);
 }
 
 }  // namespace
@@ -208,16 +204,13 @@ void toon_pass_ndotl_extremes() {
   // function at that N.L: 1e-6 for cel (same float arithmetic), 2e-5 for Gooch (the GLSL ramp is a
   // GL_LINEAR texture lookup, exact only to the texture unit's filtering precision). At N.L equal
   // to a threshold the float rounding of L.z decides: either neighbouring band, nothing else.
-  scene::Scene s = test::scene_of({test::quad(-20, 20, -20, 20, -4)});
-  const Rgb kd{0.5f, 0.5f, 0.5f};
-  s.materials = {{"grey", 1, {kd[0], kd[1], kd[2], 1.f}}};
-  const gbuffer::Camera cam = test::simple_camera(16, 12, 10);
-  gl::ToonPassParams p;
-  p.cel.dark_below = 0.3f;
-  p.cel.highlight_at = 0.8f;
-  p.cel.highlight = {1.f, 0.9f, 0.7f};
-  for (float lz : {-1.f, 0.f, 1.f, p.cel.dark_below, p.cel.highlight_at}) {
-    p.light = std::array<double, 3>{std::sqrt(std::max(0.0, 1.0 - double(lz) * lz)), 0, double(lz)};
+  const test::NdotLCase c;
+  const scene::Scene& s = c.scene;
+  const Rgb kd = c.kd;
+  const gbuffer::Camera& cam = c.cam;
+  gl::ToonPassParams p = c.params;
+  for (float lz : c.ndotl) {
+    p.light = test::light_with_ndotl(lz);
     const bool at_threshold = lz == p.cel.dark_below || lz == p.cel.highlight_at;
     for (int tones : {1, 2, 3})
       for (gl::ToonShading sh : {gl::ToonShading::Cel, gl::ToonShading::Gooch}) {

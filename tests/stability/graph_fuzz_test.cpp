@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include <inkwell/test/hard_gbuffer.h>
 #include <inkwell/test/scratch_dir.h>
 
 namespace inkwell::stability {
@@ -37,8 +38,6 @@ using namespace compositor;
 
 constexpr double kInfD = std::numeric_limits<double>::infinity();
 constexpr double kNaND = std::numeric_limits<double>::quiet_NaN();
-constexpr float kNaNF = std::numeric_limits<float>::quiet_NaN();
-constexpr float kInfF = std::numeric_limits<float>::infinity();
 
 /// SplitMix64 (no std:: distribution: their output is implementation-defined), so a seed gives the
 /// same graphs on every platform.
@@ -70,35 +69,18 @@ struct Fixture {
   gbuffer::GBuffer gb;  // finalized, for gbuffer_input "frame"
 };
 
-/// The 17x9 G-buffer: a raised square on a wall, ids, a background column, NaN and Inf in every
-/// plane (`raw` = as a renderer might write it; the in-memory one is finalized, as the reader does).
+/// The 17x9 hard G-buffer (<inkwell/test/hard_gbuffer.h>) with a deterministic beauty, as a
+/// renderer might write it (the in-memory one is finalized, as the reader does).
 gbuffer::GBuffer hard_planes() {
   const int w = 17, h = 9;
-  gbuffer::GBuffer gb;
-  gb.width = w, gb.height = h;
-  PlaneF color(w, h, 4), normal(w, h, 3, 0.f), depth(w, h, 1, 4.f), obj(w, h, 1, 1.f), mat(w, h, 1, 1.f);
+  PlaneF color(w, h, 4);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const float a = float((x * 7 + y * 3) % 11) / 10.f;
       for (int c = 0; c < 3; ++c) color.at(x, y, c) = a * float((x + c * 5 + y) % 7) / 6.f;
       color.at(x, y, 3) = a;
-      normal.at(x, y, x < w / 2 ? 2 : 0) = 1.f;
-      if (x >= 4 && x < 12 && y >= 2 && y < 7) {
-        depth.at(x, y) = 2.f, obj.at(x, y) = 2.f, mat.at(x, y) = 3.f;
-        normal.at(x, y, 0) = 0.f, normal.at(x, y, 2) = 1.f;
-      }
     }
-  for (int y = 0; y < h; ++y) depth.at(w - 1, y) = 1e10f;
-  depth.at(0, 0) = kNaNF, depth.at(1, 0) = kInfF, depth.at(2, 0) = -kInfF;
-  normal.at(5, 3, 1) = kNaNF, normal.at(6, 3, 0) = kInfF;
-  color.at(7, 4, 2) = kNaNF, color.at(8, 4, 3) = kInfF;
-  obj.at(3, 8) = kNaNF, mat.at(4, 8) = kInfF;
-  gb.planes[gbuffer::kColor] = color;
-  gb.planes[gbuffer::kNormal] = normal;
-  gb.planes[gbuffer::kDepth] = depth;
-  gb.planes[gbuffer::kObjectId] = obj;
-  gb.planes[gbuffer::kMaterialId] = mat;
-  return gb;
+  return test::hard_wall_gbuffer(std::move(color));
 }
 
 void make_fixture(const test::ScratchDir& dir, Fixture& f) {

@@ -1,7 +1,8 @@
 # inkwell_test_support: what more than one test folder uses (include as <inkwell/test/...>):
 # shared data and the CLI under test (shared_data.h, cli_run.h), scratch folders, the GL test
 # context, the OpenImageIO readers of Blender's files, the filters/ink helpers and references,
-# the render tests' meshes and ray caster, and the ink hard-case table every backend runs.
+# the render tests' meshes and ray caster, the G-buffer and toon pass cases the GL tests share,
+# the hard G-buffer graphs run on, and the ink hard-case table every backend runs.
 # Header-only (INTERFACE): a helper's dependencies (inkwell::gl, OpenImageIO) stay with the test
 # targets that include it, so a CPU test links no GL. inkwell_add_gtest links it to every test.
 add_library(inkwell_test_support INTERFACE)

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <inkwell/test/gl_test_context.h>
+#include <inkwell/test/toon_cases.h>
 #include "toon_ref.h"
 
 namespace gl = inkwell::gl;
@@ -22,14 +23,7 @@ using inkwell::test::Vec3d;
 
 namespace {
 
-gl::ToonResult render(const scene::Scene& s, const gbuffer::Camera& cam, const gl::ToonPassParams& p) {
-  gl::ToonResult r;
-  gl::Context* ctx = inkwell::test::test_context();
-  if (!ctx) return r;
-  const inkwell::Status st = gl::render_toon(*ctx, s, cam, p, r);
-  EXPECT_TRUE(st.ok()) << st.message();
-  return r;
-}
+using inkwell::test::render_toon_here;
 
 size_t non_finite(const gl::ToonResult& r) {
   size_t n = inkwell::test::non_finite_values(r.gbuffer);
@@ -60,19 +54,17 @@ int band_of(const float* c, const toon::CelParams& p) {
 
 TEST(ToonPassStability, NdotLAtExtremesAndThresholdsStaysInBands) {
   // A camera-facing quad: every corner normal is (0, 0, 1), so N.L = L.z everywhere.
-  const scene::Scene s = grey(inkwell::test::scene_of({inkwell::test::quad(-20, 20, -20, 20, -4)}));
-  const gbuffer::Camera cam = inkwell::test::simple_camera(16, 12, 10);
-  gl::ToonPassParams p;
-  p.cel.dark_below = 0.3f;
-  p.cel.highlight_at = 0.8f;
-  p.cel.highlight = {1.f, 0.9f, 0.7f};
-  for (float lz : {-1.f, 0.f, 1.f, p.cel.dark_below, p.cel.highlight_at}) {
-    p.light = std::array<double, 3>{std::sqrt(std::max(0.0, 1.0 - double(lz) * lz)), 0, double(lz)};
+  const inkwell::test::NdotLCase c;
+  const scene::Scene& s = c.scene;
+  const gbuffer::Camera& cam = c.cam;
+  gl::ToonPassParams p = c.params;
+  for (float lz : c.ndotl) {
+    p.light = inkwell::test::light_with_ndotl(lz);
     for (int tones : {1, 2, 3}) {
       p.cel.tones = tones;
       for (gl::ToonShading sh : {gl::ToonShading::Cel, gl::ToonShading::Gooch}) {
         p.shading = sh;
-        const gl::ToonResult r = render(s, cam, p);
+        const gl::ToonResult r = render_toon_here(s, cam, p);
         ASSERT_EQ(non_finite(r), 0u);
         ASSERT_EQ(std::count(r.gbuffer.valid.data.begin(), r.gbuffer.valid.data.end(), 1), cam.width * cam.height);
         for (int i = 0; i < cam.width * cam.height; ++i) {
@@ -111,7 +103,7 @@ TEST(ToonPassStability, NoNanOnHardGeometry) {
       p.shading = sh;
       p.gooch.highlight = true;
       p.surface_angle = 0.2f;
-      const gl::ToonResult r = render(s, cam, p);
+      const gl::ToonResult r = render_toon_here(s, cam, p);
       ASSERT_EQ(r.color.channels, 4) << what;
       EXPECT_EQ(non_finite(r), 0u) << what << " " << gl::to_string(sh);
       size_t covered = 0;
@@ -139,7 +131,7 @@ TEST(ToonPassStability, BandAreasMonotoneInDarkBelow) {
       p.cel.tones = tones;
       p.cel.dark_below = d;
       p.cel.highlight_at = 0.9f;
-      const gl::ToonResult r = render(s, cam, p);
+      const gl::ToonResult r = render_toon_here(s, cam, p);
       long count[3] = {0, 0, 0};
       for (size_t i = 0; i < r.gbuffer.valid.data.size(); ++i) {
         if (!r.gbuffer.valid.data[i]) continue;
@@ -173,7 +165,7 @@ TEST(ToonPassStability, SurfaceAngleMarksRimAndGrazingFaces) {
   p.light = std::array<double, 3>{0, 0, 1};
   p.surface_angle = 0.3f;
   p.silhouette_color = {0.f, 0.f, 0.f};
-  const gl::ToonResult r = render(s, cam, p);
+  const gl::ToonResult r = render_toon_here(s, cam, p);
   const Vec3d light{0, 0, 1};
   size_t rim = 0, rim_marked = 0, inner = 0, inner_marked = 0, quad = 0, quad_marked = 0, mismatch = 0;
   for (int y = 0; y < cam.height; ++y) {

@@ -7,6 +7,7 @@
 #include <inkwell/gbuffer/gbuffer.h>
 #include <inkwell/scene/scene.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -81,6 +82,17 @@ inline scene::TriangleMesh uv_sphere(const Vec3d& c, double r, int nu, int nv, b
   return m;
 }
 
+/// quad(-1, 1, -1, 1, -5) plus a zero-area sliver (collinear corners) and a triangle whose corners
+/// coincide: a pass must stay finite on them and draw the quad.
+inline scene::TriangleMesh quad_with_degenerates() {
+  scene::TriangleMesh m = quad(-1, 1, -1, 1, -5);
+  const float extra[] = {0, 0, -5, 0.5f, 0, -5, 1, 0, -5, 0.3f, 0.3f, -5};
+  for (float v : extra) m.positions.push_back(v);
+  for (std::uint32_t i : {4u, 5u, 6u, 7u, 7u, 7u}) m.indices.push_back(i);
+  for (int k = 0; k < 2; ++k) m.object_id.push_back(1), m.material_id.push_back(1);
+  return m;
+}
+
 inline scene::Scene scene_of(std::vector<scene::TriangleMesh> meshes) {
   scene::Scene s;
   for (size_t i = 0; i < meshes.size(); ++i) {
@@ -138,13 +150,28 @@ struct RefHit {
   double gap = 1e300;   ///< depth gap to the next surface along the ray (relative)
 };
 
-/// The reference sample at pixel (col, row): nearest triangle in [near, far] along the ray
-/// through the pixel centre; normal in world space unless `view_normals`.
-inline RefHit ray_cast(const scene::Scene& s, const gbuffer::Camera& cam, int col, int row,
-                       bool view_normals = false) {
-  const Vec3d dir{(col + 0.5 - cam.cx) / cam.fx, -(row + 0.5 - cam.cy) / cam.fy, -1.0};
-  RefHit best;
-  double second = std::numeric_limits<double>::infinity();
+/// The view-space ray through the centre of pixel (col, row); its z is -1, so its parameter is
+/// the planar depth.
+inline Vec3d pixel_ray(const gbuffer::Camera& cam, int col, int row) {
+  return {(col + 0.5 - cam.cx) / cam.fx, -(row + 0.5 - cam.cy) / cam.fy, -1.0};
+}
+
+/// A triangle a reference ray hits: its instance, its corners in view and world space, the
+/// barycentrics of the hit and its planar depth.
+struct TriangleHit {
+  const scene::MeshInstance& inst;
+  size_t triangle;
+  const scene::Mat4& model_view;
+  Vec3d view[3], world[3];
+  double b[3];
+  double depth;
+};
+
+/// f(hit) for every triangle that `dir` (pixel_ray) hits within [near_clip, far_clip], in scene
+/// order: Moller-Trumbore in double, no code shared with the rasteriser. Triangles with a
+/// non-finite corner are skipped.
+template <class F>
+void for_each_hit(const scene::Scene& s, const gbuffer::Camera& cam, const Vec3d& dir, const F& f) {
   for (const scene::MeshInstance& inst : s.meshes) {
     const scene::TriangleMesh& m = inst.mesh;
     scene::Mat4 mv{};
@@ -152,16 +179,17 @@ inline RefHit ray_cast(const scene::Scene& s, const gbuffer::Camera& cam, int co
       for (int j = 0; j < 4; ++j)
         for (int k = 0; k < 4; ++k) mv[i][j] += cam.view[i][k] * inst.model[k][j];
     for (size_t t = 0; t < m.triangle_count(); ++t) {
-      Vec3d pv[3], pw[3];
+      TriangleHit hit{inst, t, mv, {}, {}, {}, 0};
       bool finite = true;
       for (int k = 0; k < 3; ++k) {
         const float* p = &m.positions[m.indices[t * 3 + k] * 3];
         const Vec3d po{p[0], p[1], p[2]};
-        pv[k] = mul_point(mv, po);
-        pw[k] = mul_point(inst.model, po);
-        for (double c : pv[k]) finite = finite && std::isfinite(c);
+        hit.view[k] = mul_point(mv, po);
+        hit.world[k] = mul_point(inst.model, po);
+        for (double c : hit.view[k]) finite = finite && std::isfinite(c);
       }
       if (!finite) continue;
+      const Vec3d* pv = hit.view;
       const Vec3d e1 = sub(pv[1], pv[0]), e2 = sub(pv[2], pv[0]);
       const Vec3d h = cross(dir, e2);
       const double det = dot(e1, h);
@@ -173,40 +201,55 @@ inline RefHit ray_cast(const scene::Scene& s, const gbuffer::Camera& cam, int co
       const double tt = dot(e2, q) / det;  // dir.z = -1: the ray parameter is the planar depth
       const double b0 = 1 - b1 - b2;
       if (b0 < 0 || b1 < 0 || b2 < 0 || tt < cam.near_clip || tt > cam.far_clip) continue;
-      if (tt >= best.depth && best.hit) {
-        second = std::min(second, tt);
-        continue;
-      }
-      if (best.hit) second = std::min(second, best.depth);
-      best.hit = true;
-      best.depth = tt;
-      best.margin = std::min({b0, b1, b2});
-      best.object = m.object_id.empty() ? 1 : m.object_id[t];
-      best.material = m.material_id.empty() ? 1 : m.material_id[t];
-      Vec3d n{0, 0, 0};
-      if (m.corner_normals.empty()) {
-        const Vec3d* ps = view_normals ? pv : pw;
-        n = unit(cross(sub(ps[1], ps[0]), sub(ps[2], ps[0])));
-      } else {
-        const scene::Mat4& to = view_normals ? mv : inst.model;  // rigid in these tests
-        const double b[3] = {b0, b1, b2};
-        for (int k = 0; k < 3; ++k) {
-          const float* cn = &m.corner_normals[t * 9 + k * 3];
-          Vec3d c{0, 0, 0};
-          for (int i = 0; i < 3; ++i) c[i] = to[i][0] * cn[0] + to[i][1] * cn[1] + to[i][2] * cn[2];
-          c = unit(c);
-          for (int i = 0; i < 3; ++i) n[i] += b[k] * c[i];
-        }
-        n = unit(n);
-      }
-      Vec3d nv = n;
-      if (!view_normals) {
-        for (int i = 0; i < 3; ++i) nv[i] = cam.view[i][0] * n[0] + cam.view[i][1] * n[1] + cam.view[i][2] * n[2];
-      }
-      if (dot(nv, dir) > 0) n = {-n[0], -n[1], -n[2]};
-      best.normal = n;
+      hit.b[0] = b0, hit.b[1] = b1, hit.b[2] = b2;
+      hit.depth = tt;
+      f(hit);
     }
   }
+}
+
+/// The reference sample at pixel (col, row): nearest triangle in [near, far] along the ray
+/// through the pixel centre; normal in world space unless `view_normals`.
+inline RefHit ray_cast(const scene::Scene& s, const gbuffer::Camera& cam, int col, int row,
+                       bool view_normals = false) {
+  const Vec3d dir = pixel_ray(cam, col, row);
+  RefHit best;
+  double second = std::numeric_limits<double>::infinity();
+  for_each_hit(s, cam, dir, [&](const TriangleHit& hit) {
+    const scene::TriangleMesh& m = hit.inst.mesh;
+    const size_t t = hit.triangle;
+    if (hit.depth >= best.depth && best.hit) {
+      second = std::min(second, hit.depth);
+      return;
+    }
+    if (best.hit) second = std::min(second, best.depth);
+    best.hit = true;
+    best.depth = hit.depth;
+    best.margin = std::min({hit.b[0], hit.b[1], hit.b[2]});
+    best.object = m.object_id.empty() ? 1 : m.object_id[t];
+    best.material = m.material_id.empty() ? 1 : m.material_id[t];
+    Vec3d n{0, 0, 0};
+    if (m.corner_normals.empty()) {
+      const Vec3d* ps = view_normals ? hit.view : hit.world;
+      n = unit(cross(sub(ps[1], ps[0]), sub(ps[2], ps[0])));
+    } else {
+      const scene::Mat4& to = view_normals ? hit.model_view : hit.inst.model;  // rigid in these tests
+      for (int k = 0; k < 3; ++k) {
+        const float* cn = &m.corner_normals[t * 9 + k * 3];
+        Vec3d c{0, 0, 0};
+        for (int i = 0; i < 3; ++i) c[i] = to[i][0] * cn[0] + to[i][1] * cn[1] + to[i][2] * cn[2];
+        c = unit(c);
+        for (int i = 0; i < 3; ++i) n[i] += hit.b[k] * c[i];
+      }
+      n = unit(n);
+    }
+    Vec3d nv = n;
+    if (!view_normals) {
+      for (int i = 0; i < 3; ++i) nv[i] = cam.view[i][0] * n[0] + cam.view[i][1] * n[1] + cam.view[i][2] * n[2];
+    }
+    if (dot(nv, dir) > 0) n = {-n[0], -n[1], -n[2]};
+    best.normal = n;
+  });
   if (best.hit && std::isfinite(second)) best.gap = (second - best.depth) / best.depth;
   return best;
 }
@@ -216,6 +259,13 @@ inline size_t non_finite_values(const gbuffer::GBuffer& gb) {
   size_t n = 0;
   for (const auto& [name, plane] : gb.planes)
     for (float v : plane.data) n += std::isfinite(v) ? 0 : 1;
+  return n;
+}
+
+/// Number of valid (surface) pixels of gb.
+inline size_t valid_count(const gbuffer::GBuffer& gb) {
+  size_t n = 0;
+  for (auto v : gb.valid.data) n += v != 0;
   return n;
 }
 
