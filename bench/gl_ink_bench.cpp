@@ -1,4 +1,4 @@
-// filters::detect_ink (CPU: OpenCV + TBB) vs gl::detect_ink_gl (GLSL on the offscreen context)
+// filters::detect_ink (CPU: OpenCV + TBB) vs gl::detect_ink (GLSL on the offscreen context)
 // on the public scenes, default params with the scene's camera (view normals: borders on):
 // median of 5 runs each after one warm-up (program builds and allocation not counted), GL split
 // into prepare / upload / passes / readback, plus how many centre-line pixels differ.
@@ -9,6 +9,8 @@
 #include <inkwell/gbuffer/exr_io.h>
 #include <inkwell/gl/context.h>
 #include <inkwell/gl/ink_gl.h>
+
+#include "bench_util.h"
 
 #include <algorithm>
 #ifdef __GLIBC__
@@ -21,18 +23,8 @@
 #include <string>
 #include <vector>
 
-namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
+using inkwell::bench::median;
+using inkwell::bench::ms_since;
 
 int main(int argc, char** argv) {
 #ifdef __GLIBC__
@@ -68,14 +60,14 @@ int main(int argc, char** argv) {
     std::vector<double> c_ms, g_ms, prep, up, passes, down;
     for (int r = 0; r <= kRuns; ++r) {
       cpu = {};  // released first, so that the next run can reuse the pages (see main)
-      const auto t0 = std::chrono::steady_clock::now();
+      const auto t0 = inkwell::bench::Clock::now();
       if (!inkwell::filters::detect_ink(*gb, cpu).ok()) return 4;
       if (r > 0) c_ms.push_back(ms_since(t0));
     }
     for (int r = 0; r <= kRuns; ++r) {
       inkwell::gl::InkGlTimings t;
       gpu = {};
-      const inkwell::Status s = inkwell::gl::detect_ink_gl(**ctx, *gb, gpu, {}, &t);
+      const inkwell::Status s = inkwell::gl::detect_ink(**ctx, *gb, gpu, {}, &t);
       if (!s.ok()) {
         std::fprintf(stderr, "%s: %s\n", scene, s.message().c_str());
         return 4;

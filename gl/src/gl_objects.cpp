@@ -123,6 +123,24 @@ Status check_target_allocation(const GlApi& gl, const char* who, int w, int h) {
   return Status::internal_error(std::string(who) + ": OpenGL failed at render target allocation: " + e);
 }
 
+void attach_colours(const GlApi& gl, GLuint fbo, const GLuint* colours, int count) {
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+  GLenum buffers[4];
+  for (int i = 0; i < count && i < 4; ++i) {
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + i, GL_TEXTURE_2D, colours[i], 0);
+    buffers[i] = GL_COLOR_ATTACHMENT0 + i;
+  }
+  gl.DrawBuffers(std::min(count, 4), buffers);
+}
+
+Status check_framebuffer_complete(const GlApi& gl, const std::string& what) {
+  const GLenum s = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (s == GL_FRAMEBUFFER_COMPLETE) return {};
+  std::ostringstream msg;
+  msg << what << " (status 0x" << std::hex << s << ")";
+  return Status::internal_error(msg.str());
+}
+
 void define_float_texture(const GlApi& gl, GLuint tex, int w, int h, int channels, const float* data) {
   const GLint internal = channels == 1 ? GL_R32F : channels == 2 ? GL_RG32F : GL_RGBA32F;
   gl.BindTexture(GL_TEXTURE_2D, tex);

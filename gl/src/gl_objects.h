@@ -46,6 +46,14 @@ void define_float_texture(const GlApi& gl, GLuint tex, int w, int h, int channel
 /// upload), NEAREST: integer targets need it and the passes read targets texel for texel.
 void define_target_texture(const GlApi& gl, GLuint tex, int w, int h, GLint internal, GLenum format, GLenum type);
 
+/// Binds `fbo` and attaches colours[0..count) as colour attachments 0..count-1, which become
+/// the draw buffers in that order (count <= 4).
+void attach_colours(const GlApi& gl, GLuint fbo, const GLuint* colours, int count);
+
+/// ok when the framebuffer bound to GL_FRAMEBUFFER is complete, else an Internal error
+/// "<what> (status 0x...)", `what` naming the pass ("sobel (gl): float framebuffer incomplete").
+Status check_framebuffer_complete(const GlApi& gl, const std::string& what);
+
 /// After defining w x h render targets: GL_OUT_OF_MEMORY is an Input error naming the size
 /// ("<who>: out of memory for the 12000x12000 render targets ..."), like a std::bad_alloc of
 /// the CPU path; any other GL error is Internal. Clears the flags.

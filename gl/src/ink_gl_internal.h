@@ -2,7 +2,7 @@
 // run and what is noted, is filters::plan_ink, the CPU's own):
 //   ink_gl_passes.cpp   the passes themselves, into PassCache::ink
 //   ink_gl_state.cpp    the guard that saves and restores the host's GL state
-//   ink_gl.cpp          detect_ink_gl: CPU preparation, upload, passes, readback
+//   ink_gl.cpp          gl::detect_ink: CPU preparation, upload, passes, readback
 //   ink_gl_textures.cpp detect_ink_textures: checks on the host's textures, passes, compose
 #pragma once
 
@@ -23,7 +23,7 @@ namespace inkwell::gl::detail {
 /// read them: stroke v writes kX0 / kX1, stroke h writes kX2 (styled types 1-3) / kX3 (styled
 /// types 4, 5, coverage).
 enum InkTex {
-  kInDepth, kInNormal, kInValid, kInObject, kInMaterial,  // detect_ink_gl's uploads (R32F / RGBA32F)
+  kInDepth, kInNormal, kInValid, kInObject, kInMaterial,  // gl::detect_ink's uploads (R32F / RGBA32F)
   kSurface, kDepthTex,                                    // pass 1: (normal, valid), (1/z, z, ids)
   kX0, kX1, kX2, kX3,                                     // pass 2
   kY,                                                     // pass 3: (dxx, dyy, bits)
@@ -67,9 +67,18 @@ class GlStateGuard {
 /// Allocates (on a new size) the pass textures and framebuffers, builds the programs.
 Status ensure_ink_targets(const GlApi& gl, PassCache& cache, int w, int h);
 
-/// Passes 1-6 into cache.ink at w x h. The caller holds a GlStateGuard. Needs ensure_ink_targets.
-Status run_ink_passes(const GlApi& gl, PassCache& cache, const InkSources& src, const filters::InkParams& p,
-                      const filters::InkPlan& plan, const gbuffer::Intrinsics& k, bool flip_rows, int w, int h);
+/// What the passes draw from and how: filters::detect_ink's parameters and plan, as the CPU runs them.
+struct InkPassInputs {
+  const InkSources& sources;
+  const filters::InkParams& params;
+  const filters::InkPlan& plan;
+  const gbuffer::Intrinsics& camera;  // for the border type's view vectors
+  bool flip_rows = false;             // texel row 0 is the image's bottom row (GL order)
+  int width = 0, height = 0;          // of the sources and the pass targets, px
+};
+
+/// Passes 1-6 into cache.ink. The caller holds a GlStateGuard. Needs ensure_ink_targets.
+Status run_ink_passes(const GlApi& gl, PassCache& cache, const InkPassInputs& in);
 
 /// Pass 7: styled masks into `texture` (attached to kFboOut for the draw only).
 Status compose_ink(const GlApi& gl, PassCache& cache, GLuint texture, int mode, const float colors[][3], int w,
