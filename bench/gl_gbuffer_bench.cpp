@@ -22,10 +22,6 @@
 #include <string>
 #include <vector>
 
-#ifndef INKWELL_BENCH_SHARED_DATA
-#define INKWELL_BENCH_SHARED_DATA ""
-#endif
-
 namespace {
 
 namespace gbuffer = inkwell::gbuffer;
@@ -69,11 +65,7 @@ scene::Scene procedural(gbuffer::Camera& cam) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string root = argc > 1 ? argv[1] : "";
-  if (root.empty()) {
-    const char* env = std::getenv("INKWELL_SHARED_DATA");
-    root = env && *env ? env : INKWELL_BENCH_SHARED_DATA;
-  }
+  const std::string root = inkwell::bench::shared_data_root(argc > 1 ? argv[1] : nullptr);
   const std::filesystem::path dir = std::filesystem::path(root) / "scenes" / "suzanne_trio";
   scene::Scene sc;
   gbuffer::Camera cam;

@@ -34,8 +34,7 @@ int main(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   mallopt(M_TRIM_THRESHOLD, -1);
 #endif
-  const char* env = std::getenv("INKWELL_SHARED_DATA");
-  const std::string root = argc > 1 ? argv[1] : env && *env ? env : "../shared/data";
+  const std::string root = inkwell::bench::shared_data_root(argc > 1 ? argv[1] : nullptr);
   inkwell::gl::ContextParams cp;
   cp.major = 3, cp.minor = 3;  // the ink shaders are GLSL 330
   auto ctx = inkwell::gl::create_offscreen_context(cp);

@@ -25,10 +25,6 @@
 #include <string>
 #include <vector>
 
-#ifndef INKWELL_BENCH_SHARED_DATA
-#define INKWELL_BENCH_SHARED_DATA ""
-#endif
-
 namespace {
 
 namespace gl = inkwell::gl;
@@ -41,8 +37,7 @@ using inkwell::bench::median;
 }  // namespace
 
 int main(int argc, char** argv) {
-  const char* env = std::getenv("INKWELL_SHARED_DATA");
-  const std::string root = std::string(argc > 1 ? argv[1] : env && *env ? env : INKWELL_BENCH_SHARED_DATA) + "/scenes";
+  const std::string root = inkwell::bench::shared_data_root(argc > 1 ? argv[1] : nullptr) + "/scenes";
   if (!std::filesystem::is_directory(root)) {
     std::fprintf(stderr, "no scenes folder at %s\n", root.c_str());
     return 1;
