@@ -2,6 +2,9 @@
 
 #include "shaders.h"
 
+#include <algorithm>
+#include <sstream>
+#include <string>
 #include <vector>
 
 namespace inkwell::gl::detail {

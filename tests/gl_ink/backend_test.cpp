@@ -12,6 +12,7 @@
 #include <string>
 
 #include <inkwell/test/cli_run.h>
+#include <inkwell/test/scratch_dir.h>
 #include <inkwell/test/shared_data.h>
 
 namespace compositor = inkwell::compositor;
@@ -29,12 +30,6 @@ inkwell::Expected<compositor::Results> ink_of(const std::string& backend, compos
   auto plan = compositor::compile(*g, {"ink"});
   if (!plan) return plan.status();
   return compositor::run(*plan, {}, &trace);
-}
-
-std::filesystem::path temp_dir(const char* name) {
-  const auto dir = std::filesystem::temp_directory_path() / (std::string("inkwell_gl_ink_") + name);
-  std::filesystem::create_directories(dir);
-  return dir;
 }
 
 }  // namespace
@@ -65,7 +60,8 @@ TEST(GlInkBackend, GraphInkOnGlMatchesCpu) {
 
 TEST(GlInkBackend, CliWithoutOpenGlIsAnInputErrorNamingTheNode) {
   INKWELL_REQUIRE_SHARED(path, "scenes/bunny/gbuffer.exr");
-  const auto dir = temp_dir("backend");
+  const inkwell::test::ScratchDir scratch;  // per process: parallel runs of the suite do not share it
+  const auto dir = scratch.path();
   auto r = inkwell::test::run_cli("composite '" + path + "' -o gl.png --backend gl", dir);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   r = inkwell::test::run_cli("composite '" + path + "' -o t.png --backend gl --trace", dir);
