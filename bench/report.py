@@ -242,7 +242,7 @@ class Report:
         return fins
 
     def gpu_chain(self):
-        _, out = run([os.path.join(self.bench, "inkwell_bench_gpu_chain")])
+        _, out = run([os.path.join(self.bench, "inkwell_bench_gpu_chain"), "5"])
         rows = []
         for line in out.splitlines():
             if line.startswith("gpu_chain "):
@@ -253,7 +253,7 @@ class Report:
                      "One graph, `render_gbuffer` (format below) → `ink_lines` (backend gl, reading the pass's "
                      "texture) → `over` the `render_toon` image, run whole (`compositor::run`) with the values "
                      "kept on the GPU until the output is downloaded, and with each GL node reading its result "
-                     "back (the ink then uploads the planes again). Sample trio, llvmpipe; median of 7 "
+                     "back (the ink then uploads the planes again). Sample trio, llvmpipe; median of 5 "
                      "alternated runs, ratio pair by pair (`inkwell_bench_gpu_chain`). Differing: channel "
                      "values of the two images that are not equal.")
         self.md.append(md_table(["size", "G-buffer", "read-back chain ms", "GPU chain ms", "GPU / read-back",
@@ -435,7 +435,7 @@ class Report:
         text = open(path).read() if os.path.exists(path) else "# inkwell: what accuracy costs in time\n"
         stamp = "\n_This section: %s (UTC), %s._\n" % (time.strftime("%Y-%m-%d %H:%M", time.gmtime()),
                                                        self.machine_text)
-        new = "".join(self.md)
+        new = "\n".join(self.md)  # as write() joins them
         for chunk in re.split(r"(?=\n## )", new):
             title = re.match(r"\n## ([^\n]*)\n", chunk)
             if not title:
