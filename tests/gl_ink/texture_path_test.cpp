@@ -78,6 +78,9 @@ double max_abs_diff(const std::vector<float>& a, const std::vector<float>& b, si
   return m;
 }
 
+// A distinct colour per edge type (silhouette first), so that a type drawn as another shows.
+constexpr float kTypeColors[5][3] = {{0, 0, 0}, {0.8f, 0.1f, 0.1f}, {0.1f, 0.2f, 0.9f}, {0.2f, 0.7f, 0.2f}, {1, 1, 0}};
+
 // The ink_lines node's image for these colours, from the CPU masks (colorize + over, float).
 std::vector<float> stacked(const filters::InkMasks& m, const float colors[][3], size_t n) {
   std::vector<float> out(n * 4, 0.f);
@@ -116,7 +119,7 @@ TEST(GlInkTextures, PlanarCoverageAndImageMatchCpu) {
   EXPECT_LE(cov_d, 1e-6);
 
   gl::InkTextureStyle image_style;
-  const float colors[5][3] = {{0, 0, 0}, {0.8f, 0.1f, 0.1f}, {0.1f, 0.2f, 0.9f}, {0.2f, 0.7f, 0.2f}, {1, 1, 0}};
+  const auto& colors = kTypeColors;
   std::copy(&colors[0][0], &colors[0][0] + 15, &image_style.colors[0][0]);
   const GLuint image_tex = f.host.texture(GL_RGBA32F, w, h, GL_RGBA, GL_FLOAT, nullptr);
   ASSERT_TRUE(gl::detect_ink_textures(*f.ctx, in, p, image_tex, image_style).ok());
@@ -292,7 +295,7 @@ TEST(GlInkTextures, DepthInAlphaAndIntegerIdsReadAsPlanes) {
   packed_layout.object_id = f.host.texture(GL_R32UI, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, object.data());
   packed_layout.material_id = f.host.texture(GL_R32UI, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, material.data());
   gl::InkTextureStyle style;
-  const float colors[5][3] = {{0, 0, 0}, {0.8f, 0.1f, 0.1f}, {0.1f, 0.2f, 0.9f}, {0.2f, 0.7f, 0.2f}, {1, 1, 0}};
+  const auto& colors = kTypeColors;
   std::copy(&colors[0][0], &colors[0][0] + 15, &style.colors[0][0]);
   std::vector<float> images[2];
   int i = 0;
