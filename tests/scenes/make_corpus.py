@@ -523,6 +523,101 @@ def scene_grazing_open():
             "single quad seen from its back; a flat box, a smooth ball and a cone for comparison.")
 
 
+def scene_material_paint():
+    R.world((0.05, 0.055, 0.06), 1.0)
+    ground_m = R.material("ground", grey(0.55), 1, roughness=0.8)
+    red = R.material("red", (0.75, 0.22, 0.18, 1), 2, roughness=0.5)
+    white = R.material("white", grey(0.80), 3, roughness=0.5)
+    blue = R.material("blue", (0.20, 0.45, 0.80, 1), 4, roughness=0.4)
+    yellow = R.material("yellow", (0.80, 0.75, 0.30, 1), 5, roughness=0.5)
+    R.ground_plane(100.0, ground_m, 1)
+    # checker cube: each face cut 4 x 4, alternate quads painted (coplanar boundaries)
+    bm = bmesh.new()
+    bmesh.ops.create_cube(bm, size=1.0)
+    bmesh.ops.subdivide_edges(bm, edges=bm.edges[:], cuts=3, use_grid_fill=True)
+    o = R.mesh_from_bmesh("checker_cube", bm, 2, [red, white])
+    for poly in o.data.polygons:
+        c = poly.center
+        k = sum(int(math.floor((v + 0.5) * 4 + 1e-6)) for v in c)
+        poly.material_index = k % 2
+    o.location = (-1.3, 0.4, 0.5)
+    o.rotation_euler = (0, 0, math.radians(30))
+    # two-tone smooth sphere: lower half blue, a white band, upper half yellow
+    o = R.primitive("uv_sphere", "two_tone_ball", 3, blue, location=(0.3, -0.5, 0.5), segments=48,
+                    ring_count=24, radius=0.5)
+    o.data.materials.append(white)
+    o.data.materials.append(yellow)
+    for poly in o.data.polygons:
+        z = poly.center.z
+        poly.material_index = 0 if z < -0.05 else (1 if z < 0.12 else 2)
+    # smooth cylinder with a painted band (auto smooth 30: caps sharp)
+    o = R.primitive("cylinder", "banded_can", 4, white, location=(1.5, 0.9, 0.5), vertices=48,
+                    radius=0.35, depth=1.0, auto_smooth_deg=30.0)
+    bm = bmesh.new()
+    bm.from_mesh(o.data)
+    bmesh.ops.bisect_plane(bm, geom=bm.verts[:] + bm.edges[:] + bm.faces[:], plane_co=(0, 0, -0.1),
+                           plane_no=(0, 0, 1))
+    bmesh.ops.bisect_plane(bm, geom=bm.verts[:] + bm.edges[:] + bm.faces[:], plane_co=(0, 0, 0.15),
+                           plane_no=(0, 0, 1))
+    bm.to_mesh(o.data)
+    bm.free()
+    o.data.materials.append(red)
+    for poly in o.data.polygons:
+        if abs(poly.normal.z) < 0.5 and -0.1 < poly.center.z < 0.15:
+            poly.material_index = 1
+    # flat sign board: a thin box, its front face cut 6 x 3 with a painted inset
+    bm = bmesh.new()
+    box(bm, (0, 0, 0), (1.2, 0.05, 0.6))
+    front = [f for f in bm.faces if f.normal.y < -0.9]
+    bmesh.ops.subdivide_edges(bm, edges=list({e for f in front for e in f.edges}), cuts=2,
+                              use_grid_fill=True)
+    o = R.mesh_from_bmesh("sign", bm, 5, [white, blue])
+    for poly in o.data.polygons:
+        c = poly.center
+        if poly.normal.y < -0.9 and abs(c.x) < 0.25 and abs(c.z) < 0.15:
+            poly.material_index = 1
+    o.location = (-0.2, 1.8, 0.9)
+    o.rotation_euler = (0, 0, math.radians(-10))
+    R.sun((45, 0, 30), 3.0)
+    R.camera((0.6, -4.2, 2.2), (0.1, 0.5, 0.55), lens_mm=40.0, clip_start=0.05, clip_end=200.0)
+    return ("Material boundaries inside one mesh: a flat cube whose faces are cut 4 x 4 with alternate "
+            "quads painted (coplanar boundaries plus boundaries on its edges), a smooth uv sphere in "
+            "three bands (blue / white / yellow), a smooth can (auto smooth 30) with a painted band, "
+            "and a flat sign board with a painted inset on its front. IndexMA changes where no "
+            "geometric edge is.")
+
+
+def scene_low_poly_smooth():
+    R.world((0.05, 0.055, 0.06), 1.0)
+    ground_m = R.material("ground", grey(0.55), 1, roughness=0.8)
+    m = [R.material("lp%d" % k, c, k + 2, roughness=0.5) for k, c in enumerate(
+        [(0.75, 0.22, 0.18, 1), (0.20, 0.45, 0.80, 1), (0.30, 0.70, 0.30, 1), (0.80, 0.75, 0.30, 1),
+         (0.60, 0.35, 0.70, 1), (0.85, 0.55, 0.20, 1)])]
+    R.ground_plane(100.0, ground_m, 1)
+    # smooth shading everywhere, no auto smooth: normals hide the sharp geometry
+    R.primitive("ico_sphere", "ico1_smooth", 2, m[0], location=(-1.5, 0.3, 0.5), subdivisions=1,
+                radius=0.5)
+    R.primitive("cube", "cube_smooth", 3, m[1], location=(-0.2, -0.6, 0.4), rotation_deg=(0, 0, 25),
+                size=0.8)
+    R.primitive("cylinder", "cyl8_smooth", 4, m[2], location=(0.9, 0.6, 0.5), vertices=8, radius=0.35,
+                depth=1.0)
+    R.primitive("torus", "torus_12x6_smooth", 5, m[3], location=(1.45, -1.0, 0.3),
+                rotation_deg=(20, 0, 0), major_segments=12, minor_segments=6, major_radius=0.4,
+                minor_radius=0.15)
+    R.primitive("cone", "cone6_smooth", 6, m[4], location=(-0.7, 1.6, 0.5), vertices=6, radius1=0.45,
+                depth=1.0)
+    # for comparison: the same cube flat
+    R.primitive("cube", "cube_flat", 7, m[5], location=(2.2, 1.8, 0.4), rotation_deg=(0, 0, 25),
+                size=0.8, smooth=False)
+    R.sun((45, 0, 30), 3.0)
+    R.camera((0.4, -4.6, 2.3), (0.2, 0.4, 0.45), lens_mm=40.0, clip_start=0.05, clip_end=200.0)
+    return ("Low-poly meshes shaded smooth WITHOUT auto smooth (common in exported assets): an ico "
+            "sphere (subdivision 1, 80 faces), a cube, an 8-sided cylinder (caps smoothed into the "
+            "sides), a 12 x 6 torus and a 6-sided cone; their geometric creases (Freestyle draws the "
+            "cube's and caps' 90 deg edges) have continuous normals, and their outlines are polygons. "
+            "A flat cube for comparison.")
+
+
 SCENES = {
     "thin_fence": scene_thin_fence,
     "self_overlap": scene_self_overlap,
@@ -533,6 +628,8 @@ SCENES = {
     "many_objects_noid": scene_many_objects_noid,
     "depth_range": scene_depth_range,
     "grazing_open": scene_grazing_open,
+    "material_paint": scene_material_paint,
+    "low_poly_smooth": scene_low_poly_smooth,
 }
 W, H = 960, 540
 
