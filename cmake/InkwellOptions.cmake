@@ -1,6 +1,7 @@
 # Build options shared by every inkwell module.
 option(INKWELL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(INKWELL_BUILD_SAMPLES "Build the sample programs" ON)
+option(INKWELL_BUILD_BENCH "Build the benchmarks (bench/; the sanitizer preset leaves them out)" ON)
 option(INKWELL_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(INKWELL_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 

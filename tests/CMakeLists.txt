@@ -1,6 +1,7 @@
 # Test suite: GoogleTest + CTest. Labels per module and per kind (STYLE.md §7), e.g. ctest -L toon:
 #   modules: gbuffer filters toon fur scene gl render compositor cli install
 #   kinds:   unit error parity golden sweep stability corpus fuzz faults
+#   size:    whole_scene (whole public scenes at full size: the sanitizer run leaves them out)
 #   drivers: llvmpipe softpipe (the GL tests run again under GALLIUM_DRIVER=softpipe)
 # Tests that need ../shared/data look it up through INKWELL_SHARED_DATA; without it
 # they skip (and fail under CI=true), see support/include/inkwell/test/shared_data.h.
@@ -16,11 +17,14 @@ set(INKWELL_TEST_ENV "INKWELL_SHARED_DATA=${INKWELL_SHARED_DATA}"
 # Helpers shared by more than one test folder (<inkwell/test/...>): support/CMakeLists.txt.
 add_subdirectory(support)
 
-# inkwell_add_gtest(<name> [NO_DISCOVER] LABELS <module> <kind>... SOURCES <files>... LIBS <targets>...)
+# inkwell_add_gtest(<name> [NO_DISCOVER] LABELS <module> <kind>... [WHOLE_SCENE <regex>]
+#                   SOURCES <files>... LIBS <targets>...)
 # NO_DISCOVER: build the binary only; the caller adds whole-binary tests (one process, e.g. per
 # GL driver) instead of one ctest entry per test case.
+# WHOLE_SCENE: the test cases whose names match also get the label whole_scene: they run whole
+# public scenes at full size, and every path they take also runs on small inputs elsewhere.
 function(inkwell_add_gtest name)
-  cmake_parse_arguments(T "NO_DISCOVER" "" "LABELS;SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "NO_DISCOVER" "WHOLE_SCENE" "LABELS;SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} inkwell_test_support GTest::gtest GTest::gtest_main)
   inkwell_target_defaults(${name})
@@ -31,8 +35,13 @@ function(inkwell_add_gtest name)
   # from a generated include that runs after discovery instead.
   gtest_discover_tests(${name} TEST_LIST ${name}_TESTS DISCOVERY_TIMEOUT 60)
   set(props ${CMAKE_CURRENT_BINARY_DIR}/${name}_properties.cmake)
-  file(GENERATE OUTPUT ${props} CONTENT
-    "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${T_LABELS}\")\nendif()\n")
+  set(content "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${T_LABELS}\")\n")
+  if(T_WHOLE_SCENE)
+    string(APPEND content "  foreach(t IN LISTS ${name}_TESTS)\n    if(t MATCHES \"${T_WHOLE_SCENE}\")\n"
+                          "      set_tests_properties(\${t} PROPERTIES LABELS \"${T_LABELS};whole_scene\")\n    endif()\n  endforeach()\n")
+  endif()
+  string(APPEND content "endif()\n")
+  file(GENERATE OUTPUT ${props} CONTENT "${content}")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${props})
 endfunction()
 

@@ -11,6 +11,7 @@ inkwell_add_gtest(inkwell_filters_golden_tests LABELS filters golden
   SOURCES golden_sobel_test.cpp
   LIBS inkwell::filters OpenImageIO::OpenImageIO)
 inkwell_add_gtest(inkwell_filters_sweep_tests LABELS filters sweep
+  WHOLE_SCENE "InkSweep[.]StricterThresholdsNeverAddInkOn(SuzanneTrio|Mechanical|Open)|InkInvariance[.](SuzanneTrio|Mechanical|Open|Bunny|Far)"
   SOURCES sweep_test.cpp ink_invariance_test.cpp
   LIBS inkwell::filters OpenImageIO::OpenImageIO)
 # Packed G-buffer formats: codec bounds, hard cases, and a check on the public bunny / far scenes
