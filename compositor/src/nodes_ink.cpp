@@ -26,13 +26,8 @@ constexpr EdgeType kTypes[] = {EdgeType::Silhouette, EdgeType::Border, EdgeType:
 
 std::string color_key(EdgeType t) { return std::string(filters::to_string(t)) + "_color"; }
 
-// The struct's fields come from its descriptor; `ids` (a node-only switch) gates the id types.
-filters::InkParams ink_params(const ParamSet& p) {
-  filters::InkParams ip = fill_params(p, filters::ink_fields());
-  ip.material = ip.material && p.flag("ids");
-  ip.object = ip.object && p.flag("ids");
-  return ip;
-}
+// The struct's fields come from its descriptor.
+filters::InkParams ink_params(const ParamSet& p) { return fill_params(p, filters::ink_fields()); }
 
 /// The colour of edge type t: the preset's, or the <type>_color param for "custom".
 std::vector<double> type_color(const ParamSet& p, EdgeType t) {
@@ -150,7 +145,7 @@ void add_ink_nodes(std::map<std::string, NodeType>& types) {
     ink.outputs.push_back({filters::to_string(t), ValueType::Mask, std::string(filters::to_string(t)) + " ink"});
   }
   // InkParams' fields (filters::ink_fields()), with the node's own beside them: where the lines
-  // are computed, their colours, and whether id passes are read at all.
+  // are computed and their colours.
   ink.params = param_specs(filters::ink_fields());
   insert_after(ink.params, "format",
                {string_param("backend", "cpu", "where the lines are computed: cpu (OpenCV), or gl (GLSL on an "
@@ -159,8 +154,6 @@ void add_ink_nodes(std::map<std::string, NodeType>& types) {
                 string_param("preset", "custom", "colours: toon = all black; gooch = silhouettes black, creases "
                                                  "white; custom = the *_color params",
                              {"custom", "toon", "gooch"})});
-  insert_after(ink.params, "object",
-               {bool_param("ids", true, "use id passes at all (false = the lecture's normal + depth only)")});
   for (EdgeType t : kTypes) ink.params.push_back(color_param(color_key(t), {0, 0, 0}, "linear RGB >= 0"));
   ink.validate = [](const ParamSet& p) { return filters::validate(ink_params(p)); };
   ink.needs = [](const ParamSet& p, const std::string&) {

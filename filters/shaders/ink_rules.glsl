@@ -116,6 +116,20 @@ INK_FN bool ink_turn_peaks(INK_REAL t, INK_REAL before, INK_REAL after) {
   return t > INK_D(0.0) && t >= before && t >= after;
 }
 
+// --- crease: on one surface -------------------------------------------------------------------
+// A crease is an angle between the faces of one surface. The normals either side of a pixel
+// within the crease footprint (kernel radius x span) of a depth jump belong to the near and the
+// far surface, and beside a pixel of another object two objects meet: such a turn is an
+// occlusion or a contact, drawn by the silhouette and object lines, never a crease (else the
+// type flips between silhouette and crease along one outline).
+INK_FN int ink_crease_clear_px(int kernel_radius, int span) { return kernel_radius * span; }
+INK_FN bool ink_crease_on_one_surface(bool jump_within_footprint, bool other_object_beside) {
+  return !jump_within_footprint && !other_object_beside;
+}
+// A material boundary is a change of material inside one object (a painted panel); where two
+// objects meet, the line is theirs (object), whatever their materials.
+INK_FN bool ink_material_within_object(bool other_object_beside) { return !other_object_beside; }
+
 // --- material and object: id changes ------------------------------------------------------------
 // A valid 4-neighbour pair with different ids; the nearer pixel carries the line (the first of
 // the pair, left or upper, without depth). Ints, not bools: the CPU's id rows vectorise on ints.

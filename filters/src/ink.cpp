@@ -4,6 +4,7 @@
 
 #include "band_filter.h"
 #include "ink_internal.h"
+#include "ink_rules.h"
 #include "plane_shape.h"
 
 #include <algorithm>
@@ -77,8 +78,8 @@ Status find_ink_planes(const gbuffer::GBuffer& gb, const InkParams& p, InkPlanes
   if (!pl.depth && (pl.depth = gb.find(gbuffer::kDepth))) INKWELL_TRY(check_plane(gb, pl.depth, gbuffer::kDepth, 1));
   if (!pl.normal && p.border && (pl.normal = gb.find(gbuffer::kNormal)))
     INKWELL_TRY(check_plane(gb, pl.normal, gbuffer::kNormal, 3));
-  pl.material = p.material ? gb.find(gbuffer::kMaterialId) : nullptr;
-  pl.object = (p.object || p.border) ? gb.find(gbuffer::kObjectId) : nullptr;
+  pl.material = reads_material_id(p) ? gb.find(gbuffer::kMaterialId) : nullptr;
+  pl.object = reads_object_id(p) ? gb.find(gbuffer::kObjectId) : nullptr;
   if (pl.material) INKWELL_TRY(check_plane(gb, pl.material, gbuffer::kMaterialId, 1));
   if (pl.object) INKWELL_TRY(check_plane(gb, pl.object, gbuffer::kObjectId, 1));
   return {};
@@ -109,13 +110,14 @@ std::vector<std::string> ink_semantics(const InkParams& p, const std::vector<std
   };
   const bool any = p.silhouette || p.border || p.crease || p.material || p.object;
   // Required planes first; then planes used when present: depth orders the pixels of an id
-  // pair and scales widths, normals and object ids let borders be told from silhouettes.
+  // pair, scales widths and keeps creases off depth jumps, normals and object ids let borders
+  // be told from silhouettes, and object ids keep creases and material lines off the places two objects meet.
   add(gbuffer::kDepth, p.silhouette || p.border);
   if (p.crease) add(gbuffer::kNormal, true);
   if (any) add(gbuffer::kDepth, false);
   if (p.border) add(gbuffer::kNormal, false);
-  if (p.material) add(gbuffer::kMaterialId, false);
-  if (p.object || p.border) add(gbuffer::kObjectId, false);
+  if (reads_material_id(p)) add(gbuffer::kMaterialId, false);
+  if (reads_object_id(p)) add(gbuffer::kObjectId, false);
   return out;
 }
 
@@ -155,10 +157,12 @@ Status find_centre_lines_of(const gbuffer::GBuffer& gb, const InkParams& p, Cent
   const bool need_box1 = plan.depth_jumps || (p.crease && k.radius() * p.crease_span_px == 1);
   const Mask box1 = need_box1 ? detail::erode_box(valid, 1) : Mask();
   auto footprint_of = [&](int radius) { return radius == 1 ? box1 : detail::erode_box(valid, radius); };
+  Mask jumps;  // every depth jump and outline, before borders are told apart: creases stay off them
   if (plan.depth_jumps) {
     Mask& sil = lines[idx(EdgeType::Silhouette)];
     sil = detail::background_boundary(valid, box1);
     INKWELL_TRY(detail::depth_jumps(*depth, valid, footprint_of(k.radius()), k, p.depth_rel, sil).with_context("ink"));
+    if (plan.run(EdgeType::Crease)) jumps = sil;
     if (plan.run(EdgeType::Border))
       lines[idx(EdgeType::Border)] = detail::split_borders(sil, *normal, *object, *depth, gb.intrinsics, p.border_facing);
     if (!plan.run(EdgeType::Silhouette)) sil = Mask();
@@ -167,8 +171,13 @@ Status find_centre_lines_of(const gbuffer::GBuffer& gb, const InkParams& p, Cent
     INKWELL_TRY(detail::normal_creases(*normal, valid, footprint_of(k.radius() * p.crease_span_px), k,
                                        p.crease_span_px, p.crease_deg, lines[idx(EdgeType::Crease)])
                     .with_context("ink"));
+    detail::keep_creases_on_one_surface(lines[idx(EdgeType::Crease)], jumps.empty() ? nullptr : &jumps, object,
+                                        valid, rules::ink_crease_clear_px(k.radius(), p.crease_span_px));
   }
-  if (plan.run(EdgeType::Material)) lines[idx(EdgeType::Material)] = detail::id_changes(*material, depth, valid);
+  if (plan.run(EdgeType::Material)) {
+    lines[idx(EdgeType::Material)] = detail::id_changes(*material, depth, valid);
+    if (object) detail::keep_materials_within_objects(lines[idx(EdgeType::Material)], *object, valid);
+  }
   if (plan.run(EdgeType::Object)) lines[idx(EdgeType::Object)] = detail::id_changes(*object, depth, valid);
 
   // 2. One type per pixel, in priority order (silhouette > border > crease > material > object).

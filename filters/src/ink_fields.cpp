@@ -21,6 +21,7 @@ const gbuffer::FieldTable<InkParams>& ink_fields() {
       bool_field("crease", &P::crease, "normal edges (reads normal)"),
       bool_field("material", &P::material, "material id changes (reads material_id when present)"),
       bool_field("object", &P::object, "object id changes (reads object_id when present)"),
+      bool_field("ids", &P::ids, "use id passes at all (false = the lecture's normal + depth only)"),
       number_field("depth_rel", &P::depth_rel, open_closed(0, 10), "",
                    "relative 2nd difference of 1/z that is a depth jump"),
       number_field("crease_deg", &P::crease_deg, open(0, 180), "degrees",

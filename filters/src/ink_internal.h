@@ -44,6 +44,15 @@ Status depth_jumps(const PlaneF& depth, const Mask& valid, const Mask& footprint
 Status normal_creases(const PlaneF& normal, const Mask& valid, const Mask& footprint, const SeparableKernel& k,
                       int span, float crease_deg, Mask& out);
 
+/// Clears the crease pixels that do not lie on one surface (rules::ink_crease_on_one_surface):
+/// within `footprint_px` (Chebyshev) of a `jumps` pixel, or with a valid 4-neighbour of another
+/// `object_id`. Either may be nullptr (not known: not tested). O(pixels * footprint_px).
+void keep_creases_on_one_surface(Mask& crease, const Mask* jumps, const PlaneF* object_id, const Mask& valid,
+                                 int footprint_px);
+/// Clears the material pixels with a valid 4-neighbour of another object
+/// (rules::ink_material_within_object). O(material pixels).
+void keep_materials_within_objects(Mask& material, const PlaneF& object_id, const Mask& valid);
+
 /// 1 on the nearer pixel of each valid 4-neighbour pair whose ids differ.
 Mask id_changes(const PlaneF& ids, const PlaneF* depth, const Mask& valid);
 

@@ -8,23 +8,27 @@
 
 namespace inkwell::filters {
 
+bool reads_object_id(const InkParams& p) { return p.ids && (p.object || p.border || p.crease || p.material); }
+bool reads_material_id(const InkParams& p) { return p.ids && p.material; }
+
 InkPlan plan_ink(const InkParams& p, const InkInputs& in) {
   InkPlan plan;
-  plan.depth_jumps = p.silhouette || p.border;
+  // Creases need the jumps too, where depth is given: a turn beside a jump is no crease.
+  plan.depth_jumps = p.silhouette || p.border || (p.crease && in.depth);
   plan.depth_orders = in.depth;
   // The normal is looked up for crease (required) or border, the object id for object or border.
   const bool normal = in.normal && (p.crease || p.border);
-  const bool object = in.object && (p.object || p.border);
+  const bool object = in.object && reads_object_id(p);
   const bool border = p.border && normal && object && in.intrinsics && in.view_normals;
   plan.runs[static_cast<int>(EdgeType::Silhouette)] = p.silhouette;
   plan.runs[static_cast<int>(EdgeType::Border)] = border;
   plan.runs[static_cast<int>(EdgeType::Crease)] = p.crease;
-  plan.runs[static_cast<int>(EdgeType::Material)] = p.material && in.material;
+  plan.runs[static_cast<int>(EdgeType::Material)] = reads_material_id(p) && in.material;
   plan.runs[static_cast<int>(EdgeType::Object)] = p.object && object;
   if (p.border && !border)
     plan.notes.push_back("border: off (needs view-space normals, camera intrinsics and object ids: pass a camera)");
-  if (p.material && !in.material) plan.notes.push_back("material: off (no material id plane)");
-  if (p.object && !object) plan.notes.push_back("object: off (no object id plane)");
+  if (reads_material_id(p) && !in.material) plan.notes.push_back("material: off (no material id plane)");
+  if (p.ids && p.object && !object) plan.notes.push_back("object: off (no object id plane)");
 
   // A stroke of width w covers pixels nearer than ink_reach(w) to its line: that far, at most.
   plan.scaled_width = p.width_ref_depth > 0 && in.depth;

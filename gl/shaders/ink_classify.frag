@@ -7,8 +7,11 @@
 //              depth jump kept along x or y (ink_depth_kept; footprint = bit 1 of pass 3)
 //  border      a silhouette whose object continues behind it on a 4-neighbour and whose
 //              surface faces the camera
-//  crease      in the band of pass 3 and on the adjacent pair where the turn peaks (both pixels)
-//  ids         a valid 4-neighbour with another id; the nearer pixel carries the line
+//  crease      in the band of pass 3 and on the adjacent pair where the turn peaks (both pixels),
+//              on one surface: no depth jump or outline within the crease footprint, no other
+//              object beside it (ink_crease_on_one_surface)
+//  ids         a valid 4-neighbour with another id; the nearer pixel carries the line; a material
+//              line only inside one object (ink_material_within_object)
 // Where the context offers doubles (llvmpipe, desktop GPUs) the border and crease rules run in
 // double as on the CPU, bit for bit on IEEE hardware: the crease peaks are often decided between
 // turns of 1e-16 (normals one float ulp apart), which no float formula reproduces. Without, the
@@ -18,6 +21,7 @@ uniform sampler2D u_surface;  // normal xyz, valid
 uniform sampler2D u_depth;    // 1/z, z, object id, material id
 uniform sampler2D u_y;        // dxx, dyy, bits
 uniform int u_r;
+uniform int u_span;          // crease_span_px
 uniform float u_depth_rel;
 uniform int u_sil_or_border, u_silhouette, u_border_ok, u_crease, u_material, u_object, u_has_depth;
 uniform float u_facing;
@@ -60,6 +64,28 @@ bool kept(ivec2 p, int axis) {
   return ink_depth_kept(near, d2_at(p, axis), texelFetch(u_depth, p, 0).r, u_depth_rel, central(p, dir),
                         before_near, before_near ? central(p - dir, dir) : 0.0,
                         after_near, after_near ? central(p + dir, dir) : 0.0);
+}
+
+// A silhouette before borders are told apart: an outline (a background 8-neighbour) or a kept
+// depth jump. The CPU's jump mask.
+bool jump_at(ivec2 q) { return valid_at(q) && ((bits_at(q) & 32) == 0 || kept(q, 0) || kept(q, 1)); }
+
+bool jump_within(ivec2 p, int r) {
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx)
+      if (inside(p + ivec2(dx, dy)) && jump_at(p + ivec2(dx, dy))) return true;
+  return false;
+}
+
+// A valid 4-neighbour with another object id (ids absent: all 0, never).
+bool beside_other_object(ivec2 p) {
+  float id = texelFetch(u_depth, p, 0).z;
+  ivec2 offs[4] = ivec2[4](ivec2(-1, 0), ivec2(1, 0), ivec2(0, -1), ivec2(0, 1));
+  for (int k = 0; k < 4; ++k) {
+    ivec2 q = p + offs[k];
+    if (inside(q) && ink_ids_differ(1, valid_at(q) ? 1 : 0, id, texelFetch(u_depth, q, 0).z) == 1) return true;
+  }
+  return false;
 }
 
 // --- border --------------------------------------------------------------------------------
@@ -146,10 +172,12 @@ void main() {
     }
     if (sil) type = 1.0;
     else if (border) type = 2.0;
-    else if (u_crease == 1 && is_crease(p, bits)) type = 3.0;
+    else if (u_crease == 1 && is_crease(p, bits) &&
+             ink_crease_on_one_surface(u_sil_or_border == 1 && jump_within(p, ink_crease_clear_px(u_r, u_span)), beside_other_object(p)))
+      type = 3.0;
     else if (u_material == 1 || u_object == 1) {
       bvec2 ids = id_lines(p);
-      if (u_material == 1 && ids.x) type = 4.0;
+      if (u_material == 1 && ids.x && ink_material_within_object(beside_other_object(p))) type = 4.0;
       else if (u_object == 1 && ids.y) type = 5.0;
     }
   }

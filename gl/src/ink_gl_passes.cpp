@@ -147,6 +147,7 @@ void classify_pass(const GlApi& gl, PassCache& cache, GLuint prog, const InkPass
   u.tex("u_depth", 1, c.tex[kDepthTex]);
   u.tex("u_y", 2, c.tex[kY]);
   u.i("u_r", radius);
+  u.i("u_span", in.params.crease_span_px);
   u.f("u_depth_rel", in.params.depth_rel);
   u.i("u_sil_or_border", plan.depth_jumps ? 1 : 0);
   u.i("u_silhouette", plan.run(EdgeType::Silhouette) ? 1 : 0);

@@ -164,8 +164,8 @@ Status detect_ink_textures(Context& ctx, const InkTextureInputs& in, const filte
   src.normal = in.normal;
   src.packed = in.packed;
   src.valid = in.valid;
-  src.object = p.object || p.border ? in.object_id : 0;
-  src.material = p.material ? in.material_id : 0;
+  src.object = filters::reads_object_id(p) ? in.object_id : 0;
+  src.material = filters::reads_material_id(p) ? in.material_id : 0;
   src.background_depth = in.background_depth;
   src.code_max = in.packed_format == filters::GBufferFormat::Rgba16 ? 65535.f : 255.f;
   src.range = in.packed_range;

@@ -406,29 +406,53 @@ TEST(InkCrease, BackgroundNormalsNeverCrease) {
 
 // Priority: a depth step and a 90 deg normal step at the same place (span 1). Silhouette is column
 // 7 (the nearer side, derived above); crease is columns 7 and 8; 7 goes to silhouette, only 8 stays crease.
-TEST(InkPriority, SilhouetteWinsOverCrease) {
+// A depth step and a 90 deg normal step in the same place: an occlusion, not a crease. The
+// normals either side belong to the near and the far surface, so the turn within the crease
+// footprint (radius 1 x span 1 = 1 px) of the jump line is dropped: silhouette only.
+TEST(InkPriority, ATurnAtADepthJumpIsNoCrease) {
   InkParams p = ink_only({EdgeType::Silhouette, EdgeType::Crease});
   p.crease_span_px = 1;
   const InkMasks m = run(make_gbuffer(kW, kH, depth_step(1, 2, true), normal_step(90, true)), p);
   expect_band(lines_of(m, EdgeType::Silhouette), true, 7, 7);
-  expect_band(lines_of(m, EdgeType::Crease), true, 8, 8);
-  for (size_t i = 0; i < m.coverage.data.size(); ++i)
-    EXPECT_EQ(m.coverage.data[i], std::max(styled_of(m, EdgeType::Silhouette).data[i],
-                                           styled_of(m, EdgeType::Crease).data[i]));
+  expect_none(lines_of(m, EdgeType::Crease));
+  // Without the silhouette asked for, the jump still keeps the crease off (it is found anyway).
+  const InkMasks c = run(make_gbuffer(kW, kH, depth_step(1, 2, true), normal_step(90, true)),
+                         ink_only({EdgeType::Crease}));
+  expect_none(lines_of(c, EdgeType::Crease));
 }
 
-// Depth step along x and 90 deg normal step along y: two crossing lines; on the crossing the
-// silhouette wins, and no pixel carries two types.
+// Depth step along x (line at x = 7) and 90 deg normal step along y (rows 4 and 5): the crease
+// runs where the footprint (1 px) holds no jump pixel, |x - 7| > 1; no pixel carries two types.
 TEST(InkPriority, OneTypePerPixel) {
   InkParams p = ink_only({EdgeType::Silhouette, EdgeType::Crease});
   p.crease_span_px = 1;
   const InkMasks m = run(make_gbuffer(kW, kH, depth_step(1, 2, true), normal_step(90, false)), p);
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW; ++x) {
-      const bool sil = x == 7, cre = (y == 4 || y == 5) && !sil;
+      const bool sil = x == 7, cre = (y == 4 || y == 5) && std::abs(x - 7) > 1;
       EXPECT_EQ(lines_of(m, EdgeType::Silhouette).at(x, y), sil ? 1.f : 0.f) << x << "," << y;
       EXPECT_EQ(lines_of(m, EdgeType::Crease).at(x, y), cre ? 1.f : 0.f) << x << "," << y;
     }
+}
+
+// A 90 deg turn where two objects meet without a depth jump (0.1 % apart: a contact): the
+// object line, never a crease; with ids off (nothing tells the objects apart) it is a crease.
+TEST(InkPriority, ATurnWhereTwoObjectsMeetIsTheirLine) {
+  for (bool along_x : {true, false}) {
+    SCOPED_TRACE(along_x ? "along x" : "along y");
+    GBuffer gb = make_gbuffer(kW, kH, depth_step(1.0, 1.001, along_x), normal_step(90, along_x));
+    gb.planes[inkwell::gbuffer::kObjectId] = id_step(1.f, 2.f, along_x);
+    InkParams p = ink_only({EdgeType::Silhouette, EdgeType::Crease, EdgeType::Object});
+    p.crease_span_px = 1;
+    const InkMasks m = run(gb, p);
+    const int mid = along_x ? kW / 2 : kH / 2;
+    expect_none(lines_of(m, EdgeType::Crease));
+    expect_band(lines_of(m, EdgeType::Object), along_x, mid - 1, mid - 1);
+    p.ids = false;
+    const InkMasks no_ids = run(gb, p);
+    expect_band(lines_of(no_ids, EdgeType::Crease), along_x, mid - 1, mid);
+    EXPECT_TRUE(lines_of(no_ids, EdgeType::Object).empty());
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -454,6 +478,27 @@ TEST(InkIds, MaterialAndObjectChangesMarkTheNearerPixel) {
         expect_band(lines_of(m, type), along_x, nearer, nearer);
         expect_none(lines_of(m, EdgeType::Silhouette));
       }
+}
+
+// Material and object both change at one step: two objects meet, so the line is the object's
+// (a material boundary is a change inside one object); a material change inside one object
+// beside it stays a material line.
+TEST(InkIds, AMaterialChangeWhereObjectsMeetIsTheObjectLine) {
+  GBuffer gb = make_gbuffer(kW, kH, depth_step(1.0, 1.001, true), {});
+  gb.planes[inkwell::gbuffer::kObjectId] = id_step(1.f, 2.f, true);
+  PlaneF material = id_step(1.f, 2.f, true);
+  for (int x = 0; x < kW; ++x) material.at(x, kH - 1) = material.at(x, kH - 2) = 3.f;  // a painted strip, both objects
+  gb.planes[inkwell::gbuffer::kMaterialId] = material;
+  const InkMasks m = run(gb, ink_only({EdgeType::Material, EdgeType::Object}));
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      // Material: the strip's upper edge (row kH - 3 is nearer: depth ties mark the first pixel),
+      // except beside the object step (columns 7 and 8). Object: column 7, every row.
+      const bool obj = x == 7;
+      const bool mat = y == kH - 3 && x != 7 && x != 8;
+      EXPECT_EQ(lines_of(m, EdgeType::Object).at(x, y), obj ? 1.f : 0.f) << x << "," << y;
+      EXPECT_EQ(lines_of(m, EdgeType::Material).at(x, y), mat ? 1.f : 0.f) << x << "," << y;
+    }
 }
 
 // An id change is ignored where either pixel is background (the background ring is silhouette).
@@ -618,27 +663,58 @@ TEST(InkFormat, Float32MatchesTheDoubleReferenceOnASmoothScene) {
                                                    p.crease_deg);
   const auto creases = inkwell::test::crease_lines_ref(*gb.find("normal"), gb.valid, p.kernel, p.crease_span_px,
                                                        p.crease_deg);
-  // Independent silhouette: background ring or reference depth jump.
-  size_t checked = 0, sil = 0, cre = 0;
-  for (int y = 0; y < gb.height; ++y)
-    for (int x = 0; x < gb.width; ++x) {
-      const size_t i = static_cast<size_t>(y) * gb.width + x;
+  const int w = gb.width, h = gb.height;
+  // Independent silhouette: background ring or reference depth jump; undecided where the
+  // reference jump is borderline.
+  std::vector<char> want_sil(static_cast<size_t>(w) * h, 0), undecided(want_sil.size(), 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t i = static_cast<size_t>(y) * w + x;
       bool ring = false;
       for (int j = -1; j <= 1; ++j)
         for (int k = -1; k <= 1; ++k) {
           const int sx = x + k, sy = y + j;
-          if (sx >= 0 && sy >= 0 && sx < gb.width && sy < gb.height && !gb.valid.at(sx, sy)) ring = true;
+          if (sx >= 0 && sy >= 0 && sx < w && sy < h && !gb.valid.at(sx, sy)) ring = true;
         }
       ring = ring && gb.valid.at(x, y);
-      if (!ring && borderline[i]) continue;
-      const bool want_sil = ring || jumps[i] > 0;
-      EXPECT_EQ(lines_of(m, EdgeType::Silhouette).data[i], want_sil ? 1.f : 0.f) << x << "," << y;
-      if (!want_sil && std::abs(cr[i]) > 1e-4) {
-        EXPECT_EQ(lines_of(m, EdgeType::Crease).data[i], creases[i]) << x << "," << y;
+      undecided[i] = !ring && borderline[i];
+      want_sil[i] = ring || jumps[i] > 0;
+    }
+  // A crease stays off every silhouette pixel within the footprint (kernel radius x span).
+  const int clear = inkwell::filters::kernel_weights(p.kernel).radius() * p.crease_span_px;
+  auto within_clear = [&](int x, int y, const std::vector<char>& of) {
+    for (int j = -clear; j <= clear; ++j)
+      for (int k = -clear; k <= clear; ++k) {
+        const int sx = x + k, sy = y + j;
+        if (sx >= 0 && sy >= 0 && sx < w && sy < h && of[static_cast<size_t>(sy) * w + sx]) return true;
+      }
+    return false;
+  };
+  // ... and off the places where two objects meet (a valid 4-neighbour of another object).
+  const PlaneF& object = *gb.find("object_id");
+  auto beside_other_object = [&](int x, int y) {
+    const int dx[4] = {-1, 1, 0, 0}, dy[4] = {0, 0, -1, 1};
+    for (int n = 0; n < 4; ++n) {
+      const int sx = x + dx[n], sy = y + dy[n];
+      if (sx >= 0 && sy >= 0 && sx < w && sy < h && gb.valid.at(sx, sy) && object.at(sx, sy) != object.at(x, y))
+        return true;
+    }
+    return false;
+  };
+  size_t checked = 0, sil = 0, cre = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t i = static_cast<size_t>(y) * w + x;
+      if (undecided[i]) continue;
+      EXPECT_EQ(lines_of(m, EdgeType::Silhouette).data[i], want_sil[i] ? 1.f : 0.f) << x << "," << y;
+      const bool crease_decided = !want_sil[i] && std::abs(cr[i]) > 1e-4 && !within_clear(x, y, undecided);
+      const bool want_crease = creases[i] > 0 && !within_clear(x, y, want_sil) && !beside_other_object(x, y);
+      if (crease_decided) {
+        EXPECT_EQ(lines_of(m, EdgeType::Crease).data[i], want_crease ? 1.f : 0.f) << x << "," << y;
       }
       ++checked;
-      sil += want_sil;
-      cre += !want_sil && creases[i] > 0;
+      sil += want_sil[i];
+      cre += crease_decided && want_crease;
     }
   EXPECT_GT(checked, gb.valid.pixel_count() * 99 / 100);
   EXPECT_GT(sil, 100u);

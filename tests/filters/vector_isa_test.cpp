@@ -132,6 +132,8 @@ TEST_F(VectorIsaTest, SameErrorsOnNonFiniteInput) {
       EXPECT_EQ(base_msg, wide_msg) << inkwell::filters::to_string(isa);
     }
   }
+  // Creases read depth too (they stay off its jumps): with depth fine, the normal's error shows.
+  gb.planes[inkwell::gbuffer::kDepth].at(40, 9) = gb.planes[inkwell::gbuffer::kDepth].at(39, 9);
   std::string crease_msg;
   run_with(VectorIsa::Baseline, gb, crease_only, crease_msg);
   EXPECT_NE(crease_msg.find("normal"), std::string::npos) << crease_msg;

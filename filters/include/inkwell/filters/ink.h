@@ -52,6 +52,7 @@ struct InkParams {
   bool crease = true;
   bool material = true;
   bool object = true;
+  bool ids = true;  // false: no id plane is read (the lecture's normal + depth only)
   float depth_rel = 0.01f;  // Accuracy: lower finds smaller jumps, and noise
   float crease_deg = 60.f;
   int crease_span_px = 2;

@@ -22,13 +22,21 @@ struct InkInputs {
 /// The decisions of plan_ink.
 struct InkPlan {
   bool runs[kEdgeTypeCount] = {};  // type t is computed: on, and what it needs is there
-  bool depth_jumps = false;        // silhouette or border on: the depth jumps are found (a border is a split silhouette)
+  // The depth jumps are found: for silhouette or border (a border is a split silhouette), and for
+  // crease where depth is given (creases stay off jumps).
+  bool depth_jumps = false;
   bool depth_orders = false;       // depth orders the pixels of an id pair and scales widths
   bool scaled_width = false;       // width_ref_depth > 0 and depth present
   int stroke_radius = 1;           // px: no styled pixel lies farther from its line pixel
   std::vector<std::string> notes;  // why an asked-for type does not run, in a fixed order
   bool run(EdgeType t) const { return runs[static_cast<int>(t)]; }
 };
+
+/// With p.ids, the object id is read when present: for object lines, to tell borders from
+/// silhouettes, and to keep creases and material lines off the places two objects meet; the
+/// material id for material lines. O(1).
+bool reads_object_id(const InkParams& p);
+bool reads_material_id(const InkParams& p);
 
 /// The plan for params p on inputs in. O(1).
 InkPlan plan_ink(const InkParams& p, const InkInputs& in);
