@@ -1,8 +1,10 @@
 // render_silhouettes: a mesh scene's lines by any of the lecture's silhouette methods
 // (gl::render_silhouettes; `method` selects), as a graph source. Gives the ink as an image in
 // the Gooch convention (silhouettes and borders in line_color, black; creases in crease_color,
-// white; a pixel that is both is a silhouette) and the coverage masks, so it goes over a
-// render_toon image with `over`. Needs OpenGL: without it, an Input error naming the node.
+// white; material boundaries in material_color, black; a pixel takes one class: silhouette,
+// crease, material) and the coverage masks, so it goes over a render_toon image with `over`.
+// Its params are SilhouetteParams' whole table. Needs OpenGL: without it, an Input error
+// naming the node.
 #include "ink_backend.h"
 #include "node_helpers.h"
 #include "scene_source.h"
@@ -20,14 +22,8 @@ namespace {
 
 using namespace detail;
 
-const gbuffer::FieldTable<toon::SilhouetteParams>& silhouette_node_fields() {
-  static const auto table =
-      gbuffer::pick_fields(toon::silhouette_fields(), {"method", "width_px", "crease_deg", "creases", "surface_angle"});
-  return table;
-}
-
 Status silhouette_params(const ParamSet& p, toon::SilhouetteParams& out) {
-  const toon::SilhouetteParams s = fill_params(p, silhouette_node_fields());
+  const toon::SilhouetteParams s = fill_params(p, toon::silhouette_fields());
   INKWELL_TRY(toon::validate(s));
   out = s;
   return {};
@@ -46,12 +42,16 @@ Status run_render_silhouettes(NodeContext& ctx) {
   INKWELL_TRY(load_scene_source(ctx, loaded, camera));
   gl::SilhouetteResult res;
   INKWELL_TRY(gl::render_silhouettes(**context, loaded, camera, sp, res).with_context(file));
-  const std::vector<double> line = p.color("line_color"), crease = p.color("crease_color");
+  const std::vector<double> line = p.color("line_color"), crease = p.color("crease_color"),
+                            material = p.color("material_color");
   PlaneF image(camera.width, camera.height, 4), coverage(camera.width, camera.height, 1);
   for (size_t i = 0; i < res.lines.data.size(); ++i) {
-    const float l = res.lines.data[i], c = std::min(res.creases.data[i], 1.f - l);  // disjoint by contract
-    for (int k = 0; k < 3; ++k) image.data[i * 4 + k] = static_cast<float>(l * line[k] + c * crease[k]);
-    image.data[i * 4 + 3] = coverage.data[i] = l + c;
+    // Disjoint by contract (the min keeps the sum <= 1 whatever happens).
+    const float l = res.lines.data[i], c = std::min(res.creases.data[i], 1.f - l),
+                m = std::min(res.materials.data[i], 1.f - l - c);
+    for (int k = 0; k < 3; ++k)
+      image.data[i * 4 + k] = static_cast<float>(l * line[k] + c * crease[k] + m * material[k]);
+    image.data[i * 4 + 3] = coverage.data[i] = l + c + m;
   }
   ctx.notes.push_back("render_silhouettes: " + file + " (" + std::to_string(camera.width) + "x" +
                       std::to_string(camera.height) + ", camera " + camera.source + ", " + (*context)->renderer() + ")");
@@ -60,6 +60,7 @@ Status run_render_silhouettes(NodeContext& ctx) {
   ctx.outputs["coverage"] = Value::of_mask(std::move(coverage));
   ctx.outputs["lines"] = Value::of_mask(std::move(res.lines));
   ctx.outputs["creases"] = Value::of_mask(std::move(res.creases));
+  ctx.outputs["materials"] = Value::of_mask(std::move(res.materials));
   return {};
 #else
   (void)ctx;
@@ -73,18 +74,23 @@ Status run_render_silhouettes(NodeContext& ctx) {
 void add_silhouette_nodes(std::map<std::string, NodeType>& types) {
   NodeType t;
   t.name = "render_silhouettes";
-  t.doc = "Draws a mesh scene's silhouettes, borders and creases on the GPU by one of the lecture's methods "
-          "(surface_angle, backface_bias, shell, edge_expansion, image_space, explicit_edges).";
-  t.outputs = {{"image", ValueType::Image, "the ink, premultiplied: lines in line_color, creases in crease_color"},
-               {"coverage", ValueType::Mask, "lines + creases"},
+  t.doc = "Draws a mesh scene's silhouettes, borders, creases and material boundaries on the GPU by one of the "
+          "lecture's methods (surface_angle, backface_bias, shell, edge_expansion, image_space, explicit_edges).";
+  t.outputs = {{"image", ValueType::Image,
+                "the ink, premultiplied: lines in line_color, creases in crease_color, materials in material_color"},
+               {"coverage", ValueType::Mask, "lines + creases + materials"},
                {"lines", ValueType::Mask, "silhouettes and borders"},
-               {"creases", ValueType::Mask, "creases that are not silhouettes (explicit_edges, image_space)"}};
+               {"creases", ValueType::Mask, "creases that are not silhouettes (explicit_edges, image_space)"},
+               {"materials", ValueType::Mask,
+                "material boundaries that are neither silhouettes nor creases (explicit_edges, image_space)"}};
   t.params = scene_source_params();
   t.scene_source = true;
-  append_params(t.params, param_specs(silhouette_node_fields()));
+  append_params(t.params, param_specs(toon::silhouette_fields()));
   append_params(t.params,
                 {color_param("line_color", {0, 0, 0}, "silhouettes and borders, scene-linear RGB (Gooch: black)"),
-                 color_param("crease_color", {1, 1, 1}, "creases, scene-linear RGB (Gooch: white)")});
+                 color_param("crease_color", {1, 1, 1}, "creases, scene-linear RGB (Gooch: white)"),
+                 color_param("material_color", {0, 0, 0},
+                             "material boundaries, scene-linear RGB (black, as borders)")});
   t.validate = [](const ParamSet& p) {
     INKWELL_TRY(check_scene_size(p));
     toon::SilhouetteParams s;

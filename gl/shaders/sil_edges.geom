@@ -2,8 +2,9 @@
 // Explicit edges: classify one edge and expand it into a screen-space quad u_half_width pixels
 // to each side (and past each end, so that consecutive edges join without notches).
 // Silhouette: the two faces disagree on facing. N.(eye - p) is constant over a face's plane,
-// so testing at one end is exact under perspective. Border: always a silhouette. A silhouette
-// that is also a crease stays a silhouette (Gooch: black wins over white).
+// so testing at one end is exact under perspective. Border: always a silhouette. Material
+// boundary: always drawn, like a border, in its own class. One class per edge, in the ink's
+// priority (filters/ink.h): silhouette, then crease, then material (Gooch: black wins over white).
 layout(lines) in;
 layout(triangle_strip, max_vertices = 4) out;
 
@@ -18,8 +19,9 @@ uniform float u_half_width; // pixels
 uniform float u_near;       // the projection's near plane, view units
 uniform float u_bias;       // window depth * (1 + u_bias): toward the camera
 uniform int u_creases;      // 0: creases are not drawn
+uniform int u_materials;    // 0: material boundaries are not drawn
 
-flat out vec2 f_class;  // (silhouette, crease)
+flat out vec3 f_class;  // (silhouette, crease, material)
 
 void emit(vec4 c, vec2 offset_px) {
   float wd = min((c.z / c.w * 0.5 + 0.5) * (1.0 + u_bias), 1.0);
@@ -35,9 +37,10 @@ void main() {
   bool crease = (flags & 2u) != 0u && u_creases != 0;
   bool facing0 = dot(g_n0[0], -p0) > 0.0;
   bool facing1 = dot(g_n1[0], -p0) > 0.0;
+  bool material = (flags & 4u) != 0u && u_materials != 0;
   bool silhouette = border || facing0 != facing1;
-  if (!silhouette && !crease) return;
-  f_class = silhouette ? vec2(1.0, 0.0) : vec2(0.0, 1.0);
+  if (!silhouette && !crease && !material) return;
+  f_class = silhouette ? vec3(1.0, 0.0, 0.0) : crease ? vec3(0.0, 1.0, 0.0) : vec3(0.0, 0.0, 1.0);
 
   // Clip to the near plane in view space first: a screen-space offset of an end behind the
   // eye (w <= 0) would flip the quad.

@@ -1,8 +1,8 @@
 // render_silhouettes: silhouette_pass_geometry.cpp's vertex arrays drawn by sil_faces.* (depth
 // pre-pass, biased back faces, pushed shell, the edge-expansion hull) and sil_edges.* (explicit
 // edges, expanded in a geometry shader) into one RGBA8 target (r = silhouettes + borders,
-// g = creases) over a reversed float depth buffer. SurfaceAngle and ImageSpace go to
-// silhouette_pass_image.cpp.
+// g = creases, b = material boundaries) over a reversed float depth buffer. SurfaceAngle and
+// ImageSpace go to silhouette_pass_image.cpp.
 #include "gl_api.h"
 #include "gl_objects.h"
 #include "gbuffer_pass_internal.h"
@@ -36,7 +36,8 @@ constexpr const char* kName = "render_silhouettes";
 using detail::depth_near;
 using detail::reversed_projection;
 
-constexpr detail::TargetFormat kCoverage = detail::kRgba8;  // r = silhouettes + borders, g = creases
+// r = silhouettes + borders, g = creases, b = material boundaries
+constexpr detail::TargetFormat kCoverage = detail::kRgba8;
 
 struct Programs {
   GLuint faces = 0, edges = 0;
@@ -111,6 +112,7 @@ Status draw(detail::MeshPass& pass, const detail::SilhouettePassCache& cache, co
       gl.Uniform1f(loc("u_near"), static_cast<float>(n));
       gl.Uniform1f(loc("u_bias"), p.line_depth_bias);
       gl.Uniform1i(loc("u_creases"), p.creases ? 1 : 0);
+      gl.Uniform1i(loc("u_materials"), p.materials ? 1 : 0);
       gl.BindVertexArray(cache.edge_vao);
       gl.DrawArrays(GL_LINES, 0, edges);
     }
@@ -173,10 +175,13 @@ Status render_silhouettes(Context& ctx, const scene::Scene& scene, const gbuffer
     SilhouetteResult res;
     res.lines = PlaneF(camera.width, camera.height, 1);
     res.creases = PlaneF(camera.width, camera.height, 1);
+    res.materials = PlaneF(camera.width, camera.height, 1);
     for (size_t i = 0; i < res.lines.data.size(); ++i) {
-      const bool sil = rgba[i * 4] >= 128;
+      // Per pixel too, one class in the edges' priority: silhouette, crease, material.
+      const bool sil = rgba[i * 4] >= 128, crease = !sil && rgba[i * 4 + 1] >= 128;
       res.lines.data[i] = sil ? 1.f : 0.f;
-      res.creases.data[i] = !sil && rgba[i * 4 + 1] >= 128 ? 1.f : 0.f;  // silhouette ink wins per pixel too
+      res.creases.data[i] = crease ? 1.f : 0.f;
+      res.materials.data[i] = !sil && !crease && rgba[i * 4 + 2] >= 128 ? 1.f : 0.f;
     }
     t.readback_ms = ms_since(t0);
     res.notes = std::move(g.notes);

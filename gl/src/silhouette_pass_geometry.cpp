@@ -72,6 +72,7 @@ Status flatten(const scene::MeshInstance& inst, size_t index, const gbuffer::Cam
     std::uint32_t flags = 0;
     if (e.flags & toon::kEdgeBorder) flags |= kSilBorder;
     if (e.flags & (toon::kEdgeCrease | toon::kEdgeNonManifold | toon::kEdgeFlipped)) flags |= kSilCrease;
+    if (e.flags & toon::kEdgeMaterial) flags |= kSilMaterial;
     for (const Vec3* p : {&p0, &p1}) {
       SilEdgeVertex ev{};
       put(ev.position, *p);

@@ -37,6 +37,7 @@ Status by_surface_angle(Context& ctx, const scene::Scene& scene, const gbuffer::
   SilhouetteResult r;
   r.lines = PlaneF(camera.width, camera.height, 1);
   r.creases = PlaneF(camera.width, camera.height, 1);
+  r.materials = PlaneF(camera.width, camera.height, 1);
   for (size_t i = 0; i < r.lines.data.size(); ++i) r.lines.data[i] = res.color.data[i * 4] > 0.5f ? 1.f : 0.f;
   r.notes = std::move(res.gbuffer.notes);
   r.notes.push_back(std::string(kName) + ": surface_angle, |V.N| < " + std::to_string(p.surface_angle) +
@@ -63,6 +64,7 @@ Status by_image_space(Context& ctx, const scene::Scene& scene, const gbuffer::Ca
   SilhouetteResult r;
   r.lines = PlaneF(camera.width, camera.height, 1);
   r.creases = PlaneF(camera.width, camera.height, 1);
+  r.materials = PlaneF(camera.width, camera.height, 1);
   auto merge = [](PlaneF& into, const PlaneF& from) {
     if (from.data.size() != into.data.size()) return;  // type off: empty
     for (size_t i = 0; i < into.data.size(); ++i) into.data[i] = std::max(into.data[i], from.data[i]);
@@ -70,10 +72,13 @@ Status by_image_space(Context& ctx, const scene::Scene& scene, const gbuffer::Ca
   using filters::EdgeType;
   for (EdgeType e : {EdgeType::Silhouette, EdgeType::Border, EdgeType::Object})
     merge(r.lines, masks.styled[static_cast<int>(e)]);
-  for (EdgeType e : {EdgeType::Crease, EdgeType::Material}) merge(r.creases, masks.styled[static_cast<int>(e)]);
-  // Gooch convention, as the explicit edges: where a silhouette inks a pixel it wins.
-  for (size_t i = 0; i < r.creases.data.size(); ++i)
+  merge(r.creases, masks.styled[static_cast<int>(EdgeType::Crease)]);
+  merge(r.materials, masks.styled[static_cast<int>(EdgeType::Material)]);
+  // As the explicit edges: silhouette, then crease, then material take a pixel's coverage.
+  for (size_t i = 0; i < r.creases.data.size(); ++i) {
     r.creases.data[i] = std::min(r.creases.data[i], 1.f - r.lines.data[i]);
+    r.materials.data[i] = std::max(0.f, std::min(r.materials.data[i], 1.f - r.lines.data[i] - r.creases.data[i]));
+  }
   r.notes = std::move(gb.notes);
   for (auto& n : masks.notes) r.notes.push_back(std::move(n));
   r.notes.push_back(std::string(kName) + ": image_space, filters::detect_ink on the pass's float32 G-buffer");

@@ -38,6 +38,7 @@ static_assert(sizeof(SilEdgeVertex) == 40, "uploaded as a packed 40-byte record"
 
 constexpr std::uint32_t kSilBorder = 1;  ///< one usable face: always drawn as a silhouette
 constexpr std::uint32_t kSilCrease = 2;  ///< crease, non-manifold or winding flip (classify_edges)
+constexpr std::uint32_t kSilMaterial = 4;  ///< faces of different material ids: always drawn, like a border
 
 struct SilGeometry {
   std::vector<SilTriVertex> triangles;  ///< 3 per triangle: the scene's, then (EdgeExpansion) the hull's

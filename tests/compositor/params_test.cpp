@@ -4,6 +4,7 @@
 #include <inkwell/fur/fur_pass_params.h>
 #include <inkwell/gbuffer/gbuffer.h>
 #include <inkwell/toon/shading.h>
+#include <inkwell/toon/silhouette_params.h>
 
 #include <gtest/gtest.h>
 
@@ -115,6 +116,11 @@ TEST(NodeParams, DefaultsAndRangesAreTheStructsOwn) {
   EXPECT_EQ(spec_of("render_toon", "shading").choices, (std::vector<std::string>{"cel", "gooch"}));
   EXPECT_EQ(std::get<std::string>(spec_of("render_silhouettes", "method").default_value), "explicit_edges");
   EXPECT_EQ(spec_of("render_silhouettes", "method").choices.size(), 6u);
+  // The node exposes every field of the library's table, so none of its params is out of reach.
+  for (const auto& f : toon::silhouette_fields()) spec_of("render_silhouettes", f.key);
+  EXPECT_EQ(std::get<double>(spec_of("render_silhouettes", "offset_units").default_value),
+            double(toon::SilhouetteParams{}.offset_units));
+  EXPECT_EQ(spec_of("render_silhouettes", "format").choices, (std::vector<std::string>{"float32", "rgba16", "rgba8"}));
   EXPECT_EQ(std::get<double>(spec_of("gooch_shade", "shininess").default_value), double(toon::GoochParams{}.shininess));
   EXPECT_EQ(spec_of("cel_shade", "light").max, 65504);
   EXPECT_EQ(spec_of("render_gbuffer", "format").choices, (std::vector<std::string>{"float32", "rgba16", "rgba8"}));

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -50,6 +51,14 @@ inline bool ink_near(const PlaneF& p, int x, int y, int r) {
     for (int xx = x - r; xx <= x + r; ++xx)
       if (xx >= 0 && yy >= 0 && xx < p.width && yy < p.height && p.at(xx, yy) > 0.5f) return true;
   return false;
+}
+
+/// Every line the result holds (lines, creases, materials): what Freestyle's line set draws.
+inline PlaneF all_ink(const gl::SilhouetteResult& r) {
+  PlaneF ink = r.lines;
+  for (size_t i = 0; i < ink.data.size(); ++i)
+    ink.data[i] = std::max({ink.data[i], r.creases.data[i], r.materials.data[i]});
+  return ink;
 }
 
 inline gl::SilhouetteResult render(const scene::Scene& s, const gbuffer::Camera& cam,

@@ -1,7 +1,7 @@
 // Golden: every public scene (../shared/data/scenes/*/scene.json with freestyle.png) through each
 // method, scored against Blender Freestyle with filters::score_lines (ink_score.py's F1, 2 px).
-// Every method is scored on lines + creases (what Freestyle draws by default); only
-// explicit_edges and image_space draw creases. Floors: see floor_of.
+// Every method is scored on lines + creases + materials (what Freestyle draws by default); only
+// explicit_edges and image_space draw creases and materials. Floors: see kMeasured.
 #include <inkwell/filters/line_score.h>
 #include <inkwell/gbuffer/image_read.h>
 #include <inkwell/gl/silhouette_pass.h>
@@ -12,7 +12,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <inkwell/test/shared_data.h>
@@ -24,22 +26,41 @@ using M = gl::SilhouetteMethod;
 
 namespace {
 
-// Loose floor on every scene's F1, per method. Measured on llvmpipe (Mesa 22.3, width 2 px):
-// explicit_edges 0.86 (mechanical: Freestyle also draws material boundaries and the chamfers'
-// 135 deg edges, which are no creases at 60 deg) to 0.999; image_space 0.969-1.000;
-// backface_bias 0.28, shell and edge_expansion 0.36 on `open` (the methods ink every visible
-// inner back face of an uncapped cylinder: their known flaw), 0.64-0.98 elsewhere;
-// surface_angle 0.085 (open) to 0.72 (far): it inks bands of varying width and whole grazing
-// faces, the lecture's warning. The floors sit under the lowest so that another driver's
-// rasterisation does not trip them, while a broken facing test, depth test or y flip (F1 near
-// 0) does; surface_angle's 0.04 only catches "no ink at all" or ink in the wrong place.
-double floor_of(M m) {
-  switch (m) {
-    case M::ExplicitEdges: return 0.75;
-    case M::ImageSpace: return 0.85;
-    case M::SurfaceAngle: return 0.04;
-    default: return 0.18;
-  }
+constexpr M kMethods[] = {M::SurfaceAngle, M::BackfaceBias, M::Shell,
+                          M::EdgeExpansion, M::ImageSpace, M::ExplicitEdges};
+
+// F1 per scene, in kMethods' order, measured on llvmpipe (LLVM 15.0.6, Mesa 22.3.6) with the
+// default params (width 2 px). A floor sits kMargin under each: another rasteriser (softpipe)
+// moves a few pixels, while a lost line type (explicit_edges on mechanical without its material
+// boundaries: 0.858) or a broken facing, depth test or y flip drops F1 by more. The lows are the
+// methods' own flaws, not bugs: surface_angle inks bands of varying width and whole grazing
+// faces (open 0.085); backface_bias, shell and edge_expansion ink every visible inner back face
+// of an uncapped cylinder (open 0.28-0.36) and draw no creases (mechanical 0.64-0.67).
+struct Measured {
+  const char* scene;
+  double f1[std::size(kMethods)];
+};
+constexpr Measured kMeasured[] = {
+    {"bunny", {0.304, 0.911, 0.977, 0.973, 0.976, 0.999}},
+    {"far", {0.724, 0.917, 0.933, 0.935, 0.969, 0.982}},
+    {"mechanical", {0.142, 0.640, 0.673, 0.641, 1.000, 1.000}},
+    {"open", {0.085, 0.281, 0.363, 0.362, 0.998, 0.999}},
+    {"suzanne_trio", {0.448, 0.854, 0.895, 0.895, 0.979, 0.988}},
+    {"suzanne_trio_1080p", {0.405, 0.872, 0.898, 0.900, 0.971, 0.990}},
+};
+constexpr double kMargin = 0.03;
+
+// The scene's floors, or nullptr for a scene nobody measured (the test then fails naming it).
+const Measured* measured(const std::string& scene) {
+  for (const Measured& m : kMeasured)
+    if (scene == m.scene) return &m;
+  return nullptr;
+}
+
+double score(const inkwell::PlaneF& ink, const inkwell::PlaneF& ref) {
+  inkwell::filters::LineScore sc;
+  EXPECT_TRUE(inkwell::filters::score_lines(ink, ref, sc).ok());
+  return sc.f1;
 }
 
 }  // namespace
@@ -55,26 +76,54 @@ TEST(SilhouetteGolden, PublicScenesVsFreestyle) {
   gl::Context* ctx = inkwell::test::test_context();
   ASSERT_NE(ctx, nullptr);
   for (const std::string& d : dirs) {
+    const std::string name = std::filesystem::path(d).filename().string();
+    const Measured* floors = measured(name);
+    EXPECT_NE(floors, nullptr) << name << ": no measured F1 in kMeasured";
     auto s = scene::load_scene(d + "/scene.json");
     ASSERT_TRUE(s.ok()) << s.status().message();
     ASSERT_TRUE(s->camera.has_value()) << d;
     auto ref = inkwell::gbuffer::read_line_image(d + "/freestyle.png");
     ASSERT_TRUE(ref.ok()) << ref.status().message();
-    for (M m : {M::SurfaceAngle, M::BackfaceBias, M::Shell, M::EdgeExpansion, M::ImageSpace, M::ExplicitEdges}) {
+    for (size_t k = 0; k < std::size(kMethods); ++k) {
       gl::SilhouetteParams p;
-      p.method = m;
+      p.method = kMethods[k];
       gl::SilhouetteResult r;
       const inkwell::Status st = gl::render_silhouettes(*ctx, *s, *s->camera, p, r);
       ASSERT_TRUE(st.ok()) << st.message();
-      inkwell::PlaneF ink = r.lines;
-      for (size_t i = 0; i < ink.data.size(); ++i) ink.data[i] = std::max(ink.data[i], r.creases.data[i]);
       inkwell::filters::LineScore sc;
-      ASSERT_TRUE(inkwell::filters::score_lines(ink, *ref, sc).ok());
-      const std::string name = std::filesystem::path(d).filename().string();
-      std::printf("[golden] %-20s %-15s F1 %.3f  P %.3f  R %.3f\n", name.c_str(), gl::to_string(m), sc.f1,
+      ASSERT_TRUE(inkwell::filters::score_lines(inkwell::test::all_ink(r), *ref, sc).ok());
+      std::printf("[golden] %-20s %-15s F1 %.3f  P %.3f  R %.3f\n", name.c_str(), gl::to_string(p.method), sc.f1,
                   sc.precision, sc.recall);
-      EXPECT_GE(sc.f1, floor_of(m)) << name << " " << gl::to_string(m);
+      if (floors) {
+        EXPECT_GE(sc.f1, floors->f1[k] - kMargin) << name << " " << gl::to_string(p.method);
+      }
     }
+  }
+}
+
+// The material boundaries alone against Freestyle's Material Boundary line set, on the one scene
+// that has any (mechanical's painted panel; the other scenes' freestyle_material.png is empty).
+// Measured on llvmpipe (LLVM 15.0.6, Mesa 22.3.6): explicit_edges 0.920, image_space 0.919.
+TEST(SilhouetteGolden, MechanicalMaterialsVsFreestyleMaterial) {
+  INKWELL_REQUIRE_SHARED(root, "scenes");
+  const std::string d = root + "/mechanical";
+  auto s = scene::load_scene(d + "/scene.json");
+  auto ref = inkwell::gbuffer::read_line_image(d + "/freestyle_material.png");
+  ASSERT_TRUE(s.ok() && ref.ok() && s->camera.has_value()) << d;
+  gl::Context* ctx = inkwell::test::test_context();
+  ASSERT_NE(ctx, nullptr);
+  for (const auto& [m, floor] : {std::pair{M::ExplicitEdges, 0.89}, std::pair{M::ImageSpace, 0.89}}) {
+    gl::SilhouetteParams p;
+    p.method = m;
+    gl::SilhouetteResult r;
+    ASSERT_TRUE(gl::render_silhouettes(*ctx, *s, *s->camera, p, r).ok());
+    const double f1 = score(r.materials, *ref);
+    std::printf("[materials] mechanical %-15s F1 %.3f  ink %zu px\n", gl::to_string(m), f1,
+                inkwell::test::inked(r.materials));
+    EXPECT_GE(f1, floor) << gl::to_string(m);
+    p.materials = false;
+    ASSERT_TRUE(gl::render_silhouettes(*ctx, *s, *s->camera, p, r).ok());
+    EXPECT_EQ(inkwell::test::inked(r.materials), 0u) << gl::to_string(m) << " with materials off";
   }
 }
 
@@ -97,8 +146,7 @@ TEST(SilhouetteGolden, LineDepthBiasSweep) {
         p.width_px = width;
         gl::SilhouetteResult r;
         ASSERT_TRUE(gl::render_silhouettes(*ctx, *s, *s->camera, p, r).ok());
-        inkwell::PlaneF ink = r.lines;
-        for (size_t i = 0; i < ink.data.size(); ++i) ink.data[i] = std::max(ink.data[i], r.creases.data[i]);
+        const inkwell::PlaneF ink = inkwell::test::all_ink(r);
         inkwell::filters::LineScore sc;
         ASSERT_TRUE(inkwell::filters::score_lines(ink, *ref, sc).ok());
         std::printf("[bias] %-14s bias %-7g F1 %.3f  P %.3f  R %.3f  ink %zu px\n", name, bias, sc.f1, sc.precision,

@@ -21,7 +21,7 @@ TEST(SilhouetteStability, EmptySceneGivesNoInk) {
   for (M m : kAll) {
     const gl::SilhouetteResult r = render(scene::Scene{}, simple_camera(), method(m));
     ASSERT_EQ(r.lines.width, 64);
-    EXPECT_EQ(inked(r.lines) + inked(r.creases), 0u);
+    EXPECT_EQ(inked(r.lines) + inked(r.creases) + inked(r.materials), 0u);
   }
 }
 
@@ -29,7 +29,7 @@ TEST(SilhouetteStability, DegenerateTrianglesNoNaN) {
   const scene::TriangleMesh m = quad_with_degenerates();
   for (M mm : kAll) {
     const gl::SilhouetteResult r = render(scene_of({m}), simple_camera(), method(mm));
-    EXPECT_EQ(non_finite(r.lines) + non_finite(r.creases), 0u);
+    EXPECT_EQ(non_finite(r.lines) + non_finite(r.creases) + non_finite(r.materials), 0u);
   }
 }
 
@@ -56,7 +56,7 @@ TEST(SilhouetteStability, NonManifoldTEdgeIsACrease) {
   m.material_id = {1, 1, 1};
   for (M mm : kAll) {
     const gl::SilhouetteResult r = render(scene_of({m}), simple_camera(64, 48, 50), method(mm));
-    EXPECT_EQ(non_finite(r.lines) + non_finite(r.creases), 0u);
+    EXPECT_EQ(non_finite(r.lines) + non_finite(r.creases) + non_finite(r.materials), 0u);
     if (mm == M::ExplicitEdges) {
       EXPECT_GT(inked(r.lines) + inked(r.creases), 0u);
     }
@@ -84,6 +84,6 @@ TEST(SilhouetteStability, EdgeExpansionFoldedAndFlippedFaces) {
   m.material_id = {1, 1};
   for (M mm : kAll) {
     const gl::SilhouetteResult r = render(scene_of({m}), simple_camera(64, 48, 50), method(mm));
-    EXPECT_EQ(non_finite(r.lines) + non_finite(r.creases), 0u) << gl::to_string(mm);
+    EXPECT_EQ(non_finite(r.lines) + non_finite(r.creases) + non_finite(r.materials), 0u) << gl::to_string(mm);
   }
 }

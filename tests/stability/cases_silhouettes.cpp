@@ -32,7 +32,7 @@ std::vector<gl::SilhouetteResult> all_methods(const scene::Scene& s, const gbuff
     gl::SilhouetteResult r;
     const Status st = gl::render_silhouettes(*ctx, s, cam, p, r);
     EXPECT_TRUE(st.ok()) << st.message();
-    for (const PlaneF* plane : {&r.lines, &r.creases}) {
+    for (const PlaneF* plane : {&r.lines, &r.creases, &r.materials}) {
       EXPECT_TRUE(plane->same_size(cam.width, cam.height) && plane->channels == 1);
       size_t bad = 0, not_binary = 0;
       for (float v : plane->data) {

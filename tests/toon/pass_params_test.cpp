@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 namespace inkwell::toon {
 namespace {
@@ -38,6 +39,22 @@ TEST(SilhouetteParams, MessagesNameFieldValueAndRange) {
   p.method = SilhouetteMethod::ImageSpace;
   p.width_px = 0.25f;  // inside the pass's range, below the ink's
   EXPECT_EQ(validate(p).message(), "SilhouetteParams (image_space): ink: width_px = 0.25 is outside [0.5, 64]");
+}
+
+// creases and materials switch the image-space ink's two types apart; format is the ink's own.
+TEST(SilhouetteParams, ImageSpaceInkTakesCreasesMaterialsAndFormat) {
+  SilhouetteParams p;
+  p.materials = false;
+  EXPECT_FALSE(image_space_ink(p).material);
+  EXPECT_TRUE(image_space_ink(p).crease);
+  p = {};
+  p.creases = false;
+  EXPECT_TRUE(image_space_ink(p).material);
+  EXPECT_FALSE(image_space_ink(p).crease);
+  p = {};
+  const auto& format = gbuffer::pick_field(silhouette_fields(), "format");
+  format.set(p, gbuffer::FieldValue{std::string("rgba8")});
+  EXPECT_EQ(image_space_ink(p).format, filters::GBufferFormat::Rgba8);
 }
 
 TEST(SilhouetteParams, MethodNamesAreTheTablesChoices) {

@@ -15,6 +15,7 @@
 
 #include <inkwell/test/cli_run.h>
 #include <inkwell/test/scratch_dir.h>
+#include <inkwell/test/shared_data.h>
 
 namespace compositor = inkwell::compositor;
 namespace gl = inkwell::gl;
@@ -75,7 +76,7 @@ TEST(RenderSilhouettesNode, MasksEqualTheLibraryCallForEveryMethod) {
   ASSERT_TRUE(ctx.ok()) << ctx.status().message();
   for (const char* m : {"surface_angle", "backface_bias", "shell", "edge_expansion", "image_space", "explicit_edges"}) {
     auto res = run_sample({"lines.width=320", "lines.height=180", std::string("lines.method=") + m},
-                          {"lines", "creases"});
+                          {"lines", "creases", "materials"});
     ASSERT_TRUE(res.ok()) << m << ": " << res.status().message();
     gl::SilhouetteParams p;
     ASSERT_TRUE(gl::parse_silhouette_method(m, p.method).ok());
@@ -83,6 +84,55 @@ TEST(RenderSilhouettesNode, MasksEqualTheLibraryCallForEveryMethod) {
     ASSERT_TRUE(gl::render_silhouettes(**ctx, *loaded, cam, p, direct).ok()) << m;
     EXPECT_EQ(res->outputs.at("lines").plane->data, direct.lines.data) << m;
     EXPECT_EQ(res->outputs.at("creases").plane->data, direct.creases.data) << m;
+    EXPECT_EQ(res->outputs.at("materials").plane->data, direct.materials.data) << m;
+  }
+}
+
+// mechanical's painted panel (steel and paint on one mesh, coplanar): its boundary comes out
+// in `materials` and in the image in material_color; `materials=false` takes it out of both.
+TEST(RenderSilhouettesNode, MaterialBoundariesHaveTheirOwnOutputAndColour) {
+  INKWELL_REQUIRE_SHARED(scene_file, "scenes/mechanical/scene.json");
+  inkwell::test::ScratchDir dir;
+  const std::string graph = dir.write("g.json", R"({
+      "nodes": {"lines": {"type": "render_silhouettes", "params": {"width": 480, "height": 270}}},
+      "outputs": {"image": "lines.image", "coverage": "lines.coverage", "lines": "lines.lines",
+                  "creases": "lines.creases", "materials": "lines.materials"}})");
+  const std::vector<double> colour = {0.25, 0.5, 0.75};
+  for (const bool on : {true, false}) {
+    compositor::CompositeRequest r;
+    r.input = scene_file;
+    r.graph_file = graph;
+    r.sets = {"lines.material_color=0.25,0.5,0.75", std::string("lines.materials=") + (on ? "true" : "false")};
+    auto g = compositor::request_graph(r);
+    ASSERT_TRUE(g.ok()) << g.status().message();
+    auto plan = compositor::compile(*g, {});
+    ASSERT_TRUE(plan.ok()) << plan.status().message();
+    auto res = compositor::run(*plan, {});
+    ASSERT_TRUE(res.ok()) << res.status().message();
+    const auto& out = res->outputs;
+    const inkwell::PlaneF &img = *out.at("image").plane, &cov = *out.at("coverage").plane;
+    const inkwell::PlaneF &lines = *out.at("lines").plane, &creases = *out.at("creases").plane,
+                          &mats = *out.at("materials").plane;
+    size_t material_px = 0, coloured_px = 0;
+    for (size_t i = 0; i < img.pixel_count(); ++i) {
+      const float l = lines.data[i], c = creases.data[i], m = mats.data[i];
+      EXPECT_EQ(cov.data[i], l + c + m);
+      EXPECT_LE(l + c + m, 1.f);
+      bool coloured = img.data[i * 4 + 3] == 1.f;
+      for (int k = 0; k < 3; ++k) coloured = coloured && img.data[i * 4 + k] == static_cast<float>(colour[k]);
+      coloured_px += coloured;
+      if (m == 1.f) {
+        ++material_px;
+        EXPECT_TRUE(coloured) << "pixel " << i;
+      }
+    }
+    if (on) {
+      EXPECT_GT(material_px, 200u);  // the panel's outline at 480x270
+      EXPECT_EQ(coloured_px, material_px);
+    } else {
+      EXPECT_EQ(material_px, 0u);
+      EXPECT_EQ(coloured_px, 0u);
+    }
   }
 }
 

@@ -15,6 +15,13 @@ const std::vector<gbuffer::FieldChoice>& method_choices() {
   return choices;
 }
 
+// The ink's own format field (its key, choices and default), said to be image_space's.
+gbuffer::Field<SilhouetteParams> image_space_format() {
+  auto f = gbuffer::nested_field(&SilhouetteParams::ink, gbuffer::pick_field(filters::ink_fields(), "format"));
+  f.doc = "image_space: the G-buffer format detect_ink sees (float32, or the packed rgba16 / rgba8)";
+  return f;
+}
+
 }  // namespace
 
 const char* to_string(SilhouetteMethod m) {
@@ -50,12 +57,14 @@ const gbuffer::FieldTable<SilhouetteParams>& silhouette_fields() {
       number_field("crease_deg", &P::crease_deg, open(0, 180), "degrees",
                    "angle between normals that counts as a crease"),
       bool_field("creases", &P::creases, "draw creases (explicit_edges, image_space)"),
+      bool_field("materials", &P::materials, "draw material boundaries (explicit_edges, image_space)"),
       number_field("surface_angle", &P::surface_angle, open(0, 1), "", "surface_angle: |V.N| below this is silhouette"),
       number_field("line_depth_bias", &P::line_depth_bias, closed(0, 0.1), "",
                    "explicit_edges: lines move toward the camera by this fraction of their depth"),
       number_field("offset_factor", &P::offset_factor, closed(0, 1000), "",
                    "backface_bias: glPolygonOffset factor, multiples of the depth slope per pixel"),
       number_field("offset_units", &P::offset_units, closed(0, 1e6), "", "backface_bias: glPolygonOffset units"),
+      image_space_format(),
   };
   return table;
 }
@@ -65,7 +74,7 @@ filters::InkParams image_space_ink(const SilhouetteParams& p) {
   ink.width_px = p.width_px;
   ink.crease_deg = p.crease_deg;
   ink.crease = ink.crease && p.creases;
-  ink.material = ink.material && p.creases;
+  ink.material = ink.material && p.materials;
   return ink;
 }
 

@@ -3,16 +3,18 @@
 //  - SurfaceAngle (class 1): |V.N| < surface_angle per fragment (the toon pass's test,
 //    gl::render_toon); inks whole flat faces seen at a grazing angle (the method's known flaw).
 //  - ImageSpace (class 3): the pass's own G-buffer (gl::render_gbuffer, float32, view normals,
-//    ids) through filters::detect_ink: silhouette/border/object edges -> lines, crease and
-//    material edges -> creases.
+//    ids) through filters::detect_ink: silhouette/border/object edges -> lines, crease edges ->
+//    creases, material edges -> materials.
 // and the object-space methods drawn here:
 //  - ExplicitEdges (class 4): every mesh edge of toon::classify_edges is a line primitive whose
 //    vertices carry both adjacent face normals; the geometry shader keeps it as a silhouette
 //    when one face faces the eye and the other away (sign of N.V, V from the vertex to the eye,
 //    perspective: exact, N.(eye - p) is the same for every p of the face's plane), as a crease
 //    when the census flagged it, and always as a border; it expands the line into a screen-space
-//    quad width_px wide (core profile has no wide lines). Gooch convention in one pass: an edge
-//    that is both silhouette and crease is a silhouette.
+//    quad width_px wide (core profile has no wide lines). Material boundaries (two faces of one
+//    mesh with different material ids) are drawn like borders, always, in their own class.
+//    Gooch convention in one pass: an edge that is both silhouette and crease is a silhouette;
+//    one that is both crease and material is a crease (the ink's priority, filters/ink.h).
 //  - BackfaceBias (class 2a, Raskar): front faces fill the depth buffer, back faces drawn in ink
 //    with glPolygonOffset toward the camera; ink where a back face won.
 //  - Shell (class 2b, inverted hull): back faces pushed out along smooth (welded, averaged)
@@ -53,6 +55,7 @@ using toon::validate;
 struct SilhouetteResult {
   PlaneF lines;    ///< 1 channel: silhouettes and borders (all methods), 1 = ink
   PlaneF creases;  ///< 1 channel: creases that are not silhouettes (ExplicitEdges, ImageSpace), else all 0
+  PlaneF materials;  ///< 1 channel: material boundaries that are neither (ExplicitEdges, ImageSpace), else all 0
   std::vector<std::string> notes;  ///< what was assumed or dropped (non-uniform scale, near clipping, ...)
 };
 

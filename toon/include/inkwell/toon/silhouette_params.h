@@ -27,9 +27,12 @@ struct SilhouetteParams {
   // Between face (ExplicitEdges) or pixel (ImageSpace: ink.crease_deg) normals.
   float crease_deg = 60;
   bool creases = true;
+  // ExplicitEdges: edges between two faces of one mesh with different material ids
+  // (toon::kEdgeMaterial), drawn like borders (always, depth-tested); ImageSpace: ink.material.
+  bool materials = true;
   float surface_angle = 0.25f;
-  // ImageSpace: the ink settings; width_px, crease_deg and creases above override its
-  // width_px, crease_deg and crease/material.
+  // ImageSpace: the ink settings; width_px, crease_deg, creases and materials above override
+  // its width_px, crease_deg, crease and material (ink.format is the node's `format`).
   filters::InkParams ink;
   // ExplicitEdges: lines are drawn at window depth * (1 + line_depth_bias), i.e. toward the
   // camera by about that fraction of their distance. The depth pre-pass triangles also get
