@@ -93,6 +93,11 @@ Status draw(detail::MeshPass& pass, const detail::SilhouettePassCache& cache, co
     // a sloped face is not hidden by that face within its width.
     gl.Enable(GL_POLYGON_OFFSET_FILL);
     gl.PolygonOffset(-(0.5f * p.width_px + 1.f), 0.f);
+  } else if (p.method == SilhouetteMethod::BackfaceBias && p.front_offset_factor > 0) {
+    // The front face's slope as well: a grazing front face moves away as far as its depth
+    // changes over front_offset_factor pixels, so the back face behind it wins over that width.
+    gl.Enable(GL_POLYGON_OFFSET_FILL);
+    gl.PolygonOffset(-p.front_offset_factor, 0.f);
   }
   faces(gl, cache, prog.faces, proj, explicit_edges ? 0 : 1, 0.f, 0, tri);
   gl.Disable(GL_POLYGON_OFFSET_FILL);

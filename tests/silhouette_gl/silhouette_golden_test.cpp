@@ -35,18 +35,18 @@ constexpr M kMethods[] = {M::SurfaceAngle, M::BackfaceBias, M::Shell,
 // boundaries: 0.858) or a broken facing, depth test or y flip drops F1 by more. The lows are the
 // methods' own flaws, not bugs: surface_angle inks bands of varying width and whole grazing
 // faces (open 0.085); backface_bias, shell and edge_expansion ink every visible inner back face
-// of an uncapped cylinder (open 0.28-0.36) and draw no creases (mechanical 0.64-0.67).
+// of an uncapped cylinder (open 0.36) and draw no creases (mechanical 0.64-0.67).
 struct Measured {
   const char* scene;
   double f1[std::size(kMethods)];
 };
 constexpr Measured kMeasured[] = {
-    {"bunny", {0.304, 0.911, 0.977, 0.973, 0.976, 0.999}},
-    {"far", {0.724, 0.917, 0.933, 0.935, 0.969, 0.982}},
-    {"mechanical", {0.142, 0.640, 0.673, 0.641, 1.000, 1.000}},
-    {"open", {0.085, 0.281, 0.363, 0.362, 0.998, 0.999}},
-    {"suzanne_trio", {0.448, 0.854, 0.895, 0.895, 0.979, 0.988}},
-    {"suzanne_trio_1080p", {0.405, 0.872, 0.898, 0.900, 0.971, 0.990}},
+    {"bunny", {0.304, 0.968, 0.977, 0.973, 0.976, 0.999}},
+    {"far", {0.724, 0.914, 0.933, 0.935, 0.969, 0.982}},
+    {"mechanical", {0.142, 0.654, 0.673, 0.641, 1.000, 1.000}},
+    {"open", {0.085, 0.364, 0.363, 0.362, 0.998, 0.999}},
+    {"suzanne_trio", {0.448, 0.910, 0.895, 0.895, 0.979, 0.988}},
+    {"suzanne_trio_1080p", {0.405, 0.892, 0.898, 0.900, 0.971, 0.990}},
 };
 constexpr double kMargin = 0.03;
 
@@ -124,6 +124,39 @@ TEST(SilhouetteGolden, MechanicalMaterialsVsFreestyleMaterial) {
     p.materials = false;
     ASSERT_TRUE(gl::render_silhouettes(*ctx, *s, *s->camera, p, r).ok());
     EXPECT_EQ(inkwell::test::inked(r.materials), 0u) << gl::to_string(m) << " with materials off";
+  }
+}
+
+// Back-face biasing by the back face's slope only (front_offset_factor 0) and by the front
+// face's slope as well, on every public scene: printed (the measurement behind the default),
+// asserting only that the default's mean F1 is no worse than the other choices'.
+TEST(SilhouetteGolden, BackfaceFrontSlopeSweep) {
+  INKWELL_REQUIRE_SHARED(root, "scenes");
+  gl::Context* ctx = inkwell::test::test_context();
+  ASSERT_NE(ctx, nullptr);
+  const float factors[] = {0.f, 1.f, 2.f, 4.f};
+  double mean[std::size(factors)] = {};
+  for (const Measured& sc : kMeasured) {
+    const std::string d = root + "/" + sc.scene;
+    auto s = scene::load_scene(d + "/scene.json");
+    auto ref = inkwell::gbuffer::read_line_image(d + "/freestyle.png");
+    ASSERT_TRUE(s.ok() && ref.ok() && s->camera.has_value()) << d;
+    for (size_t k = 0; k < std::size(factors); ++k) {
+      gl::SilhouetteParams p;
+      p.method = M::BackfaceBias;
+      p.front_offset_factor = factors[k];
+      gl::SilhouetteResult r;
+      ASSERT_TRUE(gl::render_silhouettes(*ctx, *s, *s->camera, p, r).ok());
+      const double f1 = score(inkwell::test::all_ink(r), *ref);
+      std::printf("[front] %-20s front_offset_factor %-3g F1 %.3f  ink %zu px\n", sc.scene, factors[k], f1,
+                  inkwell::test::inked(r.lines));
+      mean[k] += f1 / std::size(kMeasured);
+    }
+  }
+  for (size_t k = 0; k < std::size(factors); ++k) {
+    std::printf("[front] mean front_offset_factor %-3g F1 %.3f\n", factors[k], mean[k]);
+    if (factors[k] != gl::SilhouetteParams{}.front_offset_factor) continue;
+    for (double other : mean) EXPECT_GE(mean[k], other - 0.005);
   }
 }
 

@@ -39,6 +39,9 @@ TEST(SilhouetteParams, MessagesNameFieldValueAndRange) {
   p.method = SilhouetteMethod::ImageSpace;
   p.width_px = 0.25f;  // inside the pass's range, below the ink's
   EXPECT_EQ(validate(p).message(), "SilhouetteParams (image_space): ink: width_px = 0.25 is outside [0.5, 64]");
+  p = {};
+  p.front_offset_factor = -1;
+  EXPECT_EQ(validate(p).message(), "SilhouetteParams.front_offset_factor = -1 is outside [0, 1000]");
 }
 
 // creases and materials switch the image-space ink's two types apart; format is the ink's own.

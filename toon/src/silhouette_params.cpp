@@ -64,6 +64,8 @@ const gbuffer::FieldTable<SilhouetteParams>& silhouette_fields() {
       number_field("offset_factor", &P::offset_factor, closed(0, 1000), "",
                    "backface_bias: glPolygonOffset factor, multiples of the depth slope per pixel"),
       number_field("offset_units", &P::offset_units, closed(0, 1e6), "", "backface_bias: glPolygonOffset units"),
+      number_field("front_offset_factor", &P::front_offset_factor, closed(0, 1000), "",
+                   "backface_bias: front faces pushed away by this many depth slopes per pixel"),
       image_space_format(),
   };
   return table;

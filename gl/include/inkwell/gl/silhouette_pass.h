@@ -15,8 +15,9 @@
 //    mesh with different material ids) are drawn like borders, always, in their own class.
 //    Gooch convention in one pass: an edge that is both silhouette and crease is a silhouette;
 //    one that is both crease and material is a crease (the ink's priority, filters/ink.h).
-//  - BackfaceBias (class 2a, Raskar): front faces fill the depth buffer, back faces drawn in ink
-//    with glPolygonOffset toward the camera; ink where a back face won.
+//  - BackfaceBias (class 2a, Raskar): front faces fill the depth buffer (optionally pushed away
+//    by their own slope, front_offset_factor), back faces drawn in ink with glPolygonOffset
+//    toward the camera; ink where a back face won.
 //  - Shell (class 2b, inverted hull): back faces pushed out along smooth (welded, averaged)
 //    vertex normals by width_px converted to scene units at each vertex's depth (w * d / fy),
 //    drawn in ink behind the original front faces.

@@ -46,6 +46,12 @@ struct SilhouetteParams {
   // one unit is 2^-23 of the face's largest window depth, so 1e4 ~ 1.2e-3 of the distance.
   float offset_factor = 2;
   float offset_units = 1e4f;
+  // BackfaceBias: the front faces' depth pre-pass gets glPolygonOffset(-front_offset_factor, 0),
+  // away from the camera by their own slope, so that the line's width follows the slopes of both
+  // faces at the silhouette (the lecture's method), not only the back face's; 0 = the back face's
+  // slope only. Mean F1 over the public scenes on llvmpipe: 0.746 at 0, 0.784 at 2, 0.773 at 4
+  // (tests/silhouette_gl/silhouette_golden_test.cpp, BackfaceFrontSlopeSweep).
+  float front_offset_factor = 2;
 };
 const gbuffer::FieldTable<SilhouetteParams>& silhouette_fields();
 /// Every field in its range, and for ImageSpace the ink it runs (image_space_ink); the Usage
