@@ -2,8 +2,8 @@
 // (filters::score_lines, ink_score.py's metric, 2 px) and the time of one call, median of 5
 // after one warm-up (which builds the programs and targets), for each method side by side.
 // Time = the whole call (CPU prepare incl. the edge census, draws, readback, plane split).
-// Every method is scored on what it draws: lines + creases (only explicit_edges and image_space
-// draw creases). Columns: total, then the phases of SilhouetteTimings (medians each).
+// Every method is scored on what it draws: lines + creases + materials (only explicit_edges and
+// image_space draw creases and material boundaries). Columns: total, then the phases of SilhouetteTimings (medians each).
 // Scenes: argv[1] or INKWELL_SHARED_DATA or the path compiled in, + "/scenes/<name>"; a scene
 // whose reference is not 960x540 (suzanne_trio_1080p) is skipped: same geometry as suzanne_trio.
 // Prints figures only; nothing is asserted (STYLE.md §7).
@@ -88,7 +88,8 @@ int main(int argc, char** argv) {
         read.push_back(t.readback_ms), ink.push_back(t.ink_ms);
       }
       inkwell::PlaneF lines = r.lines;
-      for (size_t i = 0; i < lines.data.size() && ok; ++i) lines.data[i] = std::max(lines.data[i], r.creases.data[i]);
+      for (size_t i = 0; i < lines.data.size() && ok; ++i)
+        lines.data[i] = std::max({lines.data[i], r.creases.data[i], r.materials.data[i]});
       inkwell::filters::LineScore sc;
       if (!ok || !inkwell::filters::score_lines(lines, *ref, sc).ok()) {
         std::printf("%-14s %-15s error\n", name.c_str(), gl::to_string(m));
