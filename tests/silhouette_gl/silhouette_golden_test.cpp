@@ -30,12 +30,13 @@ constexpr M kMethods[] = {M::SurfaceAngle, M::BackfaceBias, M::Shell,
                           M::EdgeExpansion, M::ImageSpace, M::ExplicitEdges};
 
 // F1 per scene, in kMethods' order, measured on llvmpipe (LLVM 15.0.6, Mesa 22.3.6) with the
-// default params (width 2 px). A floor sits kMargin under each: another rasteriser (softpipe)
-// moves a few pixels, while a lost line type (explicit_edges on mechanical without its material
-// boundaries: 0.858) or a broken facing, depth test or y flip drops F1 by more. The lows are the
-// methods' own flaws, not bugs: surface_angle inks bands of varying width and whole grazing
-// faces (open 0.085); backface_bias, shell and edge_expansion ink every visible inner back face
-// of an uncapped cylinder (open 0.36) and draw no creases (mechanical 0.64-0.67).
+// default params (width 2 px); softpipe (Mesa 22.3.6) measured every entry within 0.001 of
+// these. A floor sits kMargin under each: another rasteriser moves a few pixels, while a lost
+// line type (explicit_edges on mechanical without its material boundaries: 0.858) or a broken
+// facing, depth test or y flip drops F1 by more. The lows are the methods' own flaws, not bugs:
+// surface_angle inks bands of varying width and whole grazing faces (open 0.085);
+// backface_bias, shell and edge_expansion ink every visible inner back face of an uncapped
+// cylinder (open 0.36) and draw no creases (mechanical 0.64-0.67).
 struct Measured {
   const char* scene;
   double f1[std::size(kMethods)];
