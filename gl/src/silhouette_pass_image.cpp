@@ -75,9 +75,13 @@ Status by_image_space(Context& ctx, const scene::Scene& scene, const gbuffer::Ca
   merge(r.creases, masks.styled[static_cast<int>(EdgeType::Crease)]);
   merge(r.materials, masks.styled[static_cast<int>(EdgeType::Material)]);
   // As the explicit edges: silhouette, then crease, then material take a pixel's coverage.
+  // Materials get what the union of the two anti-aliased strokes adds to the crease's, so
+  // crease + material is that union (not their sum, where the strokes overlap).
   for (size_t i = 0; i < r.creases.data.size(); ++i) {
-    r.creases.data[i] = std::min(r.creases.data[i], 1.f - r.lines.data[i]);
-    r.materials.data[i] = std::max(0.f, std::min(r.materials.data[i], 1.f - r.lines.data[i] - r.creases.data[i]));
+    const float rest = 1.f - r.lines.data[i];
+    const float both = std::min(std::max(r.creases.data[i], r.materials.data[i]), rest);
+    r.creases.data[i] = std::min(r.creases.data[i], rest);
+    r.materials.data[i] = both - r.creases.data[i];
   }
   r.notes = std::move(gb.notes);
   for (auto& n : masks.notes) r.notes.push_back(std::move(n));
