@@ -27,9 +27,12 @@ struct SilhouetteParams {
   // Between face (ExplicitEdges) or pixel (ImageSpace: ink.crease_deg) normals.
   float crease_deg = 60;
   bool creases = true;
+  // ExplicitEdges: edges between two faces of one mesh with different material ids
+  // (toon::kEdgeMaterial), drawn like borders (always, depth-tested); ImageSpace: ink.material.
+  bool materials = true;
   float surface_angle = 0.25f;
-  // ImageSpace: the ink settings; width_px, crease_deg and creases above override its
-  // width_px, crease_deg and crease/material.
+  // ImageSpace: the ink settings; width_px, crease_deg, creases and materials above override
+  // its width_px, crease_deg, crease and material (ink.format is the node's `format`).
   filters::InkParams ink;
   // ExplicitEdges: lines are drawn at window depth * (1 + line_depth_bias), i.e. toward the
   // camera by about that fraction of their distance. The depth pre-pass triangles also get
@@ -43,6 +46,12 @@ struct SilhouetteParams {
   // one unit is 2^-23 of the face's largest window depth, so 1e4 ~ 1.2e-3 of the distance.
   float offset_factor = 2;
   float offset_units = 1e4f;
+  // BackfaceBias: the front faces' depth pre-pass gets glPolygonOffset(-front_offset_factor, 0),
+  // away from the camera by their own slope, so that the line's width follows the slopes of both
+  // faces at the silhouette (the lecture's method), not only the back face's; 0 = the back face's
+  // slope only. Mean F1 over the public scenes on llvmpipe: 0.746 at 0, 0.784 at 2, 0.773 at 4
+  // (tests/silhouette_gl/silhouette_golden_test.cpp, BackfaceFrontSlopeSweep).
+  float front_offset_factor = 2;
 };
 const gbuffer::FieldTable<SilhouetteParams>& silhouette_fields();
 /// Every field in its range, and for ImageSpace the ink it runs (image_space_ink); the Usage
