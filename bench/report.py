@@ -259,6 +259,40 @@ class Report:
         self.md.append(md_table(["size", "G-buffer", "read-back chain ms", "GPU chain ms", "GPU / read-back",
                                  "differing values", "max abs difference"], rows))
 
+    # --- ink per edge type: the public scenes and tests/scenes, with ../shared/tools' scorers ------
+    def ink_types(self):
+        published = os.path.join(self.a.out, "ink_types.json")
+        run(["/usr/bin/python3", os.path.join(ROOT, "tests", "golden", "score_ink_types.py"), "--cli", self.cli,
+             "--public", "--corpus", "--json", published], env=dict(os.environ, INKWELL_SHARED_DATA=self.a.data))
+        with open(published) as f:
+            res = json.load(f)
+
+        def cell(t):
+            if t["ref_px"] == 0 and t["ours_px"] == 0:
+                return "–"
+            return "%.3f (%d / %d)" % (t["f1"], t["ours_px"], t["ref_px"])
+
+        rows = []
+        for name, r in sorted(res.items()):
+            ty = r["types"]
+            rows.append((name, "%.3f" % r["total"]["f1"], cell(ty["silhouette"]), cell(ty["border"]),
+                         cell(ty["crease"]), cell(ty["material"]), "%.3f" % r["label_acc"],
+                         "%.1f / %.1f" % (r["flips_per_100"]["ours"], r["flips_per_100"]["ref"]),
+                         "%d / %d" % (r["speckle"]["ours"], r["speckle"]["ref"]), "%.2f" % r["seconds"]))
+        totals = [r["total"]["f1"] for r in res.values()]
+        self.section("Ink per edge type",
+                     "The default ink on every public scene and every scene of tests/scenes, scored by "
+                     "../shared/tools/ink_types_score.py against Freestyle's per-type references (rules in its "
+                     "header: per-type F1 within 2 px with overlaps resolved by priority, our object lines "
+                     "counted as silhouette; label accuracy; label changes between neighbouring skeleton "
+                     "pixels per 100 px; speckle = skeleton pieces under 4 px) and the total by ink_score.py "
+                     "against freestyle.png (`tests/golden/score_ink_types.py`). Type cells: F1 (our skeleton "
+                     "px / reference px). Time: one `inkwell composite` run writing every type, process "
+                     "included. `golden.ink_types` fails when a figure drops more than 0.01 below "
+                     "report/ink_types.json. Total F1: mean %.3f, lowest %.3f." % (statistics.mean(totals), min(totals)))
+        self.md.append(md_table(["scene", "total F1", "silhouette", "border", "crease", "material", "label accuracy",
+                                 "label changes / 100 px (ours / Freestyle)", "speckle (ours / Freestyle)", "s"], rows))
+
     # --- floors and peers, on the 1080p scene ----------------------------------------------------
     def floors(self):
         d = os.path.join(self.a.data, "scenes", "suzanne_trio_1080p")
@@ -480,6 +514,7 @@ def main():
         ("silhouettes", r.silhouettes),
         ("fur", r.fur),
         ("gpu chain", r.gpu_chain),
+        ("ink types", r.ink_types),
         ("floors", r.floors),
         ("scaling", r.scaling),
     ]

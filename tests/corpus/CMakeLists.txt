@@ -7,5 +7,5 @@ inkwell_target_defaults(inkwell_corpus_probe)
 add_test(NAME gbuffer.corpus.openexr_images
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_corpus.sh $<TARGET_FILE:inkwell_corpus_probe>)
 set_tests_properties(gbuffer.corpus.openexr_images PROPERTIES
-                     LABELS "corpus;gbuffer" SKIP_RETURN_CODE 77 TIMEOUT 600
+                     LABELS "corpus;gbuffer" SKIP_RETURN_CODE 77 TIMEOUT 600 COST 200
                      ENVIRONMENT "${INKWELL_TEST_ENV}")

@@ -13,5 +13,5 @@ if(TARGET inkwell_gl)
   # softpipe offers 3.3 core only: the test context asks for 3.3 there (gl_test_context.h).
   add_test(NAME gl_parity_softpipe COMMAND inkwell_gl_parity_tests --gtest_filter=GlParity.*)
   set_tests_properties(gl_parity_softpipe PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=softpipe"
-                       LABELS "gl;parity;softpipe" TIMEOUT 600)
+                       LABELS "gl;parity;softpipe" TIMEOUT 600 COST 270)
 endif()

@@ -16,15 +16,18 @@ if(TARGET inkwell_gl)
     SOURCES backend_test.cpp
     LIBS inkwell::compositor)
   add_dependencies(inkwell_gl_ink_backend_tests inkwell)
-  # softpipe is ~15x slower than llvmpipe: one small scene at two settings, the hard cases, and
-  # the texture path on bunny once (bottom-up rows; its whole-image comparison takes ~6 min
-  # there and runs on llvmpipe). Mesa 22.3's softpipe offers 3.3 core (the ink shaders are GLSL 330).
+  # softpipe is ~15x slower than llvmpipe: one small scene at two settings, the hard cases but the
+  # sweep over every float exponent (95 s there; it runs on llvmpipe), and the texture path on
+  # bunny once (bottom-up rows; its whole-image comparison takes ~6 min there and runs on
+  # llvmpipe). Mesa 22.3's softpipe offers 3.3 core (the ink shaders are GLSL 330).
   add_test(NAME gl_ink_parity_softpipe COMMAND inkwell_gl_ink_parity_tests
-           --gtest_filter=GlInkSmall.*:GlInkHardCases.*)
+           --gtest_filter=GlInkSmall.*:GlInkHardCases.*:-GlInkHardCases.WideFloatRangeAsPlanes)
   add_test(NAME gl_ink_textures_softpipe COMMAND inkwell_gl_ink_texture_tests
            --gtest_filter=GlInkTextures.PlanarBottomUpRowsUseTheFlippedViewRay)
   set_tests_properties(gl_ink_parity_softpipe gl_ink_textures_softpipe PROPERTIES
                        ENVIRONMENT "GALLIUM_DRIVER=softpipe" LABELS "gl;parity;softpipe" TIMEOUT 900)
+  # The longest runs start first (ctest -j orders by COST when a clean build has no timing yet).
+  set_tests_properties(gl_ink_parity_softpipe PROPERTIES COST 300)
   # The float fallback of the crease turn (contexts without GL_ARB_gpu_shader_fp64), forced on
   # llvmpipe by hiding the extension; its tolerance is the looser one of README.md.
   add_test(NAME gl_ink_parity_float_turns COMMAND inkwell_gl_ink_parity_tests

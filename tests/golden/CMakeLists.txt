@@ -21,3 +21,12 @@ foreach(scene sample render bunny far mechanical open suzanne_trio suzanne_trio_
   set_tests_properties(golden.same_outputs.${scene} PROPERTIES LABELS "golden;compositor" SKIP_RETURN_CODE 77
                        TIMEOUT 600 ENVIRONMENT "${INKWELL_TEST_ENV}")
 endforeach()
+
+# Ink per edge type on every public scene and tests/scenes (score_ink_types.py, with
+# ../shared/tools/ink_types_score.py): fails when a figure drops more than 0.01 below the one
+# published in report/ink_types.json (bench/report.py --only "ink types" writes it).
+add_test(NAME golden.ink_types
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/score_ink_types.py --cli $<TARGET_FILE:inkwell>
+                 --public --corpus --check ${PROJECT_SOURCE_DIR}/report/ink_types.json)
+set_tests_properties(golden.ink_types PROPERTIES LABELS "golden;filters" SKIP_RETURN_CODE 77 TIMEOUT 900 COST 100
+                     ENVIRONMENT "${INKWELL_TEST_ENV}")
