@@ -173,7 +173,8 @@ void main() {
     if (sil) type = 1.0;
     else if (border) type = 2.0;
     else if (u_crease == 1 && is_crease(p, bits) &&
-             ink_crease_on_one_surface(u_sil_or_border == 1 && jump_within(p, ink_crease_clear_px(u_r, u_span)), beside_other_object(p)))
+             ink_crease_on_one_surface(u_sil_or_border == 1 && jump_within(p, ink_crease_clear_px(u_r, u_span)),
+                                       beside_other_object(p)))
       type = 3.0;
     else if (u_material == 1 || u_object == 1) {
       bvec2 ids = id_lines(p);
