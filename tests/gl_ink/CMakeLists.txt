@@ -29,12 +29,16 @@ if(TARGET inkwell_gl)
   # The longest runs start first (ctest -j orders by COST when a clean build has no timing yet).
   set_tests_properties(gl_ink_parity_softpipe PROPERTIES COST 300)
   # The float fallback of the crease turn (contexts without GL_ARB_gpu_shader_fp64), forced on
-  # llvmpipe by hiding the extension; its tolerance is the looser one of README.md.
+  # llvmpipe by hiding the extension; its tolerance is the looser one of README.md. The small
+  # scene and the hard cases, and the mechanical scene at every format and kernel (whole_scene).
   add_test(NAME gl_ink_parity_float_turns COMMAND inkwell_gl_ink_parity_tests
-           --gtest_filter=GlInkSmall.*:Scenes/GlInkScene.*/mechanical)
-  set_tests_properties(gl_ink_parity_float_turns PROPERTIES
+           --gtest_filter=GlInkSmall.*:GlInkHardCases.*)
+  add_test(NAME gl_ink_parity_float_turns_scene COMMAND inkwell_gl_ink_parity_tests
+           --gtest_filter=Scenes/GlInkScene.*/mechanical)
+  set_tests_properties(gl_ink_parity_float_turns gl_ink_parity_float_turns_scene PROPERTIES
                        ENVIRONMENT "MESA_EXTENSION_OVERRIDE=-GL_ARB_gpu_shader_fp64;INKWELL_GL_INK_FLOAT_TURNS=1"
                        LABELS "gl;parity" TIMEOUT 900)
+  set_tests_properties(gl_ink_parity_float_turns_scene PROPERTIES LABELS "gl;parity;whole_scene")
   # samples/host_renderer: the in-renderer API end to end.
   if(TARGET inkwell_host_ink)
     add_test(NAME samples.host_ink COMMAND inkwell_host_ink)
