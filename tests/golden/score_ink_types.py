@@ -24,6 +24,8 @@ import tempfile
 import time
 
 TYPES = ["silhouette", "border", "crease", "material", "object"]
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+MIN_REF_PX = 200  # a type is checked on a scene where its reference has at least this many pixels
 
 
 def run(cmd):
@@ -61,10 +63,6 @@ def score_scene(a, scene, outdir, types):
     res["total"] = json.loads(total)
     res["seconds"] = seconds
     return res
-
-
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-MIN_REF_PX = 200  # a type is checked on a scene where its reference has at least this many pixels
 
 
 def checked_figures(r):
