@@ -16,6 +16,18 @@ endif()
 
 include(GNUInstallDirs)
 
+# LLVM's lld where the compiler can use it (scripts/setup.sh installs it): it links a test
+# executable in ~0.2 s where GNU ld takes 2-3 s, and the suite has ~50 executables, built twice
+# in CI (Release and asan).
+option(INKWELL_USE_LLD "Link with lld when the compiler accepts -fuse-ld=lld" ON)
+if(INKWELL_USE_LLD)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX "-fuse-ld=lld" INKWELL_HAVE_LLD)
+  if(INKWELL_HAVE_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
+
 # inkwell_target_defaults(<target>): warnings and sanitizers for our own code
 # only (third-party headers come in as SYSTEM through their imported targets).
 function(inkwell_target_defaults target)

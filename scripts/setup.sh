@@ -5,6 +5,7 @@ set -euo pipefail
 
 PACKAGES=(
   cmake g++ make pkg-config
+  lld  # the linker (cmake/InkwellOptions.cmake: INKWELL_USE_LLD)
   libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev
   libopencv-dev
   libosmesa6-dev libopenmesh-dev libglm-dev

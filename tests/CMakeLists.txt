@@ -3,6 +3,8 @@
 #   kinds:   unit error parity golden sweep stability corpus fuzz faults
 #   size:    whole_scene (whole public scenes at full size: the sanitizer run leaves them out)
 #   drivers: llvmpipe softpipe (the GL tests run again under GALLIUM_DRIVER=softpipe)
+#            driver_rerun (the softpipe runs, and llvmpipe with doubles hidden: same host code
+#            as the default run, other rasteriser or GLSL; the sanitizer run leaves them out)
 # Tests that need ../shared/data look it up through INKWELL_SHARED_DATA; without it
 # they skip (and fail under CI=true), see support/include/inkwell/test/shared_data.h.
 find_package(GTest CONFIG REQUIRED)

@@ -10,5 +10,5 @@ if(TARGET inkwell_gl)
     LIBS inkwell::compositor inkwell::fur)
   add_test(NAME fur_gl_softpipe COMMAND inkwell_fur_gl_tests)
   set_tests_properties(fur_gl_softpipe PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=softpipe"
-                       LABELS "gl;fur;softpipe" TIMEOUT 600)
+                       LABELS "gl;fur;softpipe;driver_rerun" TIMEOUT 600)
 endif()

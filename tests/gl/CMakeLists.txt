@@ -8,10 +8,12 @@ if(TARGET inkwell_gl)
   inkwell_add_gtest(inkwell_gl_parity_tests LABELS gl parity WHOLE_SCENE "^Scenes/"
     SOURCES parity_test.cpp scene_parity_test.cpp
     LIBS inkwell::gl inkwell::filters OpenImageIO::OpenImageIO)
-  # softpipe is ~15x slower than llvmpipe: the random planes run there in full (every kernel,
-  # normalised and not); the scenes (bunny alone took ~6 min there) run on llvmpipe. Mesa 22.3's
-  # softpipe offers 3.3 core only: the test context asks for 3.3 there (gl_test_context.h).
+  # softpipe is ~15x slower than llvmpipe: the random-plane sweeps run every third case there
+  # (INKWELL_GL_SWEEP_STRIDE: every shape, channel count and kernel still runs; 147 s for all of
+  # them there, 50 for the third); llvmpipe runs every case, and the scenes (bunny alone took
+  # ~6 min on softpipe). Mesa 22.3's softpipe offers 3.3 core only: the test context asks for 3.3
+  # there (gl_test_context.h).
   add_test(NAME gl_parity_softpipe COMMAND inkwell_gl_parity_tests --gtest_filter=GlParity.*)
-  set_tests_properties(gl_parity_softpipe PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=softpipe"
-                       LABELS "gl;parity;softpipe" TIMEOUT 600 COST 270)
+  set_tests_properties(gl_parity_softpipe PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=softpipe;INKWELL_GL_SWEEP_STRIDE=3"
+                       LABELS "gl;parity;softpipe;driver_rerun" TIMEOUT 600 COST 100)
 endif()

@@ -60,13 +60,16 @@ TEST(GlParity, SobelMatchesOpenCvOnRandomPlanes) {
   gl::Context* ctx = inkwell::test::test_context();
   ASSERT_NE(ctx, nullptr);
   std::printf("[renderer] %s\n", ctx->renderer().c_str());
+  const unsigned stride = inkwell::test::gl_sweep_stride();
+  if (stride > 1) std::printf("[sweep] every %u. case (INKWELL_GL_SWEEP_STRIDE)\n", stride);
   unsigned seed = 1;
   for (const float offset : {0.f, 1000.f})
     for (const Shape s : kShapes)
       for (const int ch : {1, 2, 3, 4, 6})
         for (const filters::KernelKind kind : kKinds)
           for (const bool normalize : {false, true}) {
-            const PlaneF src = random_plane(s.w, s.h, ch, offset, seed++);
+            if (seed++ % stride != 0) continue;
+            const PlaneF src = random_plane(s.w, s.h, ch, offset, seed - 1);
             const filters::SobelParams p{kind, filters::Border::Replicate, normalize};
             PlaneF cx, cy, gx, gy;
             ASSERT_TRUE(filters::sobel(src, cx, cy, p).ok());
@@ -91,14 +94,16 @@ TEST(GlParity, SeparableFilterMatchesOpenCvWithArbitraryTaps) {
   std::mt19937 rng(99);
   std::uniform_real_distribution<float> u(-2.f, 2.f);
   const std::vector<std::pair<size_t, size_t>> lengths = {{1, 1}, {1, 7}, {9, 3}, {25, 25}, {63, 5}};
+  const unsigned stride = inkwell::test::gl_sweep_stride();
   unsigned seed = 500;
   for (const auto& [nx, ny] : lengths)
     for (const Shape s : kShapes)
       for (const int ch : {1, 3, 4, 5}) {
         std::vector<float> ax(nx), ay(ny);
-        for (float& w : ax) w = u(rng);
+        for (float& w : ax) w = u(rng);  // drawn for every case: the taps do not depend on the stride
         for (float& w : ay) w = u(rng);
-        const PlaneF src = random_plane(s.w, s.h, ch, 0.f, seed++);
+        if (seed++ % stride != 0) continue;
+        const PlaneF src = random_plane(s.w, s.h, ch, 0.f, seed - 1);
         PlaneF cpu, out;
         ASSERT_TRUE(filters::separable_filter(src, ax, ay, cpu).ok());
         const inkwell::Status st = gl::separable_filter_gl(*ctx, src, ax, ay, out);

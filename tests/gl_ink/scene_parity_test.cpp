@@ -120,7 +120,10 @@ INSTANTIATE_TEST_SUITE_P(Scenes, GlInkScene, ::testing::ValuesIn(inkwell::test::
 
 // Two settings on the smallest busy scene, for the slow drivers (softpipe; see CMakeLists.txt):
 // view normals with borders in float32, and the packed rgba8 path with the widest kernel.
-TEST(GlInkSmall, BunnyFloat32AndRgba8) {
+namespace {
+
+// Two tests, so that the softpipe rerun can take the first alone (each is ~50 s there).
+void run_bunny(const filters::InkParams& p, const char* label) {
   INKWELL_REQUIRE_SHARED(path, "scenes/bunny/gbuffer.exr");
   inkwell::gl::Context* ctx = inkwell::test::ink_test_context();
   ASSERT_NE(ctx, nullptr);
@@ -128,9 +131,16 @@ TEST(GlInkSmall, BunnyFloat32AndRgba8) {
   std::string error;
   ASSERT_TRUE(read_scene("bunny", world, view, error)) << error;
   std::printf("[%s] bunny\n", ctx->renderer().c_str());
+  run_pair(*ctx, view, p, label);
+}
+
+}  // namespace
+
+TEST(GlInkSmall, BunnyFloat32Sobel3) { run_bunny(filters::InkParams{}, "bunny view float32 sobel3"); }
+
+TEST(GlInkSmall, BunnyRgba8Sobel5) {
   filters::InkParams p;
-  run_pair(*ctx, view, p, "bunny view float32 sobel3");
   p.format = filters::GBufferFormat::Rgba8;
   p.kernel = filters::KernelKind::Sobel5;
-  run_pair(*ctx, view, p, "bunny view rgba8 sobel5");
+  run_bunny(p, "bunny view rgba8 sobel5");
 }

@@ -16,5 +16,5 @@ if(TARGET inkwell_gl)
   add_test(NAME render_gbuffer_softpipe COMMAND inkwell_render_tests)
   add_test(NAME render_golden_softpipe COMMAND inkwell_render_golden_tests --gtest_filter=*/mechanical)
   set_tests_properties(render_gbuffer_softpipe render_golden_softpipe PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=softpipe"
-                       LABELS "gl;render;softpipe" TIMEOUT 600)
+                       LABELS "gl;render;softpipe;driver_rerun" TIMEOUT 600)
 endif()

@@ -10,5 +10,5 @@ if(TARGET inkwell_gl)
   # softpipe offers GL 3.3 core only (geometry shaders included): the small tests once more there.
   add_test(NAME silhouette_gl_softpipe COMMAND inkwell_silhouette_gl_tests --gtest_filter=-SilhouetteGolden.*)
   set_tests_properties(silhouette_gl_softpipe PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=softpipe"
-                       LABELS "gl;toon;softpipe" TIMEOUT 600)
+                       LABELS "gl;toon;softpipe;driver_rerun" TIMEOUT 600)
 endif()

@@ -23,7 +23,7 @@ if(TARGET inkwell_gl)
   set_tests_properties(stability_llvmpipe PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=llvmpipe"
                        LABELS "stability;gl;llvmpipe" TIMEOUT 300)
   set_tests_properties(stability_softpipe PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=softpipe"
-                       LABELS "stability;gl;softpipe" TIMEOUT 300)
+                       LABELS "stability;gl;softpipe;driver_rerun" TIMEOUT 300)
 else()
   # Without the GL module the GL cases report themselves skipped; the CPU cases still run here.
   add_test(NAME stability_cpu COMMAND inkwell_stability_tests)

@@ -10,5 +10,5 @@ if(TARGET inkwell_gl)
     LIBS inkwell::compositor inkwell::gl inkwell::scene)
   add_test(NAME toon_gl_softpipe COMMAND inkwell_toon_gl_tests)
   set_tests_properties(toon_gl_softpipe PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=softpipe"
-                       LABELS "gl;toon;softpipe" TIMEOUT 600)
+                       LABELS "gl;toon;softpipe;driver_rerun" TIMEOUT 600)
 endif()

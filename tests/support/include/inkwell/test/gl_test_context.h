@@ -21,6 +21,16 @@ inline gl::ContextParams test_context_params() {
   return p;
 }
 
+/// Every how many cases a combinatorial sweep runs: INKWELL_GL_SWEEP_STRIDE (default 1, every
+/// case). The softpipe reruns set 3: a rerun of the same GLSL on the slower rasteriser, whose
+/// sweep then takes every third case of the llvmpipe run (same seeds, so the same cases), which
+/// still covers every shape, channel count and kernel (3 is prime to each loop's length).
+inline unsigned gl_sweep_stride() {
+  const char* s = std::getenv("INKWELL_GL_SWEEP_STRIDE");
+  const long v = s ? std::strtol(s, nullptr, 10) : 1;
+  return v >= 1 ? static_cast<unsigned>(v) : 1u;
+}
+
 /// A new offscreen context, its renderer and version printed; nullptr (the reason on stderr)
 /// when none can be made.
 inline std::unique_ptr<gl::Context> open_test_context(const gl::ContextParams& p) {
