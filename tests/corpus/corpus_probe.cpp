@@ -36,7 +36,7 @@ namespace {
 struct Options {
   int jobs = 2;             // children at once
   unsigned timeout_s = 30;  // per file, wall clock (alarm)
-  long memory_mb = 2000;    // per child address space (RLIMIT_AS); 0 = no limit (ASan)
+  long memory_mb = 2000;    // per child address space (RLIMIT_AS); 0 = none (never under ASan)
   std::vector<std::string> files;
 };
 
@@ -74,7 +74,10 @@ extern "C" void __lsan_do_leak_check() __attribute__((weak));
 [[noreturn]] void run_child(const Options& o, const std::string& file, int out_fd) {
   if (dup2(out_fd, STDOUT_FILENO) < 0) _exit(4);
   close(out_fd);
-  if (o.memory_mb > 0) {
+  // Under AddressSanitizer (its LeakSanitizer entry point is linked in) no RLIMIT_AS: its shadow
+  // memory reserves terabytes of address space; run_corpus.sh caps allocations through
+  // ASAN_OPTIONS instead.
+  if (o.memory_mb > 0 && !__lsan_do_leak_check) {
     const rlim_t bytes = static_cast<rlim_t>(o.memory_mb) * 1000 * 1000;
     const rlimit limit{bytes, bytes};
     setrlimit(RLIMIT_AS, &limit);
