@@ -59,11 +59,22 @@ INK_FN bool ink_depth_kept(bool near_side, float d2, float inv_z, float depth_re
 }
 
 // --- border: a silhouette whose surface continues behind it -----------------------------------
-// A same-object 4-neighbour farther than z * kInkBehindMargin: the surface self-occludes.
+// A same-object 4-neighbour across a depth jump: farther than z * kInkBehindMargin, and its step
+// away from this pixel more than kInkBehindOverSlope times the surface's own step there (to the
+// pixel on this side of the pair, and from the neighbour to the next one beyond it, where those
+// are the same object). A surface that recedes (a cube's side face beside its outline, a cone's
+// flank) has farther neighbours along itself, one slope step away: they are not behind it.
+// In image space that receding face looks the same as the inside of an open tube's far wall
+// below its rim, whose back faces Cycles turns toward the viewer: such a rim stays a silhouette.
 const float kInkBehindMargin = 1.0001f;
+const float kInkBehindOverSlope = 2.0f;
 
-INK_FN bool ink_continues_behind(float id, float z, float neighbour_id, float neighbour_z) {
-  return neighbour_id == id && neighbour_z > z * kInkBehindMargin;
+INK_FN bool ink_continues_behind(float id, float z, float neighbour_id, float neighbour_z, bool before_same,
+                                 float before_z, bool beyond_same, float beyond_z) {
+  float slope = before_same ? abs(z - before_z) : 0.0f;
+  float beyond = beyond_same ? abs(beyond_z - neighbour_z) : 0.0f;
+  slope = beyond > slope ? beyond : slope;
+  return neighbour_id == id && neighbour_z > z * kInkBehindMargin && neighbour_z - z > kInkBehindOverSlope * slope;
 }
 
 // The camera ray through pixel (x, row) (row 0 at the top), view space, -z forward.

@@ -1,7 +1,7 @@
 // Borders of open surfaces: a silhouette pixel whose object continues beyond the
-// jump (same object id on a farther 4-neighbour: the surface self-occludes) while
-// the nearer surface faces the camera. A smooth object turning away has N.V -> 0 at
-// its contour; a surface that simply ends (a tube's rim) does not.
+// jump (same object id on a 4-neighbour across a jump, not merely farther along a receding
+// face: ink_continues_behind) while the nearer surface faces the camera. A smooth object
+// turning away has N.V -> 0 at its contour; a surface that simply ends (a tube's rim) does not.
 #include "band_filter.h"
 #include "ink_internal.h"
 #include "ink_rules.h"
@@ -9,7 +9,7 @@
 namespace inkwell::filters::detail {
 
 Mask split_borders(Mask& silhouette, const PlaneF& normal, const PlaneF& object_id, const PlaneF& depth,
-                     const gbuffer::Intrinsics& k, float facing) {
+                   const Mask& valid, const gbuffer::Intrinsics& k, float facing) {
   const int w = silhouette.width, h = silhouette.height;
   Mask border(w, h, 1, 0);
   for_each_row(h, [&](int y) {
@@ -17,13 +17,22 @@ Mask split_borders(Mask& silhouette, const PlaneF& normal, const PlaneF& object_
     for_each_nonzero(silhouette.row(y), w, [&](int x) {
       const size_t i = static_cast<size_t>(y) * w + x;
       bool same_object_behind = false;
-      const int nx[4] = {x - 1, x + 1, x, x};
-      const int ny[4] = {y, y, y - 1, y + 1};
+      const int dx[4] = {-1, 1, 0, 0};
+      const int dy[4] = {0, 0, -1, 1};
+      // A pixel that is on the image, valid and of this pixel's object.
+      auto same_object = [&](int qx, int qy, size_t& q) {
+        if (qx < 0 || qy < 0 || qx >= w || qy >= h) return false;
+        q = static_cast<size_t>(qy) * w + qx;
+        return valid.data[q] != 0 && object_id.data[q] == object_id.data[i];
+      };
       for (int n = 0; n < 4 && !same_object_behind; ++n) {
-        if (nx[n] < 0 || ny[n] < 0 || nx[n] >= w || ny[n] >= h) continue;
-        const size_t j = static_cast<size_t>(ny[n]) * w + nx[n];
-        same_object_behind =
-            rules::ink_continues_behind(object_id.data[i], depth.data[i], object_id.data[j], depth.data[j]);
+        size_t j = 0, before = 0, beyond = 0;
+        if (!same_object(x + dx[n], y + dy[n], j)) continue;
+        const bool before_same = same_object(x - dx[n], y - dy[n], before);
+        const bool beyond_same = same_object(x + 2 * dx[n], y + 2 * dy[n], beyond);
+        same_object_behind = rules::ink_continues_behind(
+            object_id.data[i], depth.data[i], object_id.data[j], depth.data[j], before_same,
+            before_same ? depth.data[before] : 0.0f, beyond_same, beyond_same ? depth.data[beyond] : 0.0f);
       }
       if (!same_object_behind) return;
       const float* n = &normal.data[i * 3];

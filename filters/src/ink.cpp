@@ -164,7 +164,8 @@ Status find_centre_lines_of(const gbuffer::GBuffer& gb, const InkParams& p, Cent
     INKWELL_TRY(detail::depth_jumps(*depth, valid, footprint_of(k.radius()), k, p.depth_rel, sil).with_context("ink"));
     if (plan.run(EdgeType::Crease)) jumps = sil;
     if (plan.run(EdgeType::Border))
-      lines[idx(EdgeType::Border)] = detail::split_borders(sil, *normal, *object, *depth, gb.intrinsics, p.border_facing);
+      lines[idx(EdgeType::Border)] = detail::split_borders(sil, *normal, *object, *depth, valid, gb.intrinsics,
+                                                              p.border_facing);
     if (!plan.run(EdgeType::Silhouette)) sil = Mask();
   }
   if (plan.run(EdgeType::Crease)) {

@@ -56,10 +56,11 @@ void keep_materials_within_objects(Mask& material, const PlaneF& object_id, cons
 /// 1 on the nearer pixel of each valid 4-neighbour pair whose ids differ.
 Mask id_changes(const PlaneF& ids, const PlaneF* depth, const Mask& valid);
 
-/// Moves same-object silhouette pixels whose surface faces the camera (|N.V| >= facing)
-/// from `silhouette` into the returned border mask. `nearer_object` is the object id.
+/// Moves silhouette pixels with a valid same-object 4-neighbour across the jump
+/// (rules::ink_continues_behind) and a surface that faces the camera (|N.V| >= facing) from
+/// `silhouette` into the returned border mask.
 Mask split_borders(Mask& silhouette, const PlaneF& normal, const PlaneF& object_id, const PlaneF& depth,
-                     const gbuffer::Intrinsics& k, float facing);
+                   const Mask& valid, const gbuffer::Intrinsics& k, float facing);
 
 /// Coverage of a stroke of width w (px) centred on the line pixels: clamp(w/2 + 1/2 - d, 0, 1)
 /// with d the Euclidean distance to the nearest line pixel centre. `width_at` gives w per

@@ -5,7 +5,8 @@
 // this pass fetches their inputs:
 //  silhouette  valid pixel with an invalid 8-neighbour inside the image (bit 32 of pass 3), or a
 //              depth jump kept along x or y (ink_depth_kept; footprint = bit 1 of pass 3)
-//  border      a silhouette whose object continues behind it on a 4-neighbour and whose
+//  border      a silhouette whose object continues behind it on a 4-neighbour across the jump
+//              (not merely farther along a receding face: ink_continues_behind) and whose
 //              surface faces the camera
 //  crease      in the band of pass 3 and on the adjacent pair where the turn peaks (both pixels),
 //              on one surface: no depth jump or outline within the crease footprint, no other
@@ -89,15 +90,25 @@ bool beside_other_object(ivec2 p) {
 }
 
 // --- border --------------------------------------------------------------------------------
+// A pixel on the image, valid and of object `id` (its depth in z).
+bool same_object_at(ivec2 q, float id, out float z) {
+  z = 0.0;
+  if (!inside(q) || !valid_at(q)) return false;
+  vec4 e = texelFetch(u_depth, q, 0);
+  z = e.y;
+  return e.z == id;
+}
+
 bool is_border(ivec2 p) {
   vec4 d = texelFetch(u_depth, p, 0);
   bool behind = false;
   ivec2 offs[4] = ivec2[4](ivec2(-1, 0), ivec2(1, 0), ivec2(0, -1), ivec2(0, 1));
-  for (int k = 0; k < 4; ++k) {
-    ivec2 q = p + offs[k];
-    if (!inside(q)) continue;
-    vec4 e = texelFetch(u_depth, q, 0);
-    if (ink_continues_behind(d.z, d.y, e.z, e.y)) behind = true;
+  for (int k = 0; k < 4 && !behind; ++k) {
+    float zj, z_before, z_beyond;
+    if (!same_object_at(p + offs[k], d.z, zj)) continue;
+    bool before_same = same_object_at(p - offs[k], d.z, z_before);
+    bool beyond_same = same_object_at(p + 2 * offs[k], d.z, z_beyond);
+    behind = ink_continues_behind(d.z, d.y, d.z, zj, before_same, z_before, beyond_same, z_beyond);
   }
   if (!behind) return false;
   int row = u_flip_rows == 1 ? g_size.y - 1 - p.y : p.y;

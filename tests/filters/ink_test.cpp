@@ -579,6 +579,33 @@ TEST(InkBorder, WithoutCameraOrViewNormalsBorderIsOffWithANote) {
   }
 }
 
+// tube_lip whose near face recedes (1/z = 1 - 0.02 y: a plane tilted away down the image).
+GBuffer receding_lip(float near_object, float far_object) {
+  GBuffer gb = tube_lip(near_object, far_object);
+  PlaneF& depth = gb.planes[inkwell::gbuffer::kDepth];
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW / 2; ++x) depth.at(x, y) = static_cast<float>(1.0 / (1.0 - 0.02 * y));
+  return gb;
+}
+
+// A closed object's receding face beside its outline (another object at depth 2 beyond x = 7),
+// facing the camera: the same object's farther 4-neighbour below each outline pixel is the face
+// itself going on, one slope step away (the step to the pixel beyond it is ~the same, ratio < 1.1
+// against kInkBehindOverSlope 2), not a surface behind a jump: silhouette on every row, no border.
+TEST(InkBorder, RecedingFaceBesideAnOutlineStaysSilhouette) {
+  const InkMasks m = run(receding_lip(5, 6), InkParams{});
+  expect_band(lines_of(m, EdgeType::Silhouette), true, 7, 7);
+  expect_none(lines_of(m, EdgeType::Border));
+}
+
+// The same face with its own object behind the jump (a tube's inside behind its lip): the step
+// across the jump is far above the face's own slope, so the lip is still a border.
+TEST(InkBorder, RecedingLipIsStillBorder) {
+  const InkMasks m = run(receding_lip(5, 5), InkParams{});
+  expect_band(lines_of(m, EdgeType::Border), true, 7, 7);
+  expect_none(lines_of(m, EdgeType::Silhouette));
+}
+
 // border on, silhouette off: borders are still found, the silhouette mask is empty.
 TEST(InkBorder, BorderWithoutSilhouette) {
   const InkMasks m = run(tube_lip(5, 5), ink_only({EdgeType::Border}));

@@ -13,7 +13,8 @@ Usage: score_ink_types.py --cli build/ci/compositor/inkwell [--public] [--corpus
            [--set node.key=value ...] [--json out.json] [--check published.json [--drop 0.01]]
 --check fails (exit 1) when a figure of a published scene drops more than --drop below the
 published one: total F1, label accuracy, and the F1 of every type with at least 200 reference
-pixels. Exits 77 without the shared tools (1 under CI=true).
+pixels; or when its speckle (skeleton pieces under 4 px) rises more than SPECKLE_RISE above the
+published count. Exits 77 without the shared tools (1 under CI=true).
 """
 import argparse
 import json
@@ -26,6 +27,7 @@ import time
 TYPES = ["silhouette", "border", "crease", "material", "object"]
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 MIN_REF_PX = 200  # a type is checked on a scene where its reference has at least this many pixels
+SPECKLE_RISE = 2  # fragments a scene may gain over the published count (a line split by one pixel adds 1-2)
 
 
 def run(cmd):
@@ -84,6 +86,9 @@ def check(results, published_path, drop):
         for name, value in checked_figures(pub):
             if name in now and now[name] < value - drop:
                 failures.append("%s: %s %.3f, published %.3f" % (scene, name, now[name], value))
+        speckle, published_speckle = results[scene]["speckle"]["ours"], pub["speckle"]["ours"]
+        if speckle > published_speckle + SPECKLE_RISE:
+            failures.append("%s: speckle %d, published %d" % (scene, speckle, published_speckle))
     for f in failures:
         print("FAIL:", f)
     print("checked %d scenes against %s: %s" % (len(published), published_path,

@@ -8,7 +8,8 @@
 //              projection), so D2 is exactly 0 on planes at any angle — the grazing
 //              ground planes get no lines — and dividing by 1/z makes it scale-free:
 //              a 1 % jump reads 1 % at 1 m and at 1 km.
-//  border:     a silhouette inside one object whose nearer surface faces the camera
+//  border:     a silhouette inside one object, its surface behind it across the jump (not the
+//              same face receding), whose nearer surface faces the camera
 //              (|N.V| >= border_facing): a surface that ends instead of turning away
 //              (the rim of an open tube). Needs view-space normals, the camera
 //              intrinsics and the object id; without them border stays empty.
