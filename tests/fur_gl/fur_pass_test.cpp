@@ -123,11 +123,9 @@ TEST(FurPass, FurReachesBeyondTheSkinsSilhouette) {
   inkwell::gbuffer::GBuffer base;
   ASSERT_TRUE(gl::render_gbuffer(*ctx, sphere(), camera(), {}, base).ok());
   const gl::FurResult r = fur(sphere(), camera(), params(16, true));
-  size_t skin = 0, fur_px = 0, outside = 0, gb_outside = 0;
+  size_t outside = 0, gb_outside = 0;
   for (size_t i = 0; i < r.coverage.data.size(); ++i) {
     const bool on_skin = base.valid.data[i] > 0;
-    skin += on_skin;
-    fur_px += r.coverage.data[i] > 0.05f;
     outside += !on_skin && r.coverage.data[i] > 0.05f;
     gb_outside += !on_skin && r.gbuffer.valid.data[i] > 0;
     if (on_skin) {

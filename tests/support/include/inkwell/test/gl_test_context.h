@@ -22,9 +22,10 @@ inline gl::ContextParams test_context_params() {
 }
 
 /// Every how many cases a combinatorial sweep runs: INKWELL_GL_SWEEP_STRIDE (default 1, every
-/// case). The softpipe reruns set 3: a rerun of the same GLSL on the slower rasteriser, whose
-/// sweep then takes every third case of the llvmpipe run (same seeds, so the same cases), which
-/// still covers every shape, channel count and kernel (3 is prime to each loop's length).
+/// case). The softpipe reruns and the asan test preset set 3: the sweep then takes every third
+/// case of the full run (same seeds, so the same cases), which still covers every shape, channel
+/// count and kernel (3 is prime to each loop's length). On softpipe the time is the rasteriser's;
+/// under the sanitizers each case runs the same host code, 30 s for all of them against 11.
 inline unsigned gl_sweep_stride() {
   const char* s = std::getenv("INKWELL_GL_SWEEP_STRIDE");
   const long v = s ? std::strtol(s, nullptr, 10) : 1;
