@@ -557,7 +557,7 @@ TEST(InkBorder, DifferentObjectsAreSilhouette) {
 }
 
 // A surface turning away (normal (1, 0, 0.1): |N.V| / (|N| |V|) <= |-0.03125 - 0.1| / 1.005 = 0.131
-// < border_facing 0.5) stays silhouette although the same object continues behind it.
+// < border_facing 0.7) stays silhouette although the same object continues behind it.
 TEST(InkBorder, SurfaceTurningAwayStaysSilhouette) {
   const InkMasks m = run(tube_lip(5, 5, 1, 0.1), InkParams{});
   expect_band(lines_of(m, EdgeType::Silhouette), true, 7, 7);

@@ -57,7 +57,7 @@ struct InkParams {
   float depth_rel = 0.01f;  // Accuracy: lower finds smaller jumps, and noise
   float crease_deg = 60.f;
   int crease_span_px = 2;
-  float border_facing = 0.5f;
+  float border_facing = 0.7f;  // Higher: fewer closed self-occlusions read as borders, fewer slanted rims
   float width_px = 2.f;  // Cost grows with width (the distance transform is O(pixels))
   float width_ref_depth = 0;
   // What to hand back (memory, not accuracy: the styled masks are the same either way); not in
