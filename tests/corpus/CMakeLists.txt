@@ -1,7 +1,7 @@
 # Corpus test (STYLE.md §7): every file of openexr-images reads or is rejected
 # with a message, under a memory limit and a timeout (see run_corpus.sh).
 add_executable(inkwell_corpus_probe corpus_probe.cpp)
-target_link_libraries(inkwell_corpus_probe PRIVATE inkwell::gbuffer)
+target_link_libraries(inkwell_corpus_probe PRIVATE inkwell::gbuffer CLI11::CLI11)
 inkwell_target_defaults(inkwell_corpus_probe)
 
 add_test(NAME gbuffer.corpus.openexr_images

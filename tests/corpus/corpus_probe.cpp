@@ -15,20 +15,22 @@
 // _exit: static destructors would wait for them forever.
 #include <inkwell/gbuffer/exr_io.h>
 
+#include <CLI/CLI.hpp>
+
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <chrono>
 #include <cstring>
-#include <thread>
 #include <exception>
 #include <map>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -121,32 +123,6 @@ std::string verdict(const Options& o, const std::string& file, int status, bool 
   return "failed " + file + ": signal " + std::to_string(sig) + " (" + strsignal(sig) + ")";
 }
 
-bool parse(int argc, char** argv, Options& o) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](long& v) {
-      if (i + 1 >= argc) return false;
-      char* end = nullptr;
-      v = std::strtol(argv[++i], &end, 10);
-      return *end == '\0' && v >= 0;
-    };
-    long v = 0;
-    if (a == "--jobs") {
-      if (!value(v) || v < 1) return false;
-      o.jobs = static_cast<int>(v);
-    } else if (a == "--timeout") {
-      if (!value(v) || v < 1) return false;
-      o.timeout_s = static_cast<unsigned>(v);
-    } else if (a == "--memory-mb") {
-      if (!value(v)) return false;
-      o.memory_mb = v;
-    } else {
-      o.files.push_back(a);
-    }
-  }
-  return !o.files.empty();
-}
-
 // The parent leaves with _exit as well: static destructors at exit race with the library's pool
 // threads (a "double free" abort at exit, 1 run in 4 here, with no file decoded at all).
 [[noreturn]] void leave(int code) {
@@ -157,9 +133,16 @@ bool parse(int argc, char** argv, Options& o) {
 
 int run(int argc, char** argv) {
   Options o;
-  if (!parse(argc, argv, o)) {
-    std::fprintf(stderr, "usage: inkwell_corpus_probe [--jobs N] [--timeout S] [--memory-mb M] FILE...\n");
-    return 2;
+  CLI::App app{"Decode each FILE in a forked child; one line per file (read / rejected / failed)"};
+  app.add_option("--jobs", o.jobs, "children at once")->check(CLI::PositiveNumber);
+  app.add_option("--timeout", o.timeout_s, "seconds per file")->check(CLI::PositiveNumber);
+  app.add_option("--memory-mb", o.memory_mb, "address space per child (RLIMIT_AS), 0: none")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("FILE", o.files, "files to decode")->required();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
   }
   std::vector<std::string> lines(o.files.size());
   std::map<pid_t, Child> running;
