@@ -26,7 +26,7 @@ if(TARGET inkwell_gl)
   inkwell_add_bench(gl_gbuffer gl_gbuffer_bench.cpp LIBS inkwell::gl inkwell::scene SHARED_DATA)
   # gl::render_silhouettes: F1 vs Freestyle and time per method on the public scenes at 960x540.
   inkwell_add_bench(silhouette silhouette_bench.cpp
-                    LIBS inkwell::gl inkwell::filters inkwell::gbuffer inkwell::scene SHARED_DATA)
+                    LIBS inkwell::gl inkwell::toon inkwell::filters inkwell::gbuffer inkwell::scene SHARED_DATA)
   # gl::render_fur: image error vs 128 shells + fins, and time, per shell count and fins, with the
   # fill-rate floor in the same run (samples/scenes/bunny.json; no ../shared needed).
   inkwell_add_bench(fur fur_bench.cpp LIBS inkwell::gl inkwell::scene ${OpenCV_LIBS} SOURCE_DIR)

@@ -6,12 +6,15 @@
 // image_space draw creases and material boundaries). Columns: total, then the phases of SilhouetteTimings (medians each).
 // Scenes: argv[1] or INKWELL_SHARED_DATA or the path compiled in, + "/scenes/<name>"; a scene
 // whose reference is not 960x540 (suzanne_trio_1080p) is skipped: same geometry as suzanne_trio.
+// Per scene also the price of explicit_edges' intersection curves: toon::find_intersections alone,
+// its segments, triangle pairs tested and time (median of 5).
 // Prints figures only; nothing is asserted (STYLE.md §7).
 #include <inkwell/filters/line_score.h>
 #include <inkwell/gbuffer/image_read.h>
 #include <inkwell/gl/context.h>
 #include <inkwell/gl/silhouette_pass.h>
 #include <inkwell/scene/scene.h>
+#include <inkwell/toon/intersections.h>
 
 #include "bench_util.h"
 
@@ -103,6 +106,16 @@ int main(int argc, char** argv) {
       std::snprintf(cell, sizeof(cell), "%.3f / %.1f ms", sc.f1, median(ms));
       table.back().second.push_back(cell);
     }
+    std::vector<double> xms;
+    inkwell::toon::Intersections x;
+    for (int i = 0; i < 5; ++i) {
+      const auto t0 = inkwell::bench::Clock::now();
+      if (!inkwell::toon::find_intersections(*s, x).ok()) break;
+      xms.push_back(inkwell::bench::ms_since(t0));
+    }
+    if (!xms.empty())
+      std::printf("%-14s %-15s %8zu segments, %zu triangle pairs tested, %.2f ms\n", name.c_str(), "intersections",
+                  x.segments.size(), x.pairs_tested, median(xms));
   }
   std::printf("\n| scene |");
   for (M m : methods) std::printf(" %s |", gl::to_string(m));

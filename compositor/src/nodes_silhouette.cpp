@@ -1,8 +1,9 @@
 // render_silhouettes: a mesh scene's lines by any of the lecture's silhouette methods
 // (gl::render_silhouettes; `method` selects), as a graph source. Gives the ink as an image in
 // the Gooch convention (silhouettes and borders in line_color, black; creases in crease_color,
-// white; material boundaries in material_color, black; a pixel takes one class: silhouette,
-// crease, material) and the coverage masks, so it goes over a render_toon image with `over`.
+// white; material boundaries in material_color, black; intersection curves in
+// intersection_color; a pixel takes one class: silhouette, intersection, crease, material) and
+// the coverage masks, so it goes over a render_toon image with `over`.
 // Its params are SilhouetteParams' whole table. Needs OpenGL: without it, an Input error
 // naming the node.
 #include "ink_backend.h"
@@ -43,15 +44,15 @@ Status run_render_silhouettes(NodeContext& ctx) {
   gl::SilhouetteResult res;
   INKWELL_TRY(gl::render_silhouettes(**context, loaded, camera, sp, res).with_context(file));
   const std::vector<double> line = p.color("line_color"), crease = p.color("crease_color"),
-                            material = p.color("material_color");
+                            material = p.color("material_color"), cut = p.color("intersection_color");
   PlaneF image(camera.width, camera.height, 4), coverage(camera.width, camera.height, 1);
   for (size_t i = 0; i < res.lines.data.size(); ++i) {
     // Disjoint by contract (the min keeps the sum <= 1 whatever happens).
-    const float l = res.lines.data[i], c = std::min(res.creases.data[i], 1.f - l),
-                m = std::min(res.materials.data[i], 1.f - l - c);
+    const float l = res.lines.data[i], x = std::min(res.intersections.data[i], 1.f - l),
+                c = std::min(res.creases.data[i], 1.f - l - x), m = std::min(res.materials.data[i], 1.f - l - x - c);
     for (int k = 0; k < 3; ++k)
-      image.data[i * 4 + k] = static_cast<float>(l * line[k] + c * crease[k] + m * material[k]);
-    image.data[i * 4 + 3] = coverage.data[i] = l + c + m;
+      image.data[i * 4 + k] = static_cast<float>(l * line[k] + x * cut[k] + c * crease[k] + m * material[k]);
+    image.data[i * 4 + 3] = coverage.data[i] = l + x + c + m;
   }
   ctx.notes.push_back("render_silhouettes: " + file + " (" + std::to_string(camera.width) + "x" +
                       std::to_string(camera.height) + ", camera " + camera.source + ", " + (*context)->renderer() + ")");
@@ -61,6 +62,7 @@ Status run_render_silhouettes(NodeContext& ctx) {
   ctx.outputs["lines"] = Value::of_mask(std::move(res.lines));
   ctx.outputs["creases"] = Value::of_mask(std::move(res.creases));
   ctx.outputs["materials"] = Value::of_mask(std::move(res.materials));
+  ctx.outputs["intersections"] = Value::of_mask(std::move(res.intersections));
   return {};
 #else
   (void)ctx;
@@ -74,15 +76,19 @@ Status run_render_silhouettes(NodeContext& ctx) {
 void add_silhouette_nodes(std::map<std::string, NodeType>& types) {
   NodeType t;
   t.name = "render_silhouettes";
-  t.doc = "Draws a mesh scene's silhouettes, borders, creases and material boundaries on the GPU by one of the "
+  t.doc = "Draws a mesh scene's silhouettes, borders, creases, material boundaries and intersection curves on the "
+          "GPU by one of the "
           "lecture's methods (surface_angle, backface_bias, shell, edge_expansion, image_space, explicit_edges).";
   t.outputs = {{"image", ValueType::Image,
-                "the ink, premultiplied: lines in line_color, creases in crease_color, materials in material_color"},
-               {"coverage", ValueType::Mask, "lines + creases + materials"},
+                "the ink, premultiplied: lines in line_color, creases in crease_color, materials in material_color, "
+                "intersections in intersection_color"},
+               {"coverage", ValueType::Mask, "lines + intersections + creases + materials"},
                {"lines", ValueType::Mask, "silhouettes and borders"},
                {"creases", ValueType::Mask, "creases that are not silhouettes (explicit_edges, image_space)"},
                {"materials", ValueType::Mask,
-                "material boundaries that are neither silhouettes nor creases (explicit_edges, image_space)"}};
+                "material boundaries that are neither silhouettes nor creases (explicit_edges, image_space)"},
+               {"intersections", ValueType::Mask,
+                "curves where two surfaces pass through each other, not silhouettes (explicit_edges)"}};
   t.params = scene_source_params();
   t.scene_source = true;
   append_params(t.params, param_specs(toon::silhouette_fields()));
@@ -90,7 +96,9 @@ void add_silhouette_nodes(std::map<std::string, NodeType>& types) {
                 {color_param("line_color", {0, 0, 0}, "silhouettes and borders, scene-linear RGB (Gooch: black)"),
                  color_param("crease_color", {1, 1, 1}, "creases, scene-linear RGB (Gooch: white)"),
                  color_param("material_color", {0, 0, 0},
-                             "material boundaries, scene-linear RGB (black, as borders)")});
+                             "material boundaries, scene-linear RGB (black, as borders)"),
+                 color_param("intersection_color", {0, 0, 0},
+                             "intersection curves, scene-linear RGB (black: where one surface hides another)")});
   t.validate = [](const ParamSet& p) {
     INKWELL_TRY(check_scene_size(p));
     toon::SilhouetteParams s;

@@ -3,8 +3,11 @@
 // to each side (and past each end, so that consecutive edges join without notches).
 // Silhouette: the two faces disagree on facing. N.(eye - p) is constant over a face's plane,
 // so testing at one end is exact under perspective. Border: always a silhouette. Material
-// boundary: always drawn, like a border, in its own class. One class per edge, in the ink's
-// priority (filters/ink.h): silhouette, then crease, then material (Gooch: black wins over white).
+// boundary: always drawn, like a border, in its own class. Intersection (a curve where two faces
+// pass through each other, no mesh edge): always drawn, depth-tested like the rest, in its own
+// class. One class per edge: silhouette, intersection, crease, material (Gooch: black wins over
+// white; an intersection is where one surface hides the other's continuation, a visibility line
+// like the silhouette, above the lines inside one surface).
 layout(lines) in;
 layout(triangle_strip, max_vertices = 4) out;
 
@@ -20,8 +23,9 @@ uniform float u_near;       // the projection's near plane, view units
 uniform float u_bias;       // window depth * (1 + u_bias): toward the camera
 uniform int u_creases;      // 0: creases are not drawn
 uniform int u_materials;    // 0: material boundaries are not drawn
+uniform int u_intersections;  // 0: intersection curves are not drawn
 
-flat out vec3 f_class;  // (silhouette, crease, material)
+flat out vec4 f_class;  // (silhouette, crease, material, intersection)
 
 void emit(vec4 c, vec2 offset_px) {
   float wd = min((c.z / c.w * 0.5 + 0.5) * (1.0 + u_bias), 1.0);
@@ -38,9 +42,14 @@ void main() {
   bool facing0 = dot(g_n0[0], -p0) > 0.0;
   bool facing1 = dot(g_n1[0], -p0) > 0.0;
   bool material = (flags & 4u) != 0u && u_materials != 0;
-  bool silhouette = border || facing0 != facing1;
-  if (!silhouette && !crease && !material) return;
-  f_class = silhouette ? vec3(1.0, 0.0, 0.0) : crease ? vec3(0.0, 1.0, 0.0) : vec3(0.0, 0.0, 1.0);
+  bool intersection = (flags & 8u) != 0u;
+  bool silhouette = !intersection && (border || facing0 != facing1);
+  if (intersection && u_intersections == 0) return;
+  if (!silhouette && !intersection && !crease && !material) return;
+  f_class = silhouette     ? vec4(1.0, 0.0, 0.0, 0.0)
+            : intersection ? vec4(0.0, 0.0, 0.0, 1.0)
+            : crease       ? vec4(0.0, 1.0, 0.0, 0.0)
+                           : vec4(0.0, 0.0, 1.0, 0.0);
 
   // Clip to the near plane in view space first: a screen-space offset of an end behind the
   // eye (w <= 0) would flip the quad.

@@ -4,7 +4,7 @@
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_n0;     // winding normal of face 0, unit
 layout(location = 2) in vec3 a_n1;     // winding normal of face 1, unit, or 0 for a border
-layout(location = 3) in uint a_flags;  // 1 border, 2 crease, 4 material (silhouette_pass_internal.h)
+layout(location = 3) in uint a_flags;  // 1 border, 2 crease, 4 material, 8 intersection (silhouette_pass_internal.h)
 
 out vec3 g_position;
 out vec3 g_n0;

@@ -8,5 +8,5 @@ layout(location = 0) out vec4 o_ink;
 void main() {
   bool front = !gl_FrontFacing;
   if ((u_keep == 1 && !front) || (u_keep == 2 && front)) discard;
-  o_ink = vec4(1.0, 0.0, 0.0, 1.0);
+  o_ink = vec4(1.0, 0.0, 0.0, 0.0);  // r: silhouette class (alpha is the edges' intersection class)
 }

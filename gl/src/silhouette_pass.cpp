@@ -1,7 +1,7 @@
 // render_silhouettes: silhouette_pass_geometry.cpp's vertex arrays drawn by sil_faces.* (depth
 // pre-pass, biased back faces, pushed shell, the edge-expansion hull) and sil_edges.* (explicit
 // edges, expanded in a geometry shader) into one RGBA8 target (r = silhouettes + borders,
-// g = creases, b = material boundaries) over a reversed float depth buffer. SurfaceAngle and
+// g = creases, b = material boundaries, a = intersections) over a reversed float depth buffer. SurfaceAngle and
 // ImageSpace go to silhouette_pass_image.cpp.
 #include "gl_api.h"
 #include "gl_objects.h"
@@ -36,7 +36,7 @@ constexpr const char* kName = "render_silhouettes";
 using detail::depth_near;
 using detail::reversed_projection;
 
-// r = silhouettes + borders, g = creases, b = material boundaries
+// r = silhouettes + borders, g = creases, b = material boundaries, a = intersections
 constexpr detail::TargetFormat kCoverage = detail::kRgba8;
 
 struct Programs {
@@ -118,6 +118,7 @@ Status draw(detail::MeshPass& pass, const detail::SilhouettePassCache& cache, co
       gl.Uniform1f(loc("u_bias"), p.line_depth_bias);
       gl.Uniform1i(loc("u_creases"), p.creases ? 1 : 0);
       gl.Uniform1i(loc("u_materials"), p.materials ? 1 : 0);
+      gl.Uniform1i(loc("u_intersections"), p.intersections ? 1 : 0);
       gl.BindVertexArray(cache.edge_vao);
       gl.DrawArrays(GL_LINES, 0, edges);
     }
@@ -155,6 +156,7 @@ Status render_silhouettes(Context& ctx, const scene::Scene& scene, const gbuffer
     req.push = p.method == SilhouetteMethod::Shell;
     req.expand_per_depth = p.method == SilhouetteMethod::EdgeExpansion ? p.width_px / camera.fy : 0.0;
     req.crease_deg = p.crease_deg;
+    req.intersections = edges && p.intersections;
     detail::SilGeometry g;
     INKWELL_TRY(detail::build_silhouette_geometry(scene, camera, req, g).with_context(kName));
     if (g.triangles.size() > static_cast<size_t>(INT_MAX) || g.edges.size() > static_cast<size_t>(INT_MAX)) {
@@ -181,12 +183,15 @@ Status render_silhouettes(Context& ctx, const scene::Scene& scene, const gbuffer
     res.lines = PlaneF(camera.width, camera.height, 1);
     res.creases = PlaneF(camera.width, camera.height, 1);
     res.materials = PlaneF(camera.width, camera.height, 1);
+    res.intersections = PlaneF(camera.width, camera.height, 1);
     for (size_t i = 0; i < res.lines.data.size(); ++i) {
-      // Per pixel too, one class in the edges' priority: silhouette, crease, material.
-      const bool sil = rgba[i * 4] >= 128, crease = !sil && rgba[i * 4 + 1] >= 128;
+      // Per pixel too, one class in the edges' priority: silhouette, intersection, crease, material.
+      const bool sil = rgba[i * 4] >= 128, cut = !sil && rgba[i * 4 + 3] >= 128;
+      const bool crease = !sil && !cut && rgba[i * 4 + 1] >= 128;
       res.lines.data[i] = sil ? 1.f : 0.f;
+      res.intersections.data[i] = cut ? 1.f : 0.f;
       res.creases.data[i] = crease ? 1.f : 0.f;
-      res.materials.data[i] = !sil && !crease && rgba[i * 4 + 2] >= 128 ? 1.f : 0.f;
+      res.materials.data[i] = !sil && !cut && !crease && rgba[i * 4 + 2] >= 128 ? 1.f : 0.f;
     }
     t.readback_ms = ms_since(t0);
     res.notes = std::move(g.notes);

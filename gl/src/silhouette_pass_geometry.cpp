@@ -5,6 +5,7 @@
 #include "silhouette_pass_internal.h"
 #include "view_mesh.h"
 
+#include <inkwell/toon/intersections.h>
 #include <inkwell/toon/mesh_edges.h>
 
 #include <array>
@@ -16,6 +17,18 @@ namespace inkwell::gl::detail {
 namespace {
 
 using namespace sil;
+
+// One edge line: both ends carry the two faces' normals and the flags.
+void push_edge(const Vec3& p0, const Vec3& p1, const Vec3& n0, const Vec3& n1, std::uint32_t flags, SilGeometry& out) {
+  for (const Vec3* p : {&p0, &p1}) {
+    SilEdgeVertex ev{};
+    put(ev.position, *p);
+    put(ev.n0, n0);
+    put(ev.n1, n1);
+    ev.flags = flags;
+    out.edges.push_back(ev);
+  }
+}
 
 Status flatten(const scene::MeshInstance& inst, size_t index, const gbuffer::Camera& cam,
                const SilGeometryRequest& req, SilGeometry& out) {
@@ -73,15 +86,39 @@ Status flatten(const scene::MeshInstance& inst, size_t index, const gbuffer::Cam
     if (e.flags & toon::kEdgeBorder) flags |= kSilBorder;
     if (e.flags & (toon::kEdgeCrease | toon::kEdgeNonManifold | toon::kEdgeFlipped)) flags |= kSilCrease;
     if (e.flags & toon::kEdgeMaterial) flags |= kSilMaterial;
-    for (const Vec3* p : {&p0, &p1}) {
-      SilEdgeVertex ev{};
-      put(ev.position, *p);
-      put(ev.n0, n0);
-      put(ev.n1, n1);
-      ev.flags = flags;
-      out.edges.push_back(ev);
-    }
+    push_edge(p0, p1, n0, n1, flags, out);
   }
+  return {};
+}
+
+// The scene's intersection curves as edge lines: ends and the two faces' normals in view space
+// (the camera's view is rigid, so its rotation maps normals).
+Status append_intersections(const scene::Scene& s, const gbuffer::Camera& cam, SilGeometry& out) {
+  toon::Intersections x;
+  INKWELL_TRY(toon::find_intersections(s, x));
+  auto rotate = [&](const std::array<double, 3>& n) {
+    Vec3 r{};
+    for (int i = 0; i < 3; ++i) r[i] = cam.view[i][0] * n[0] + cam.view[i][1] * n[1] + cam.view[i][2] * n[2];
+    return unit_or_zero(r);
+  };
+  auto to_view = [&](const std::array<double, 3>& p) {
+    Vec3 r{};
+    for (int i = 0; i < 3; ++i) r[i] = cam.view[i][0] * p[0] + cam.view[i][1] * p[1] + cam.view[i][2] * p[2] + cam.view[i][3];
+    return r;
+  };
+  out.edges.reserve(out.edges.size() + x.segments.size() * 2);
+  for (const toon::IntersectionSegment& seg : x.segments) {
+    const Vec3 p0 = to_view(seg.a), p1 = to_view(seg.b);
+    if (!usable(p0) || !usable(p1)) {
+      ++out.dropped_edges;
+      continue;
+    }
+    const Vec3 n0 = rotate(seg.n0), n1 = rotate(seg.n1);
+    push_edge(p0, p1, n0, n1, kSilIntersection, out);
+    ++out.intersection_segments;
+  }
+  out.notes.push_back("intersections: " + std::to_string(out.intersection_segments) + " segments (" +
+                      std::to_string(x.pairs_tested) + " triangle pairs tested)");
   return {};
 }
 
@@ -91,6 +128,7 @@ Status build_silhouette_geometry(const scene::Scene& s, const gbuffer::Camera& c
                                  SilGeometry& out) {
   out = SilGeometry{};
   for (size_t i = 0; i < s.meshes.size(); ++i) INKWELL_TRY(flatten(s.meshes[i], i, cam, r, out));
+  if (r.edges && r.intersections) INKWELL_TRY(append_intersections(s, cam, out));
   out.scene_corners = out.triangles.size();
   out.triangles.insert(out.triangles.end(), out.hull.begin(), out.hull.end());
   out.hull = {};

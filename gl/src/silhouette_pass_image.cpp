@@ -38,6 +38,7 @@ Status by_surface_angle(Context& ctx, const scene::Scene& scene, const gbuffer::
   r.lines = PlaneF(camera.width, camera.height, 1);
   r.creases = PlaneF(camera.width, camera.height, 1);
   r.materials = PlaneF(camera.width, camera.height, 1);
+  r.intersections = PlaneF(camera.width, camera.height, 1);
   for (size_t i = 0; i < r.lines.data.size(); ++i) r.lines.data[i] = res.color.data[i * 4] > 0.5f ? 1.f : 0.f;
   r.notes = std::move(res.gbuffer.notes);
   r.notes.push_back(std::string(kName) + ": surface_angle, |V.N| < " + std::to_string(p.surface_angle) +
@@ -65,6 +66,7 @@ Status by_image_space(Context& ctx, const scene::Scene& scene, const gbuffer::Ca
   r.lines = PlaneF(camera.width, camera.height, 1);
   r.creases = PlaneF(camera.width, camera.height, 1);
   r.materials = PlaneF(camera.width, camera.height, 1);
+  r.intersections = PlaneF(camera.width, camera.height, 1);
   auto merge = [](PlaneF& into, const PlaneF& from) {
     if (from.data.size() != into.data.size()) return;  // type off: empty
     for (size_t i = 0; i < into.data.size(); ++i) into.data[i] = std::max(into.data[i], from.data[i]);

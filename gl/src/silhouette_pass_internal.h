@@ -39,6 +39,7 @@ static_assert(sizeof(SilEdgeVertex) == 40, "uploaded as a packed 40-byte record"
 constexpr std::uint32_t kSilBorder = 1;  ///< one usable face: always drawn as a silhouette
 constexpr std::uint32_t kSilCrease = 2;  ///< crease, non-manifold or winding flip (classify_edges)
 constexpr std::uint32_t kSilMaterial = 4;  ///< faces of different material ids: always drawn, like a border
+constexpr std::uint32_t kSilIntersection = 8;  ///< a curve where two faces pass through each other (toon::find_intersections)
 
 struct SilGeometry {
   std::vector<SilTriVertex> triangles;  ///< 3 per triangle: the scene's, then (EdgeExpansion) the hull's
@@ -48,6 +49,7 @@ struct SilGeometry {
   double min_depth = 1e300;             ///< smallest planar depth of a drawn corner (1e300 = none)
   size_t dropped_triangles = 0;         ///< a corner non-finite or beyond 1e18 in view space
   size_t dropped_edges = 0;             ///< same, for edge ends
+  size_t intersection_segments = 0;     ///< of edges, the intersection curves' segments
   std::vector<std::string> notes;
 };
 
@@ -58,6 +60,7 @@ struct SilGeometryRequest {
   // every corner moved expand_per_depth * (its planar depth) scene units. 0: none.
   double expand_per_depth = 0;
   float crease_deg = 60;
+  bool intersections = false;  ///< append the scene's intersection curves (toon::find_intersections) to edges
 };
 
 /// Flattens every instance. Errors (Input): a non-finite or non-affine model matrix, a position

@@ -5,6 +5,7 @@
 if(TARGET inkwell_gl)
   inkwell_add_gtest(inkwell_silhouette_gl_tests LABELS gl toon unit WHOLE_SCENE "^SilhouetteGolden[.]PublicScenesVsFreestyle$"
     SOURCES silhouette_pass_test.cpp silhouette_pass_stability_test.cpp silhouette_material_test.cpp
+            silhouette_intersection_test.cpp
             silhouette_golden_test.cpp
     LIBS inkwell::gl inkwell::toon inkwell::scene inkwell::filters inkwell::gbuffer)
   # softpipe offers GL 3.3 core only (geometry shaders included): the small tests once more there.

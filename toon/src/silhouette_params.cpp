@@ -58,6 +58,8 @@ const gbuffer::FieldTable<SilhouetteParams>& silhouette_fields() {
                    "angle between normals that counts as a crease"),
       bool_field("creases", &P::creases, "draw creases (explicit_edges, image_space)"),
       bool_field("materials", &P::materials, "draw material boundaries (explicit_edges, image_space)"),
+      bool_field("intersections", &P::intersections,
+                 "draw the curves where two surfaces pass through each other (explicit_edges)"),
       number_field("surface_angle", &P::surface_angle, open(0, 1), "", "surface_angle: |V.N| below this is silhouette"),
       number_field("line_depth_bias", &P::line_depth_bias, closed(0, 0.1), "",
                    "explicit_edges: lines move toward the camera by this fraction of their depth"),

@@ -13,8 +13,11 @@
 //    when the census flagged it, and always as a border; it expands the line into a screen-space
 //    quad width_px wide (core profile has no wide lines). Material boundaries (two faces of one
 //    mesh with different material ids) are drawn like borders, always, in their own class.
+//    Intersection curves (toon::find_intersections: two faces through each other, no mesh edge
+//    there) are drawn always, depth-tested, in their own class.
 //    Gooch convention in one pass: an edge that is both silhouette and crease is a silhouette;
-//    one that is both crease and material is a crease (the ink's priority, filters/ink.h).
+//    one that is both crease and material is a crease (the ink's priority, filters/ink.h); an
+//    intersection ranks below silhouettes and above creases.
 //  - BackfaceBias (class 2a, Raskar): front faces fill the depth buffer (optionally pushed away
 //    by their own slope, front_offset_factor), back faces drawn in ink with glPolygonOffset
 //    toward the camera; ink where a back face won.
@@ -57,6 +60,9 @@ struct SilhouetteResult {
   PlaneF lines;    ///< 1 channel: silhouettes and borders (all methods), 1 = ink
   PlaneF creases;  ///< 1 channel: creases that are not silhouettes (ExplicitEdges, ImageSpace), else all 0
   PlaneF materials;  ///< 1 channel: material boundaries that are neither (ExplicitEdges, ImageSpace), else all 0
+  /// 1 channel: intersection curves that are not silhouettes (ExplicitEdges; all 0 from the other
+  /// methods, whose images cannot tell an interpenetration from a resting contact)
+  PlaneF intersections;
   std::vector<std::string> notes;  ///< what was assumed or dropped (non-uniform scale, near clipping, ...)
 };
 

@@ -30,6 +30,10 @@ struct SilhouetteParams {
   // ExplicitEdges: edges between two faces of one mesh with different material ids
   // (toon::kEdgeMaterial), drawn like borders (always, depth-tested); ImageSpace: ink.material.
   bool materials = true;
+  // ExplicitEdges: the curves where two faces pass through each other (toon::find_intersections,
+  // between objects and within one), drawn depth-tested in their own class. Other methods: none
+  // (an image cannot tell an interpenetration from a resting contact).
+  bool intersections = true;
   float surface_angle = 0.25f;
   // ImageSpace: the ink settings; width_px, crease_deg, creases and materials above override
   // its width_px, crease_deg, crease and material (ink.format is the node's `format`).
