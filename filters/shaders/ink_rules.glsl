@@ -59,6 +59,7 @@ INK_FN bool ink_depth_kept(bool near_side, float d2, float inv_z, float depth_re
 }
 
 // --- border: a silhouette whose surface continues behind it -----------------------------------
+// (or a plane's rim against the background: "a plane that ends" below, after the crease turn)
 // A same-object 4-neighbour across a depth jump: farther than z * kInkBehindMargin, and its step
 // away from this pixel more than kInkBehindOverSlope times the surface's own step there (to the
 // pixel on this side of the pair, and from the neighbour to the next one beyond it, where those
@@ -125,6 +126,42 @@ INK_FN INK_REAL ink_turn(INK_REAL ax, INK_REAL ay, INK_REAL az, INK_REAL bx, INK
 // the line, so a mirrored or transposed G-buffer gives exactly the mirrored or transposed line).
 INK_FN bool ink_turn_peaks(INK_REAL t, INK_REAL before, INK_REAL after) {
   return t > INK_D(0.0) && t >= before && t >= after;
+}
+
+// --- border: a plane that ends against the background --------------------------------------
+// A surface pixel next to the background (a 4-neighbour on the image, not surface) is a border
+// when its surface is flat up to it and seen at a grazing angle: over the three pixels inward
+// (same object), 1/z affine (both second differences within kInkRimPlanar of the mean step,
+// plus a rounding floor of kInkRimFloor / z) and the normal unturned (1 - cos within
+// kInkRimTurn), and |N.V| < kInkRimMaxFacing. That is a plane that ends (a ground plane's far
+// rim). A smooth outline is no rim: its shading normal turns in its last pixels (its depth,
+// from the tessellated faces, can be flat over a face: the normal decides). A closed object's
+// flat face seen face-on at its outline (a cube against the sky) stays a silhouette; seen at a
+// grazing angle it reads as a rim (docs/ink-lines.md).
+const float kInkRimPlanar = 0.05f;
+const float kInkRimFloor = 1e-6f;
+const INK_REAL kInkRimTurn = INK_D(1e-5);
+const float kInkRimMaxFacing = 0.3f;
+
+// The depth test on the rim pixel's z0 and the next three inward, z1..z3 (> 0), without a
+// division: 1/z0 - 2/z1 + 1/z2 and 1/z1 - 2/z2 + 1/z3 against the step |1/z0 - 1/z3| / 3,
+// all multiplied by z0 z1 z2 z3.
+INK_FN bool ink_rim_depth_flat(float z0, float z1, float z2, float z3) {
+  INK_REAL a = INK_REAL(z0);
+  INK_REAL b = INK_REAL(z1);
+  INK_REAL c = INK_REAL(z2);
+  INK_REAL d = INK_REAL(z3);
+  INK_REAL limit = INK_REAL(kInkRimPlanar) * abs(d - a) * b * c / INK_D(3.0) + INK_REAL(kInkRimFloor) * b * c * d;
+  INK_REAL first = abs(b * c - INK_D(2.0) * a * c + a * b) * d;
+  INK_REAL second = abs(c * d - INK_D(2.0) * b * d + b * c) * a;
+  return a > INK_D(0.0) && b > INK_D(0.0) && c > INK_D(0.0) && d > INK_D(0.0) && first <= limit && second <= limit;
+}
+
+// The normal test: a at the rim pixel, b three pixels inward; both non-zero and unturned.
+INK_FN bool ink_rim_normal_flat(INK_REAL ax, INK_REAL ay, INK_REAL az, INK_REAL bx, INK_REAL by, INK_REAL bz) {
+  INK_REAL la = ax * ax + ay * ay + az * az;
+  INK_REAL lb = bx * bx + by * by + bz * bz;
+  return la > INK_D(0.0) && lb > INK_D(0.0) && ink_turn(ax, ay, az, bx, by, bz) <= kInkRimTurn;
 }
 
 // --- crease: on one surface -------------------------------------------------------------------

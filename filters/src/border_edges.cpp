@@ -2,6 +2,8 @@
 // jump (same object id on a 4-neighbour across a jump, not merely farther along a receding
 // face: ink_continues_behind) while the nearer surface faces the camera. A smooth object
 // turning away has N.V -> 0 at its contour; a surface that simply ends (a tube's rim) does not.
+// Or, next to the background, a plane that ends: flat depth and normal up to the pixel, seen at
+// a grazing angle (ink_rim_depth_flat, ink_rim_normal_flat: a ground plane's far rim).
 #include "band_filter.h"
 #include "ink_internal.h"
 #include "ink_rules.h"
@@ -34,10 +36,23 @@ Mask split_borders(Mask& silhouette, const PlaneF& normal, const PlaneF& object_
             object_id.data[i], depth.data[i], object_id.data[j], depth.data[j], before_same,
             before_same ? depth.data[before] : 0.0f, beyond_same, beyond_same ? depth.data[beyond] : 0.0f);
       }
-      if (!same_object_behind) return;
       const float* n = &normal.data[i * 3];
-      if (rules::ink_faces_camera(n[0], n[1], n[2], rules::ink_view_ray_x(x, k.cx, k.fx),
-                                  rules::ink_view_ray_y(y, k.cy, k.fy), -1.0, facing)) {
+      const double vx = rules::ink_view_ray_x(x, k.cx, k.fx), vy = rules::ink_view_ray_y(y, k.cy, k.fy);
+      bool is_border = same_object_behind && rules::ink_faces_camera(n[0], n[1], n[2], vx, vy, -1.0, facing);
+      // A plane's rim: a background 4-neighbour, three same-object pixels inward, flat.
+      for (int d = 0; d < 4 && !same_object_behind && !is_border; ++d) {
+        const int qx = x + dx[d], qy = y + dy[d];
+        if (qx < 0 || qy < 0 || qx >= w || qy >= h || valid.data[static_cast<size_t>(qy) * w + qx] != 0) continue;
+        size_t a = 0, b = 0, c = 0;
+        if (!same_object(x - dx[d], y - dy[d], a) || !same_object(x - 2 * dx[d], y - 2 * dy[d], b) ||
+            !same_object(x - 3 * dx[d], y - 3 * dy[d], c))
+          continue;
+        const float* nc = &normal.data[c * 3];
+        is_border = rules::ink_rim_depth_flat(depth.data[i], depth.data[a], depth.data[b], depth.data[c]) &&
+                    rules::ink_rim_normal_flat(n[0], n[1], n[2], nc[0], nc[1], nc[2]) &&
+                    !rules::ink_faces_camera(n[0], n[1], n[2], vx, vy, -1.0, rules::kInkRimMaxFacing);
+      }
+      if (is_border) {
         border.data[i] = 1;
         silhouette.data[i] = 0;
       }

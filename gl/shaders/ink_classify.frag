@@ -7,7 +7,8 @@
 //              depth jump kept along x or y (ink_depth_kept; footprint = bit 1 of pass 3)
 //  border      a silhouette whose object continues behind it on a 4-neighbour across the jump
 //              (not merely farther along a receding face: ink_continues_behind) and whose
-//              surface faces the camera
+//              surface faces the camera; or, next to the background, a plane that ends
+//              (ink_rim_depth_flat, ink_rim_normal_flat, grazing)
 //  crease      in the band of pass 3 and on the adjacent pair where the turn peaks (both pixels),
 //              on one surface: no depth jump or outline within the crease footprint, no other
 //              object beside it (ink_crease_on_one_surface)
@@ -110,11 +111,25 @@ bool is_border(ivec2 p) {
     bool beyond_same = same_object_at(p + 2 * offs[k], d.z, z_beyond);
     behind = ink_continues_behind(d.z, d.y, d.z, zj, before_same, z_before, beyond_same, z_beyond);
   }
-  if (!behind) return false;
   int row = u_flip_rows == 1 ? g_size.y - 1 - p.y : p.y;
   vec3 n = texelFetch(u_surface, p, 0).rgb;
-  return ink_faces_camera(INK_REAL(n.x), INK_REAL(n.y), INK_REAL(n.z), ink_view_ray_x(p.x, INK_CAMERA.z, INK_CAMERA.x),
-                          ink_view_ray_y(row, INK_CAMERA.w, INK_CAMERA.y), INK_D(-1.0), u_facing);
+  INK_REAL vx = ink_view_ray_x(p.x, INK_CAMERA.z, INK_CAMERA.x), vy = ink_view_ray_y(row, INK_CAMERA.w, INK_CAMERA.y);
+  if (behind) return ink_faces_camera(INK_REAL(n.x), INK_REAL(n.y), INK_REAL(n.z), vx, vy, INK_D(-1.0), u_facing);
+  // A plane's rim: a background 4-neighbour, three same-object pixels inward, flat.
+  for (int k = 0; k < 4; ++k) {
+    ivec2 q = p + offs[k];
+    float z1, z2, z3;
+    if (!inside(q) || valid_at(q)) continue;
+    if (!same_object_at(p - offs[k], d.z, z1) || !same_object_at(p - 2 * offs[k], d.z, z2) ||
+        !same_object_at(p - 3 * offs[k], d.z, z3))
+      continue;
+    vec3 nc = texelFetch(u_surface, p - 3 * offs[k], 0).rgb;
+    if (ink_rim_depth_flat(d.y, z1, z2, z3) &&
+        ink_rim_normal_flat(INK_REAL(n.x), INK_REAL(n.y), INK_REAL(n.z), INK_REAL(nc.x), INK_REAL(nc.y), INK_REAL(nc.z)) &&
+        !ink_faces_camera(INK_REAL(n.x), INK_REAL(n.y), INK_REAL(n.z), vx, vy, INK_D(-1.0), kInkRimMaxFacing))
+      return true;
+  }
+  return false;
 }
 
 // --- creases -------------------------------------------------------------------------------

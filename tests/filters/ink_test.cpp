@@ -606,6 +606,66 @@ TEST(InkBorder, RecedingLipIsStillBorder) {
   expect_none(lines_of(m, EdgeType::Silhouette));
 }
 
+// A surface that ends against the background (x >= 8), object 5, view-space normals: 1/z =
+// 1 - 0.02 x - curve x^2 (curve 0: a plane), one normal (nx, 0, nz), turned about y by
+// turn_deg per pixel toward the rim when turn_deg > 0 (a smooth outline's shading normals).
+GBuffer surface_rim(double nx, double nz, double curve = 0, double turn_deg = 0) {
+  PlaneF depth(kW, kH, 1);
+  PlaneF normal = constant_normals(kW, kH, nx, 0, nz);
+  Mask valid(kW, kH, 1, 0);
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      if (x >= kW / 2) {
+        depth.at(x, y) = 1e10f;
+        normal.at(x, y, 0) = normal.at(x, y, 2) = 0.f;
+        continue;
+      }
+      depth.at(x, y) = static_cast<float>(1.0 / (1.0 - 0.02 * x - curve * x * x));
+      valid.at(x, y) = 1;
+      const double t = std::atan2(nx, nz) + turn_deg * x * kPi / 180;
+      normal.at(x, y, 0) = static_cast<float>(std::sin(t));
+      normal.at(x, y, 2) = static_cast<float>(std::cos(t));
+    }
+  GBuffer gb = make_gbuffer(kW, kH, depth, normal, valid);
+  gb.planes[inkwell::gbuffer::kObjectId] = id_step(5, 5, true);
+  gb.normal_space = inkwell::gbuffer::NormalSpace::View;
+  gb.intrinsics = camera(kW, kH);
+  return gb;
+}
+
+// A plane's rim seen at a grazing angle (a ground plane's far edge): normal (0.98, 0, 0.2), at
+// column 7 |N.V| / (|N| |V|) = |0.98 x -0.03125 - 0.2| / 1.0005 = 0.23 < kInkRimMaxFacing 0.3;
+// 1/z affine and the normal unturned over columns 4-7: border.
+TEST(InkBorder, APlaneEndingAgainstTheBackgroundAtAGrazingAngleIsBorder) {
+  const InkMasks m = run(surface_rim(0.98, 0.2), InkParams{});
+  expect_band(lines_of(m, EdgeType::Border), true, 7, 7);
+  expect_none(lines_of(m, EdgeType::Silhouette));
+}
+
+// The same plane face-on (|N.V| ~ 1): a closed object's face at its outline, silhouette.
+TEST(InkBorder, AFlatFaceSeenFaceOnAtItsOutlineStaysSilhouette) {
+  const InkMasks m = run(surface_rim(0, 1), InkParams{});
+  expect_band(lines_of(m, EdgeType::Silhouette), true, 7, 7);
+  expect_none(lines_of(m, EdgeType::Border));
+}
+
+// A smooth outline: the shading normal turns 2 deg per pixel toward the rim (1 - cos 6 deg =
+// 5.5e-3 between columns 4 and 7, above kInkRimTurn 1e-5), the depth flat: silhouette.
+TEST(InkBorder, ASmoothOutlineWhoseNormalTurnsStaysSilhouette) {
+  const InkMasks m = run(surface_rim(0.98, 0.2, 0, 2), InkParams{});
+  expect_band(lines_of(m, EdgeType::Silhouette), true, 7, 7);
+  expect_none(lines_of(m, EdgeType::Border));
+}
+
+// A curved surface with one normal: 1/z = 1 - 0.02 x - 0.002 x^2 bends 0.004 per pixel^2
+// (relative 0.005 at column 7: below depth_rel, no depth line), above 5 % of its mean step over
+// columns 4-7 (0.042): not a plane, silhouette.
+TEST(InkBorder, ACurvedSurfaceAtTheRimStaysSilhouette) {
+  const InkMasks m = run(surface_rim(0.98, 0.2, 0.002), InkParams{});
+  expect_band(lines_of(m, EdgeType::Silhouette), true, 7, 7);
+  expect_none(lines_of(m, EdgeType::Border));
+}
+
 // border on, silhouette off: borders are still found, the silhouette mask is empty.
 TEST(InkBorder, BorderWithoutSilhouette) {
   const InkMasks m = run(tube_lip(5, 5), ink_only({EdgeType::Border}));

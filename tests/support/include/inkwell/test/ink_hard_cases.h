@@ -215,7 +215,7 @@ inline std::vector<InkHardCase> ink_hard_cases(InkHard group) {
     }
     case InkHard::BorderAndIds: {
       // The lip of an open tube (border: depth 1 | 2) and id steps (material, object) with depth
-      // ordering; then the ids alone, without a depth plane.
+      // ordering; then the ids alone, without a depth plane; then a plane's rim (border or not).
       const int w = 16, h = 12;
       PlaneF depth(w, h, 1, 1.f), object(w, h, 1, 5.f), material(w, h, 1, 1.f);
       for (int y = 0; y < h; ++y)
@@ -231,6 +231,21 @@ inline std::vector<InkHardCase> ink_hard_cases(InkHard group) {
       gb.planes.erase(gbuffer::kDepth);
       const filters::InkParams ids = ink_only({filters::EdgeType::Material, filters::EdgeType::Object});
       rows.push_back({"ids without depth", gb, ids, false});
+      // Planes ending against the background (right of column 40), one object: at tilt 0.2 the
+      // plane is seen at a grazing angle and its rim is a border, at 0.9 it is not.
+      const int pw = 64, ph = 48;
+      const gbuffer::Intrinsics pk{40.0, 40.0, pw / 2.0, ph / 2.0};
+      for (const double tilt : {0.2, 0.9}) {
+        const double ny = std::cos(tilt), nz = std::sin(tilt);
+        PlaneF plane = perspective_plane_depth(pw, ph, pk, 0, ny, nz, -1.5);
+        for (int y = 0; y < ph; ++y)
+          for (int x = 40; x < pw; ++x) plane.at(x, y) = 1e10f;
+        gbuffer::GBuffer rim = finalized(pw, ph, plane, constant_normals(pw, ph, 0, ny, nz));
+        rim.planes[gbuffer::kObjectId] = PlaneF(pw, ph, 1, 3.f);
+        rim.intrinsics = pk;
+        rim.normal_space = gbuffer::NormalSpace::View;
+        rows.push_back({"plane rim against the background, tilt " + std::to_string(tilt), std::move(rim), {}, true});
+      }
       break;
     }
   }
