@@ -216,6 +216,13 @@ class Report:
                      "`gl::render_silhouettes` per method on each public scene's scene.json at 960×540: "
                      "F1 against Freestyle / time of the whole call (`inkwell_bench_silhouette`).")
         self.md.append(table + "\n")
+        # "<scene> intersections <n> segments, <p> triangle pairs tested, <ms> ms"
+        rows = [l.split() for l in out.splitlines() if len(l.split()) >= 10 and l.split()[1] == "intersections"]
+        if rows:
+            self.md.append("Of `explicit_edges`' time, its intersection curves (`toon::find_intersections` alone, "
+                           "median of 5; Freestyle has no such type, so they are not in the F1 above):\n\n"
+                           "| scene | segments | triangle pairs tested | ms |\n|---|---|---|---|\n" +
+                           "".join("| %s | %s | %s | %s |\n" % (r[0], r[2], r[4], r[8]) for r in rows))
 
     def fur(self):
         csv_path = os.path.join(self.tmp, "fur.csv")
