@@ -83,8 +83,8 @@ int cmd_nodes() {
   for (const auto& name : compositor::node_type_names()) {
     const auto* t = compositor::find_node_type(name);
     std::printf("%s: %s\n", t->name.c_str(), t->doc.c_str());
-    for (const auto& p : t->inputs) std::printf("  in  %-12s %-8s %s\n", p.name.c_str(), to_string(p.type), p.doc.c_str());
-    for (const auto& p : t->outputs) std::printf("  out %-12s %-8s %s\n", p.name.c_str(), to_string(p.type), p.doc.c_str());
+    for (const auto& p : t->inputs) std::printf("  in  %-16s %-8s %s\n", p.name.c_str(), to_string(p.type), p.doc.c_str());
+    for (const auto& p : t->outputs) std::printf("  out %-16s %-8s %s\n", p.name.c_str(), to_string(p.type), p.doc.c_str());
     for (const auto& p : t->params) {
       std::printf("  %-20s = %-10s %s\n", p.key.c_str(), compositor::format_param(p.default_value).c_str(),
                   p.doc.c_str());
