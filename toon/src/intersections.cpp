@@ -15,7 +15,6 @@
 #include <cmath>
 #include <cstdint>
 #include <mutex>
-#include <numeric>
 #include <string>
 
 namespace inkwell::toon {
