@@ -57,8 +57,9 @@ void keep_materials_within_objects(Mask& material, const PlaneF& object_id, cons
 Mask id_changes(const PlaneF& ids, const PlaneF* depth, const Mask& valid);
 
 /// Moves silhouette pixels with a valid same-object 4-neighbour across the jump
-/// (rules::ink_continues_behind) and a surface that faces the camera (|N.V| >= facing) from
-/// `silhouette` into the returned border mask.
+/// (rules::ink_continues_behind) and a surface that faces the camera (|N.V| >= facing), or
+/// beside the background a plane's rim (rules::ink_rim_depth_flat, ink_rim_normal_flat, |N.V| <
+/// kInkRimMaxFacing), from `silhouette` into the returned border mask.
 Mask split_borders(Mask& silhouette, const PlaneF& normal, const PlaneF& object_id, const PlaneF& depth,
                    const Mask& valid, const gbuffer::Intrinsics& k, float facing);
 

@@ -539,10 +539,16 @@ GBuffer tube_lip(float near_object, float far_object, double nx = 0, double nz =
   return gb;
 }
 
+// Column 7 (the outline of the border tests' buffers) is `type` on every row; the other of
+// silhouette / border is empty.
+void expect_outline_is(const InkMasks& m, EdgeType type) {
+  expect_band(lines_of(m, type), true, 7, 7);
+  expect_none(lines_of(m, type == EdgeType::Border ? EdgeType::Silhouette : EdgeType::Border));
+}
+
 TEST(InkBorder, OpenTubeLipIsBorder) {
   const InkMasks m = run(tube_lip(5, 5), InkParams{});
-  expect_band(lines_of(m, EdgeType::Border), true, 7, 7);
-  expect_none(lines_of(m, EdgeType::Silhouette));
+  expect_outline_is(m, EdgeType::Border);
   expect_none(lines_of(m, EdgeType::Object));
   EXPECT_EQ(m.notes, std::vector<std::string>{"material: off (no material id plane)"});
 }
@@ -551,8 +557,7 @@ TEST(InkBorder, OpenTubeLipIsBorder) {
 // to the silhouette by priority.
 TEST(InkBorder, DifferentObjectsAreSilhouette) {
   const InkMasks m = run(tube_lip(5, 6), InkParams{});
-  expect_band(lines_of(m, EdgeType::Silhouette), true, 7, 7);
-  expect_none(lines_of(m, EdgeType::Border));
+  expect_outline_is(m, EdgeType::Silhouette);
   expect_none(lines_of(m, EdgeType::Object));
 }
 
@@ -560,8 +565,7 @@ TEST(InkBorder, DifferentObjectsAreSilhouette) {
 // < border_facing 0.7) stays silhouette although the same object continues behind it.
 TEST(InkBorder, SurfaceTurningAwayStaysSilhouette) {
   const InkMasks m = run(tube_lip(5, 5, 1, 0.1), InkParams{});
-  expect_band(lines_of(m, EdgeType::Silhouette), true, 7, 7);
-  expect_none(lines_of(m, EdgeType::Border));
+  expect_outline_is(m, EdgeType::Silhouette);
 }
 
 TEST(InkBorder, WithoutCameraOrViewNormalsBorderIsOffWithANote) {
@@ -594,16 +598,14 @@ GBuffer receding_lip(float near_object, float far_object) {
 // against kInkBehindOverSlope 2), not a surface behind a jump: silhouette on every row, no border.
 TEST(InkBorder, RecedingFaceBesideAnOutlineStaysSilhouette) {
   const InkMasks m = run(receding_lip(5, 6), InkParams{});
-  expect_band(lines_of(m, EdgeType::Silhouette), true, 7, 7);
-  expect_none(lines_of(m, EdgeType::Border));
+  expect_outline_is(m, EdgeType::Silhouette);
 }
 
 // The same face with its own object behind the jump (a tube's inside behind its lip): the step
 // across the jump is far above the face's own slope, so the lip is still a border.
 TEST(InkBorder, RecedingLipIsStillBorder) {
   const InkMasks m = run(receding_lip(5, 5), InkParams{});
-  expect_band(lines_of(m, EdgeType::Border), true, 7, 7);
-  expect_none(lines_of(m, EdgeType::Silhouette));
+  expect_outline_is(m, EdgeType::Border);
 }
 
 // A surface that ends against the background (x >= 8), object 5, view-space normals: 1/z =
@@ -638,23 +640,20 @@ GBuffer surface_rim(double nx, double nz, double curve = 0, double turn_deg = 0)
 // 1/z affine and the normal unturned over columns 4-7: border.
 TEST(InkBorder, APlaneEndingAgainstTheBackgroundAtAGrazingAngleIsBorder) {
   const InkMasks m = run(surface_rim(0.98, 0.2), InkParams{});
-  expect_band(lines_of(m, EdgeType::Border), true, 7, 7);
-  expect_none(lines_of(m, EdgeType::Silhouette));
+  expect_outline_is(m, EdgeType::Border);
 }
 
 // The same plane face-on (|N.V| ~ 1): a closed object's face at its outline, silhouette.
 TEST(InkBorder, AFlatFaceSeenFaceOnAtItsOutlineStaysSilhouette) {
   const InkMasks m = run(surface_rim(0, 1), InkParams{});
-  expect_band(lines_of(m, EdgeType::Silhouette), true, 7, 7);
-  expect_none(lines_of(m, EdgeType::Border));
+  expect_outline_is(m, EdgeType::Silhouette);
 }
 
 // A smooth outline: the shading normal turns 2 deg per pixel toward the rim (1 - cos 6 deg =
 // 5.5e-3 between columns 4 and 7, above kInkRimTurn 1e-5), the depth flat: silhouette.
 TEST(InkBorder, ASmoothOutlineWhoseNormalTurnsStaysSilhouette) {
   const InkMasks m = run(surface_rim(0.98, 0.2, 0, 2), InkParams{});
-  expect_band(lines_of(m, EdgeType::Silhouette), true, 7, 7);
-  expect_none(lines_of(m, EdgeType::Border));
+  expect_outline_is(m, EdgeType::Silhouette);
 }
 
 // A curved surface with one normal: 1/z = 1 - 0.02 x - 0.002 x^2 bends 0.004 per pixel^2
@@ -662,8 +661,7 @@ TEST(InkBorder, ASmoothOutlineWhoseNormalTurnsStaysSilhouette) {
 // columns 4-7 (0.042): not a plane, silhouette.
 TEST(InkBorder, ACurvedSurfaceAtTheRimStaysSilhouette) {
   const InkMasks m = run(surface_rim(0.98, 0.2, 0.002), InkParams{});
-  expect_band(lines_of(m, EdgeType::Silhouette), true, 7, 7);
-  expect_none(lines_of(m, EdgeType::Border));
+  expect_outline_is(m, EdgeType::Silhouette);
 }
 
 // border on, silhouette off: borders are still found, the silhouette mask is empty.

@@ -9,6 +9,7 @@
 
 #include "intersection_pairs.h"
 
+#include <glm/glm.hpp>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -21,16 +22,9 @@ namespace inkwell::toon {
 
 namespace {
 
-using Vec3 = std::array<double, 3>;
+using Vec3 = glm::dvec3;
 
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Vec3 lerp(const Vec3& a, const Vec3& b, double t) {
-  return {a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t};
-}
+std::array<double, 3> to_array(const Vec3& v) { return {v.x, v.y, v.z}; }
 
 struct Tri : detail::Box {
   std::array<Vec3, 3> p;
@@ -42,7 +36,7 @@ struct Tri : detail::Box {
 };
 
 Vec3 to_world(const scene::Mat4& m, const float* v) {
-  Vec3 out{};
+  Vec3 out(0.0);
   for (int r = 0; r < 3; ++r) out[r] = m[r][0] * v[0] + m[r][1] * v[1] + m[r][2] * v[2] + m[r][3];
   return out;
 }
@@ -52,17 +46,17 @@ bool make_tri(const Vec3& a, const Vec3& b, const Vec3& c, double touch, Tri& t)
   t.p = {a, b, c};
   double scale = 0, edge2 = 0;
   for (int k = 0; k < 3; ++k) {
-    for (double x : t.p[k]) {
-      if (!std::isfinite(x)) return false;
-      scale = std::max(scale, std::abs(x));
+    for (int d = 0; d < 3; ++d) {
+      if (!std::isfinite(t.p[k][d])) return false;
+      scale = std::max(scale, std::abs(t.p[k][d]));
     }
-    const Vec3 e = sub(t.p[(k + 1) % 3], t.p[k]);
-    edge2 = std::max(edge2, dot(e, e));
+    const Vec3 e = t.p[(k + 1) % 3] - t.p[k];
+    edge2 = std::max(edge2, glm::dot(e, e));
   }
-  const Vec3 n = cross(sub(b, a), sub(c, a));
-  const double len = std::sqrt(dot(n, n));
+  const Vec3 n = glm::cross(b - a, c - a);
+  const double len = glm::length(n);
   if (!(len > 1e-12 * edge2) || !std::isfinite(len)) return false;
-  t.n = {n[0] / len, n[1] / len, n[2] / len};
+  t.n = n / len;
   t.scale = std::max(scale, std::sqrt(edge2));
   const double grow = touch * t.scale;
   for (int d = 0; d < 3; ++d) {
@@ -138,7 +132,7 @@ class Neighbours {
 bool crosses(const Tri& of, const Tri& t, double eps, double d[3], Neighbours& nb) {
   int pos = 0, neg = 0;
   for (int k = 0; k < 3; ++k) {
-    d[k] = dot(of.n, sub(t.p[k], of.p[0]));
+    d[k] = glm::dot(of.n, t.p[k] - of.p[0]);
     if (std::abs(d[k]) <= eps) d[k] = 0;
     pos += d[k] > 0;
     neg += d[k] < 0;
@@ -148,7 +142,7 @@ bool crosses(const Tri& of, const Tri& t, double eps, double d[3], Neighbours& n
   for (int k = 0; k < 3; ++k) {
     if (d[k] != 0 || d[(k + 1) % 3] != 0) continue;
     Vec3 beyond;
-    return nb.across(t.instance, t.triangle, k, beyond) && dot(of.n, sub(beyond, of.p[0])) < -eps;
+    return nb.across(t.instance, t.triangle, k, beyond) && glm::dot(of.n, beyond - of.p[0]) < -eps;
   }
   return false;
 }
@@ -160,7 +154,7 @@ void cut(const Tri& t, const double d[3], Vec3 out[2]) {
   for (int k = 0; k < 3 && n < 2; ++k) {
     const int j = (k + 1) % 3;
     if (d[k] == 0) out[n++] = t.p[k];
-    if (n < 2 && d[k] * d[j] < 0) out[n++] = lerp(t.p[k], t.p[j], d[k] / (d[k] - d[j]));
+    if (n < 2 && d[k] * d[j] < 0) out[n++] = glm::mix(t.p[k], t.p[j], d[k] / (d[k] - d[j]));
   }
 }
 
@@ -175,23 +169,23 @@ bool intersect(const Tri& a, const Tri& b, double touch, Neighbours& nb, Interse
   const double eps = touch * std::max(a.scale, b.scale);
   double da[3], db[3];
   if (!crosses(a, b, eps, db, nb) || !crosses(b, a, eps, da, nb)) return false;
-  Vec3 line = cross(a.n, b.n);
-  const double len = std::sqrt(dot(line, line));
+  Vec3 line = glm::cross(a.n, b.n);
+  const double len = glm::length(line);
   if (!(len > 1e-12)) return false;  // planes parallel to rounding: a coplanar touch
-  line = {line[0] / len, line[1] / len, line[2] / len};
+  line /= len;
   Vec3 pa[2], pb[2];
   cut(a, da, pa);
   cut(b, db, pb);
-  double ta[2] = {dot(line, pa[0]), dot(line, pa[1])}, tb[2] = {dot(line, pb[0]), dot(line, pb[1])};
+  double ta[2] = {glm::dot(line, pa[0]), glm::dot(line, pa[1])}, tb[2] = {glm::dot(line, pb[0]), glm::dot(line, pb[1])};
   if (ta[0] > ta[1]) std::swap(pa[0], pa[1]), std::swap(ta[0], ta[1]);
   if (tb[0] > tb[1]) std::swap(pb[0], pb[1]), std::swap(tb[0], tb[1]);
   const bool lo_a = ta[0] >= tb[0], hi_a = ta[1] <= tb[1];
   const double lo = lo_a ? ta[0] : tb[0], hi = hi_a ? ta[1] : tb[1];
   if (hi - lo <= eps) return false;
-  s.a = lo_a ? pa[0] : pb[0];
-  s.b = hi_a ? pa[1] : pb[1];
-  s.n0 = a.n;
-  s.n1 = b.n;
+  s.a = to_array(lo_a ? pa[0] : pb[0]);
+  s.b = to_array(hi_a ? pa[1] : pb[1]);
+  s.n0 = to_array(a.n);
+  s.n1 = to_array(b.n);
   s.instance0 = a.instance;
   s.instance1 = b.instance;
   s.object0 = a.object;

@@ -11,8 +11,11 @@
 //  border:     a silhouette inside one object, its surface behind it across the jump (not the
 //              same face receding), whose nearer surface faces the camera
 //              (|N.V| >= border_facing): a surface that ends instead of turning away
-//              (the rim of an open tube). Needs view-space normals, the camera
-//              intrinsics and the object id; without them border stays empty.
+//              (the rim of an open tube). Or, next to background, a plane that ends
+//              (flat depth and normal up to it, seen at a grazing angle: a ground
+//              plane's far rim; filters/shaders/ink_rules.glsl). Needs view-space
+//              normals, the camera intrinsics and the object id; without them border
+//              stays empty.
 //  crease:     the angle between the normals on either side of the pixel exceeds
 //              crease_deg: the derivative kernel's two halves (taps spread crease_span_px
 //              apart) give two smoothed normals A and B, and A.B < cos(crease_deg)|A||B|
