@@ -59,7 +59,7 @@ struct InkParams {
   bool ids = true;  // false: no id plane is read (the lecture's normal + depth only)
   float depth_rel = 0.01f;  // Accuracy: lower finds smaller jumps, and noise
   float crease_deg = 60.f;
-  int crease_span_px = 2;
+  int crease_span_px = 1;  // 2 also reads a rounded (bevelled) edge resolved over 4-5 px as a crease
   float border_facing = 0.7f;  // Higher: fewer closed self-occlusions read as borders, fewer slanted rims
   float width_px = 2.f;  // Cost grows with width (the distance transform is O(pixels))
   float width_ref_depth = 0;
