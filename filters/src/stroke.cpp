@@ -101,6 +101,47 @@ void stamp_band(const Mask& lines, const std::vector<float>& disc, int r, int y0
   }
 }
 
+// OpenCV's precise transform (4.6) is exact only on small images: it squares pixel coordinates
+// in float, which rounds them beyond 4096 (2^24 = 4096^2), and in 32-bit ints, which wrap from
+// 46341. Along a row wider than about 8200 px its distances go wrong (0.09 coverage on a line
+// pixel of a 3 px checker), from 46341 px NaN. So it runs on tiles of at most kPreciseTile px a
+// side, margins included, each with a margin of the stroke's reach: coverage is 0 beyond reach,
+// so the line pixels outside a tile cannot change its core, and the tiles give exact values.
+constexpr int kPreciseTile = 4096;
+
+// Exact-distance coverage of a constant-width stroke, tile by tile (see kPreciseTile; the
+// widest stroke, 64 px, leaves a core of 4028 px).
+void precise_coverage(const Mask& lines, float width_px, PlaneF& out) {
+  const int w = lines.width, h = lines.height, m = reach_px(width_px) + 1, core = kPreciseTile - 2 * m;
+  out = PlaneF(w, h, 1, 0.f);
+  for (int ty = 0; ty < h; ty += core)
+    for (int tx = 0; tx < w; tx += core) {
+      const int x0 = std::max(0, tx - m), x1 = std::min(w, tx + core + m);
+      const int y0 = std::max(0, ty - m), y1 = std::min(h, ty + core + m);
+      cv::Mat not_line(y1 - y0, x1 - x0, CV_8U);
+      bool any_line = false;
+      for (int y = y0; y < y1; ++y) {
+        const std::uint8_t* l = lines.row(y);
+        auto* dst = not_line.ptr<std::uint8_t>(y - y0);
+        for (int x = x0; x < x1; ++x) {
+          dst[x - x0] = l[x] ? 0 : 255;
+          any_line = any_line || l[x];
+        }
+      }
+      if (!any_line) continue;  // nothing within reach of the core: coverage 0
+      cv::Mat dist;
+      // Exact Euclidean distances (Felzenszwalb's algorithm in OpenCV's precise mode).
+      cv::distanceTransform(not_line, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+      const int cx1 = std::min(w, tx + core), cy1 = std::min(h, ty + core);
+      for_each_row(cy1 - ty, [&](int i) {
+        const int y = ty + i;
+        const float* d = dist.ptr<float>(y - y0);
+        float* o = out.row(y);
+        for (int x = tx; x < cx1; ++x) o[x] = rules::ink_coverage(width_px, d[x - x0]);
+      });
+    }
+}
+
 // Bands of output rows run in parallel; each stamps the line pixels within reach of its rows.
 void stamp_discs(const Mask& lines, float width_px, PlaneF& out) {
   const int w = lines.width, h = lines.height, r = reach_px(width_px);
@@ -155,35 +196,32 @@ Status stroke(const Mask& lines, const PlaneF* depth, float width_px, float widt
       stamp_discs(lines, width_px, out);
       return {};
     }
-    const bool scaled = width_ref_depth > 0 && depth;
+    if (!(width_ref_depth > 0 && depth)) {
+      precise_coverage(lines, width_px, out);
+      return {};
+    }
+    // Depth-scaled widths need the nearest line pixel; OpenCV gives labels only with the
+    // 5x5 chamfer metric (distances within 2 % of Euclidean), which is used here alone. It adds
+    // integer steps: exact at every size (RowsWiderThanTheSquareOfAnIntStayExact, to 100000 px).
     cv::Mat not_line(h, w, CV_8U);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) not_line.at<unsigned char>(y, x) = lines.at(x, y) ? 0 : 255;
     cv::Mat dist, labels;
-    std::vector<float> width_of_label;
-    if (!scaled) {
-      // Exact Euclidean distances (Felzenszwalb's algorithm in OpenCV's precise mode).
-      cv::distanceTransform(not_line, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-    } else {
-      // Depth-scaled widths need the nearest line pixel; OpenCV gives labels only with the
-      // 5x5 chamfer metric (distances within 2 % of Euclidean), which is used here alone.
-      cv::distanceTransform(not_line, dist, labels, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
-      double max_label = 0;
-      cv::minMaxLoc(labels, nullptr, &max_label);
-      width_of_label.assign(static_cast<size_t>(max_label) + 1, width_px);
-      for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-          if (!lines.at(x, y)) continue;
-          const float z = depth->at(x, y);
-          width_of_label[static_cast<size_t>(labels.at<int>(y, x))] = rules::ink_scaled_width(width_px, width_ref_depth, z);
-        }
-    }
+    cv::distanceTransform(not_line, dist, labels, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
+    double max_label = 0;
+    cv::minMaxLoc(labels, nullptr, &max_label);
+    std::vector<float> width_of_label(static_cast<size_t>(max_label) + 1, width_px);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        if (!lines.at(x, y)) continue;
+        const float z = depth->at(x, y);
+        width_of_label[static_cast<size_t>(labels.at<int>(y, x))] = rules::ink_scaled_width(width_px, width_ref_depth, z);
+      }
     out = PlaneF(w, h, 1, 0.f);
     for_each_row(h, [&](int y) {
       for (int x = 0; x < w; ++x) {
         const float d = dist.at<float>(y, x);
-        const float wl = scaled ? width_of_label[static_cast<size_t>(labels.at<int>(y, x))] : width_px;
-        out.at(x, y) = rules::ink_coverage(wl, d);
+        out.at(x, y) = rules::ink_coverage(width_of_label[static_cast<size_t>(labels.at<int>(y, x))], d);
       }
     });
   } catch (const cv::Exception& e) {

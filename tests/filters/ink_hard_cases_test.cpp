@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <inkwell/test/exr_test_read.h>
@@ -140,4 +141,47 @@ TEST(InkHardCases, AllHalfValuesAsPlanes) {
 TEST(InkHardCases, WideFloatRangeAsPlanes) {
   INKWELL_REQUIRE_SHARED(path, "openexr-images/TestImages/WideFloatRange.exr");
   exr_as_planes(path, {"G"});
+}
+
+namespace {
+
+// A checker of 3 px cells at depths 5 and 10: a depth jump every 3 px, dense enough that
+// stroke() styles it by the distance transform, not by stamping discs.
+GBuffer depth_checker(int w, int h) {
+  PlaneF depth(w, h, 1);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) depth.at(x, y) = ((x / 3 + y / 3) % 2) ? 10.f : 5.f;
+  return inkwell::test::finalized(w, h, std::move(depth), inkwell::test::constant_normals(w, h, 0, 0, 1));
+}
+
+}  // namespace
+
+// OpenCV's precise distance transform squares coordinates in float and in 32-bit ints: along rows
+// wider than about 8200 px it gave wrong coverage, from 46341 px (2^15 sqrt 2) NaN. At 8300, around
+// 46341, at 2^16 and at 100000 px every styled value is finite and, away from the image's ends,
+// the 6-periodic checker's coverage is the narrow image's at the same phase (constant and
+// depth-scaled widths, the widest stroke too).
+TEST(InkHardCases, RowsWiderThanTheSquareOfAnIntStayExact) {
+  const struct {
+    int w, h;
+  } sizes[] = {{8300, 16}, {46340, 16}, {46341, 16}, {65536, 8}, {100000, 1}};
+  for (const auto& [width, ref_depth] : {std::pair{2.f, 0.f}, {2.f, 7.f}, {64.f, 0.f}}) {
+    InkParams p;
+    p.width_px = width;
+    p.width_ref_depth = ref_depth;
+    for (const auto& size : sizes) {
+      SCOPED_TRACE(std::to_string(size.w) + "x" + std::to_string(size.h) + " width_px " + std::to_string(width) +
+                   " width_ref_depth " + std::to_string(ref_depth));
+      InkMasks narrow, wide;
+      ASSERT_TRUE(inkwell::filters::detect_ink(depth_checker(600, size.h), narrow, p).ok());
+      ASSERT_TRUE(inkwell::filters::detect_ink(depth_checker(size.w, size.h), wide, p).ok());
+      ASSERT_EQ(check_masks(wide, size.w, size.h), "");
+      ASSERT_GT(inkwell::test::count_nonzero(narrow.coverage), 0u);
+      size_t differing = 0;
+      for (int y = 0; y < size.h; ++y)
+        for (int x = 40; x < size.w - 40; ++x)  // beyond the widest stroke's reach of the ends
+          differing += wide.coverage.at(x, y) != narrow.coverage.at(300 + x % 6, y);
+      EXPECT_EQ(differing, 0u);
+    }
+  }
 }
