@@ -32,12 +32,34 @@ void draw_progress(size_t done, size_t total) {
   std::fflush(stderr);
 }
 
+// The failed frames of a long sequence (every frame of --frames 1-1000000 missing) are
+// summarised: this many are named with their input, per line and in the summary, the rest
+// counted and given as ranges.
+constexpr size_t kFramesNamed = 10;
+constexpr size_t kRangesNamed = 10;
+
+// "4-9, 12, 15-20" for ascending frames, at most kRangesNamed ranges ("..." after them).
+std::string as_ranges(const std::vector<int>& frames) {
+  std::string out;
+  size_t ranges = 0;
+  for (size_t i = 0; i < frames.size();) {
+    size_t j = i;
+    while (j + 1 < frames.size() && frames[j + 1] == frames[j] + 1) ++j;
+    if (ranges++ == kRangesNamed) return out + ", ...";
+    out += (out.empty() ? "" : ", ") + std::to_string(frames[i]) +
+           (j > i ? "-" + std::to_string(frames[j]) : std::string());
+    i = j + 1;
+  }
+  return out;
+}
+
 }  // namespace
 
 Status run_frames(const compositor::CompositeRequest& pattern, const std::vector<int>& frames, bool trace) {
   const bool progress = ::isatty(STDERR_FILENO) != 0;
   std::mutex io;
   std::atomic<size_t> done{0};
+  size_t failed_lines = 0;  // under `io`
   std::vector<Status> statuses(frames.size());
   std::vector<size_t> index(frames.size());
   for (size_t i = 0; i < index.size(); ++i) index[i] = i;
@@ -51,26 +73,35 @@ Status run_frames(const compositor::CompositeRequest& pattern, const std::vector
     std::lock_guard<std::mutex> lock(io);
     if (progress) std::fprintf(stderr, "\r\033[K");
     if (!statuses[i].ok()) {
-      std::fprintf(stderr, "inkwell: frame %d: %s\n", frames[i], statuses[i].message().c_str());
+      if (++failed_lines <= kFramesNamed)
+        std::fprintf(stderr, "inkwell: frame %d: %s\n", frames[i], statuses[i].message().c_str());
     } else if (trace) {
       std::fprintf(stderr, "trace: frame %d -> %s\n%s", frames[i], r.output.c_str(), t.to_text().c_str());
     }
     if (progress) draw_progress(++done, frames.size());
   });
 
-  // The summary names each failed frame and its input, so the list can be acted on even
-  // when the per-frame lines above have scrolled away.
+  // The summary names the failed frames and their inputs (the first kFramesNamed; the rest as
+  // ranges), so the list can be acted on even when the per-frame lines above have scrolled away.
   Status worst;
-  size_t failed = 0;
   std::string list;
+  std::vector<int> unnamed;
+  size_t failed = 0;
   for (size_t i = 0; i < frames.size(); ++i) {
     if (statuses[i].ok()) continue;
-    ++failed;
-    list += (list.empty() ? "" : ", ") + std::to_string(frames[i]) + " (" +
-            compositor::expand_frame(pattern.input, frames[i]) + ")";
+    if (++failed <= kFramesNamed) {
+      list += (list.empty() ? "" : ", ") + std::to_string(frames[i]) + " (" +
+              compositor::expand_frame(pattern.input, frames[i]) + ")";
+    } else {
+      unnamed.push_back(frames[i]);
+    }
     if (severity(statuses[i].kind()) > severity(worst.kind())) worst = statuses[i];
   }
   if (failed == 0) return {};
+  if (!unnamed.empty()) {
+    std::sort(unnamed.begin(), unnamed.end());
+    list += " and " + std::to_string(unnamed.size()) + " more: " + as_ranges(unnamed);
+  }
   const std::string msg = std::to_string(failed) + " of " + std::to_string(frames.size()) +
                           " frames failed: " + list;
   switch (worst.kind()) {

@@ -53,6 +53,7 @@ int cmd_composite(const compositor::CompositeRequest& req, const std::string& fr
     }
     auto list = compositor::parse_frame_list(frames);
     if (!list) return fail(list.status());
+    if (Status paths = compositor::check_frame_paths(req.input, req.output, *list); !paths.ok()) return fail(paths);
     Status s = cli::run_frames(req, *list, trace);
     if (!s.ok()) return fail(s);
     std::printf("wrote %zu frames: %s\n", list->size(), req.output.c_str());

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -27,7 +27,9 @@ Placeholder find_placeholder(const std::string& path) {
     if (path[i] != '%') continue;
     size_t j = i + 1;
     int width = 0;
-    while (j < path.size() && std::isdigit(static_cast<unsigned char>(path[j]))) width = width * 10 + (path[j++] - '0');
+    // Saturated: a padding past kMaxFramePadding is refused by check_frame_paths, never wrapped.
+    while (j < path.size() && std::isdigit(static_cast<unsigned char>(path[j])))
+      width = std::min(width * 10 + (path[j++] - '0'), kMaxFramePadding + 1);
     if (j < path.size() && path[j] == 'd') return {i, j + 1 - i, width};
   }
   return p;
@@ -48,9 +50,32 @@ bool has_frame_pattern(const std::string& path) { return find_placeholder(path).
 std::string expand_frame(const std::string& path, int frame) {
   const Placeholder p = find_placeholder(path);
   if (p.pos == std::string::npos) return path;
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%0*d", p.width, frame);
-  return path.substr(0, p.pos) + buf + path.substr(p.pos + p.length);
+  // Any padding: a fixed buffer would cut wide paddings to one name for every frame.
+  const std::string digits = std::to_string(frame);
+  const size_t pad = static_cast<size_t>(p.width) > digits.size() ? static_cast<size_t>(p.width) - digits.size() : 0;
+  return path.substr(0, p.pos) + std::string(pad, '0') + digits + path.substr(p.pos + p.length);
+}
+
+Status check_frame_paths(const std::string& in, const std::string& out, const std::vector<int>& frames) {
+  for (const std::string* pattern : {&in, &out}) {
+    const int width = find_placeholder(*pattern).width;
+    if (width > kMaxFramePadding)
+      return Status::usage_error(*pattern + ": frame padding wider than " + std::to_string(kMaxFramePadding) +
+                                 " digits (a file name holds at most 255 bytes)");
+  }
+  std::map<std::string, int> input_of, output_of;
+  for (int f : frames) input_of.emplace(expand_frame(in, f), f);
+  for (int f : frames) {
+    const std::string o = expand_frame(out, f);
+    const auto [it, fresh] = output_of.emplace(o, f);
+    if (!fresh)
+      return Status::usage_error("-o " + out + ": frames " + std::to_string(it->second) + " and " + std::to_string(f) +
+                                 " would both write " + o);
+    if (const auto input = input_of.find(o); input != input_of.end())
+      return Status::usage_error("-o " + out + ": frame " + std::to_string(f) + " would write " + o +
+                                 ", the input of frame " + std::to_string(input->second));
+  }
+  return {};
 }
 
 Expected<std::vector<int>> parse_frame_list(const std::string& text) {
@@ -65,9 +90,12 @@ Expected<std::vector<int>> parse_frame_list(const std::string& text) {
                                               : parse_int(item.substr(0, dash), a) && parse_int(item.substr(dash + 1), b);
     if (!ok) return Status::usage_error("--frames " + text + ": \"" + item + "\" is not a frame or a range A-B");
     if (b < a) return Status::usage_error("--frames " + text + ": range \"" + item + "\" ends before it starts");
-    if (static_cast<long>(b) - a > 1000000) return Status::usage_error("--frames " + text + ": range too long");
+    if (static_cast<long>(b) - a >= static_cast<long>(kMaxFrames))
+      return Status::usage_error("--frames " + text + ": more than " + std::to_string(kMaxFrames) + " frames");
     for (int f = a; f <= b; ++f)
       if (seen.insert(f).second) frames.push_back(f);
+    if (frames.size() > kMaxFrames)
+      return Status::usage_error("--frames " + text + ": more than " + std::to_string(kMaxFrames) + " frames");
   }
   if (frames.empty()) return Status::usage_error("--frames \"" + text + "\": no frames");
   return frames;

@@ -182,6 +182,33 @@ TEST_F(Cli, FrameSequenceFinishesGoodFramesAndNamesBadOnes) {
   EXPECT_FALSE(fs::exists(m_dir / "out.0002.png"));
 }
 
+// A sequence whose frames are mostly missing names the first ten, per line and in the summary,
+// and gives the rest as ranges: no line per frame of a million.
+TEST_F(Cli, MissingFramesOfALongSequenceAreSummarised) {
+  fs::copy_file(m_sample, m_dir / "shot.0001.exr");
+  auto r = run_cli("composite shot.####.exr --frames 1-40 -o out.####.png", m_dir);
+  EXPECT_EQ(r.exit_code, 3);
+  size_t frame_lines = 0;
+  for (size_t at = r.err.find("inkwell: frame "); at != std::string::npos; at = r.err.find("inkwell: frame ", at + 1))
+    ++frame_lines;
+  EXPECT_EQ(frame_lines, 10u) << r.err;
+  EXPECT_NE(r.err.find("39 of 40 frames failed: 2 (shot.0002.exr), 3 (shot.0003.exr)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(", 11 (shot.0011.exr) and 29 more: 12-40\n"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(m_dir / "out.0001.png"));
+}
+
+// Two frames never share a path: checked before the first write, so nothing is written.
+TEST_F(Cli, FramesWritingOverAnInputAreRefusedBeforeAnyWrite) {
+  fs::copy_file(m_sample, m_dir / "s.0.exr");
+  fs::copy_file(m_sample, m_dir / "s.10.exr");
+  const std::string before = inkwell::test::slurp(m_dir / "s.10.exr");
+  auto r = run_cli("composite s.#.exr --frames 0,10 -o s.1#.exr", m_dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("frame 0 would write s.10.exr, the input of frame 10"), std::string::npos) << r.err;
+  EXPECT_EQ(inkwell::test::slurp(m_dir / "s.10.exr"), before);
+  EXPECT_EQ(files(), (std::vector<std::string>{"s.0.exr", "s.10.exr"}));
+}
+
 TEST_F(Cli, PrintfFramePatternWorks) {
   fs::copy_file(m_sample, m_dir / "shot.0004.exr");
   auto r = run_cli("composite shot.%04d.exr --frames 4 -o out.%04d.png --output ink", m_dir);
