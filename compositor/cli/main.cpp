@@ -12,7 +12,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <functional>
 #include <iostream>
@@ -137,6 +140,17 @@ int real_main(int argc, char** argv) {
   CLI::App* render = nullptr;
   const std::function<int()> run_render = cli::add_render_command(app, render);
 
+  // CLI11 answers an unknown first word with "A subcommand is required"; name it instead.
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    bool known = false;
+    std::string names;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+      known = known || sub->get_name() == word;
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) return fail(Status::usage_error("unknown command \"" + word + "\" (commands: " + names + ")"));
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -157,10 +171,20 @@ int real_main(int argc, char** argv) {
 
 }  // namespace
 
+// A report to stdout that did not arrive (`inkwell nodes > /dev/full`) is a failed command.
+int checked_stdout(int code) {
+  if (std::fflush(stdout) == 0 && !std::ferror(stdout)) return code;
+  std::fprintf(stderr, "inkwell: writing to standard output failed: %s\n", std::strerror(errno));
+  return code == inkwell::cli::kExitOk ? inkwell::cli::kExitInput : code;
+}
+
 int main(int argc, char** argv) {
   inkwell::compositor::keep_large_buffers_in_heap();  // 1440p+ planes: no fresh pages per plane
+  // Past a file size limit (ulimit -f) a write fails with EFBIG, which the writers report with
+  // the file's name, instead of the process dying of SIGXFSZ without a word.
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
-    return real_main(argc, argv);
+    return checked_stdout(real_main(argc, argv));
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "inkwell: out of memory\n");
     return inkwell::cli::kExitInput;

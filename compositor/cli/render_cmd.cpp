@@ -64,6 +64,10 @@ int run_graph_file(RenderFlags& f) {
 int run(RenderFlags& f) {
   if (compositor::is_graph_file(f.req.scene)) return run_graph_file(f);
   if (!f.graph.empty()) return run_graph(f);
+  if (!f.sets.empty()) {
+    return fail(Status::usage_error("render: --set " + f.sets.front() + " needs --graph (a G-buffer render has no "
+                                    "nodes to set)"));
+  }
   compositor::RenderRequest& r = f.req;
   if (!f.size.empty()) {
     auto wh = compositor::parse_size(f.size);

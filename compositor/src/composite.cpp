@@ -16,19 +16,14 @@ std::string join(const std::vector<std::string>& items, const char* sep) {
   return out;
 }
 
-/// The output must be writable and must not be one of the inputs; checked before any pixel work.
-Status check_output_path(const std::string& output, const Graph& g) {
-  if (output.empty()) return Status::usage_error("no output file given (-o OUT.png|OUT.exr)");
-  INKWELL_TRY(detail::check_output_folder(output));
-  for (const auto& n : g.nodes) {
-    if (n.type != "read_exr") continue;
-    auto it = n.params.find("file");
-    if (it == n.params.end() || !std::holds_alternative<std::string>(it->second)) continue;
-    if (detail::same_existing_file(output, std::get<std::string>(it->second))) {
-      return Status::usage_error(output + ": is the input of node \"" + n.name + "\"; refusing to overwrite it");
-    }
-  }
-  return {};
+/// The output must be writable and must not be one of the inputs (the graph's files, the graph
+/// and camera files); checked before any pixel work.
+Status check_output_path(const CompositeRequest& r, const Graph& g) {
+  if (r.output.empty()) return Status::usage_error("no output file given (-o OUT.png|OUT.exr)");
+  // The flags first: a message names what the user typed before the node it reached.
+  std::vector<detail::NamedInput> inputs = {{"G-buffer", r.input}, {"--graph", r.graph_file}, {"--camera", r.camera}};
+  for (detail::NamedInput& in : detail::graph_inputs(g)) inputs.push_back(std::move(in));
+  return detail::check_output("-o", r.output, inputs);
 }
 
 }  // namespace
@@ -107,7 +102,7 @@ Status composite_file(const CompositeRequest& r, Trace* trace) {
   if (outputs.empty()) return Status::usage_error("--output: no output named");
   auto plan = compile(*g, outputs);
   if (!plan) return plan.status();
-  INKWELL_TRY(check_output_path(r.output, *g));
+  INKWELL_TRY(check_output_path(r, *g));
   gbuffer::WriteParams wp;
   const std::string ext = fs::path(r.output).extension().string();
   const bool exr = ext == ".exr" || ext == ".EXR";

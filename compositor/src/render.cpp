@@ -2,6 +2,8 @@
 // The GL part is compiled only with INKWELL_HAVE_GL (compositor/CMakeLists.txt); without it
 // the verb answers with an Input error and everything else in the compositor works.
 #include <inkwell/compositor/render.h>
+
+#include "output_path.h"
 #include <inkwell/gbuffer/exr_io.h>
 #include <inkwell/scene/scene.h>
 
@@ -33,6 +35,20 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
+std::string sidecar_path(const RenderRequest& r) {
+  if (!r.camera_output.empty()) return r.camera_output;
+  return std::filesystem::path(r.output).replace_extension(".camera.json").string();
+}
+
+// Both files a render writes go through the outputs' check before any work: neither may be the
+// scene or the --camera input (`-o shot.exr --camera shot.camera.json` would replace its own
+// camera with the sidecar), and the sidecar's place must take a file.
+Status check_render_outputs(const RenderRequest& r) {
+  const std::vector<detail::NamedInput> inputs = {{"scene", r.scene}, {"--camera", r.camera}};
+  INKWELL_TRY(detail::check_output("-o", r.output, inputs));
+  return detail::check_output("camera sidecar", sidecar_path(r), inputs);
+}
+
 #ifdef INKWELL_HAVE_GL
 
 using Clock = std::chrono::steady_clock;
@@ -46,11 +62,6 @@ std::string num(double v) {
   s.precision(6);
   s << v;
   return s.str();
-}
-
-std::string sidecar_path(const RenderRequest& r) {
-  if (!r.camera_output.empty()) return r.camera_output;
-  return std::filesystem::path(r.output).replace_extension(".camera.json").string();
 }
 
 // A camera framing the bounding box of every finite world-space vertex: seen from +Z, raised
@@ -219,6 +230,7 @@ Expected<gbuffer::Camera> render_camera(const scene::Scene& sc, const std::strin
 
 Status render_file(const RenderRequest& r, RenderReport* report) {
   INKWELL_TRY(validate(r));
+  INKWELL_TRY(check_render_outputs(r));
 #ifndef INKWELL_HAVE_GL
   (void)report;
   return Status::input_error("render: this inkwell was built without OpenGL (inkwell::gl needs OSMesa: "

@@ -31,7 +31,7 @@ std::string lower_extension(const std::string& path) {
 
 /// An output file: known extension, existing writable folder, not one of the inputs.
 Status check_output_file(const std::string& flag, const std::string& path, const std::vector<std::string>& exts,
-                         const std::vector<std::string>& inputs) {
+                         const std::vector<detail::NamedInput>& inputs) {
   if (path.empty()) return {};
   const std::string ext = lower_extension(path);
   if (std::find(exts.begin(), exts.end(), ext) == exts.end()) {
@@ -39,13 +39,7 @@ Status check_output_file(const std::string& flag, const std::string& path, const
     for (const auto& e : exts) list += (list.empty() ? "" : ", ") + e;
     return Status::usage_error(flag + " " + path + ": unknown extension \"" + ext + "\" (use " + list + ")");
   }
-  INKWELL_TRY(detail::check_output_folder(path));
-  for (const auto& in : inputs) {
-    if (!in.empty() && detail::same_existing_file(path, in)) {
-      return Status::usage_error(flag + " " + path + ": is an input (" + in + "); refusing to overwrite it");
-    }
-  }
-  return {};
+  return detail::check_output(flag, path, inputs);
 }
 
 size_t count_ink(const PlaneF& mask) {
@@ -85,10 +79,13 @@ Expected<std::vector<SweepRow>> run_sweep(const SweepRequest& r, std::vector<Pla
   std::vector<detail::Combination> combos;
   std::vector<detail::SharedRead> reads;
   INKWELL_TRY(detail::plan_combinations(*base, r, *outs, combos, reads));
-  const std::vector<std::string> inputs = {r.base.input, r.reference};
+  // The flags first: a message names what the user typed before the node it reached.
+  std::vector<detail::NamedInput> inputs = {
+      {"G-buffer", r.base.input}, {"--ref", r.reference}, {"--graph", r.base.graph_file}, {"--camera", r.base.camera}};
+  for (detail::NamedInput& in : detail::graph_inputs(*base)) inputs.push_back(std::move(in));
   INKWELL_TRY(check_output_file("-o", r.sheet, {".png", ".tif", ".tiff", ".exr"}, inputs));
   INKWELL_TRY(check_output_file("--metrics", r.metrics, {".csv", ".json"}, inputs));
-  if (!r.sheet.empty() && !r.metrics.empty() && fs::path(r.sheet) == fs::path(r.metrics)) {
+  if (!r.sheet.empty() && !r.metrics.empty() && detail::same_existing_file(r.sheet, r.metrics)) {
     return Status::usage_error("--metrics " + r.metrics + ": is the sheet's path too");
   }
   INKWELL_TRY(filters::validate(r.score));

@@ -6,7 +6,9 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -40,7 +42,7 @@ nlohmann::ordered_json sidecar_json(const std::string& exr_path, const Camera& c
 Status write_text_to_temp(const std::string& path, const std::string& text, std::string& tmp) {
   tmp = path + ".tmp-" + std::to_string(::getpid());
   std::ofstream out(tmp, std::ios::binary);
-  if (!out) return Status::input_error(path + ": cannot write (folder missing or not writable)");
+  if (!out) return Status::input_error(path + ": cannot write: " + std::strerror(errno));
   out << text;
   out.close();
   if (!out) {
@@ -49,6 +51,37 @@ Status write_text_to_temp(const std::string& path, const std::string& text, std:
   }
   return {};
 }
+
+// What was at the EXR's path before this write, kept under a second name (a hard link: no copy)
+// until the sidecar is in place, so that a sidecar that cannot be put in place takes the new EXR
+// back out. Without hard links (a file system that has none) nothing is kept, and the new EXR
+// is removed instead of restored.
+class EarlierFile {
+ public:
+  explicit EarlierFile(const std::string& path) : m_path(path) {
+    if (::access(path.c_str(), F_OK) != 0) return;
+    m_existed = true;
+    const std::string keep = path + ".old-" + std::to_string(::getpid());
+    ::unlink(keep.c_str());
+    if (::link(path.c_str(), keep.c_str()) == 0) m_kept = keep;
+  }
+  ~EarlierFile() {
+    if (!m_kept.empty()) ::unlink(m_kept.c_str());
+  }
+  EarlierFile(const EarlierFile&) = delete;
+  EarlierFile& operator=(const EarlierFile&) = delete;
+  /// Puts back what was there: the kept file, or no file. False when it cannot.
+  bool restore() {
+    if (m_kept.empty()) return !m_existed && ::unlink(m_path.c_str()) == 0;
+    const bool ok = std::rename(m_kept.c_str(), m_path.c_str()) == 0;
+    if (ok) m_kept.clear();
+    return ok;
+  }
+
+ private:
+  std::string m_path, m_kept;
+  bool m_existed = false;
+};
 
 WriteParams exr_params(const Camera& c, const GBufferFileInfo& info) {
   WriteParams wp;
@@ -78,8 +111,13 @@ Status write_gbuffer(const std::string& path, const GBuffer& gb, const PlaneF& b
     ny.data[i] = n.data[i * 3 + 1];
     nz.data[i] = n.data[i * 3 + 2];
   }
+  // The EXR and its sidecar are one result: both land or neither does. The sidecar is written
+  // first (to a temporary), then the EXR; a sidecar that then cannot take its place puts the
+  // earlier EXR back. Only a kill between the EXR's commit and the sidecar's rename leaves the
+  // new EXR beside the old sidecar (and PATH.old-<pid>, a second name of the earlier EXR).
   std::string tmp;
   INKWELL_TRY(write_text_to_temp(info.camera_path, sidecar_json(path, camera, info).dump(2) + "\n", tmp));
+  EarlierFile earlier(path);
   const Status s_exr = write_exr_layers(path,
                                         {{"ViewLayer.Combined", &beauty},
                                          {"ViewLayer.Normal.X", &nx},
@@ -94,8 +132,11 @@ Status write_gbuffer(const std::string& path, const GBuffer& gb, const PlaneF& b
     return s_exr;
   }
   if (std::rename(tmp.c_str(), info.camera_path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
     std::remove(tmp.c_str());
-    return Status::input_error(info.camera_path + ": cannot rename the temporary file into place");
+    const bool restored = earlier.restore();
+    return Status::input_error(info.camera_path + ": cannot put the camera sidecar in place: " + why + "; " +
+                               (restored ? path + " is as it was" : "and " + path + " could not be put back"));
   }
   return {};
 }

@@ -209,6 +209,47 @@ TEST_F(Cli, FramesWritingOverAnInputAreRefusedBeforeAnyWrite) {
   EXPECT_EQ(files(), (std::vector<std::string>{"s.0.exr", "s.10.exr"}));
 }
 
+// -o is checked against every input, the graph and camera files too, whatever their names.
+TEST_F(Cli, OutputOverTheGraphOrCameraFileIsRefused) {
+  fs::copy_file(fs::path(inkwell::test::source_dir()) / "samples/graphs/default.json", m_dir / "g.png");
+  fs::copy_file(m_camera, m_dir / "cam.png");
+  const std::string graph = inkwell::test::slurp(m_dir / "g.png"), camera = inkwell::test::slurp(m_dir / "cam.png");
+  auto r = run_cli("composite " + sample() + " --graph g.png -o g.png", m_dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "inkwell: -o g.png: is the --graph input (g.png); refusing to overwrite it\n");
+  r = run_cli("composite " + sample() + " --camera cam.png -o ./cam.png", m_dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "inkwell: -o ./cam.png: is the --camera input (cam.png); refusing to overwrite it\n");
+  EXPECT_EQ(inkwell::test::slurp(m_dir / "g.png"), graph);
+  EXPECT_EQ(inkwell::test::slurp(m_dir / "cam.png"), camera);
+  EXPECT_EQ(files(), (std::vector<std::string>{"cam.png", "g.png"}));
+}
+
+TEST_F(Cli, UnknownCommandIsNamed) {
+  auto r = run_cli("frobnicate", m_dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "inkwell: unknown command \"frobnicate\" (commands: composite, info, nodes, sweep, render)\n");
+}
+
+// A report that cannot reach stdout, and a file past the size limit (ulimit -f), are failed
+// commands with a message: exit 3, not 0, and not death by SIGXFSZ.
+TEST_F(Cli, FailedWritesToStdoutAndPastTheFileSizeLimitAreErrors) {
+  const auto sh = [&](const std::string& cmd) {
+    const int status = std::system(("cd '" + m_dir.string() + "' && " + cmd + " 2>cli.stderr").c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  };
+  const std::string cli = "'" + inkwell::test::cli_path() + "'";
+  EXPECT_EQ(sh(cli + " nodes >/dev/full"), 3);
+  EXPECT_NE(inkwell::test::slurp(m_dir / "cli.stderr").find("writing to standard output failed: No space left"),
+            std::string::npos)
+      << inkwell::test::slurp(m_dir / "cli.stderr");
+  EXPECT_EQ(sh("(ulimit -f 16; " + cli + " composite " + sample() + " -o big.exr >/dev/null)"), 3);
+  const std::string err = inkwell::test::slurp(m_dir / "cli.stderr");
+  EXPECT_NE(err.find("big.exr"), std::string::npos) << err;
+  EXPECT_NE(err.find("File too large"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(m_dir / "big.exr"));
+}
+
 TEST_F(Cli, PrintfFramePatternWorks) {
   fs::copy_file(m_sample, m_dir / "shot.0004.exr");
   auto r = run_cli("composite shot.%04d.exr --frames 4 -o out.%04d.png --output ink", m_dir);

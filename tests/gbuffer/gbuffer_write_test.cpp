@@ -5,7 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
 
 #include "exr_fixture.h"
 
@@ -79,4 +84,41 @@ TEST(WriteGBufferError, MissingPlaneWritesNothing) {
   ASSERT_FALSE(st.ok());
   EXPECT_NE(st.message().find("no object_id plane"), std::string::npos) << st.message();
   EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+}
+
+// The EXR and its sidecar land together or not at all: a sidecar that cannot take its place (a
+// folder there) puts back the EXR that was at the path, or leaves none where there was none,
+// and leaves no temporary file behind.
+TEST(WriteGBufferError, SidecarThatCannotBePlacedLeavesTheEarlierExr) {
+  ScratchDir dir;
+  const GBuffer gb = small_gbuffer();
+  auto cam = look_at_camera({1, 2, 3}, {0, 0.5, 0}, {0, 1, 0}, 37, 3, 2, 0.25, 40);
+  ASSERT_TRUE(cam.ok()) << cam.status().message();
+  GBufferFileInfo info;
+  info.camera_path = dir.file("g.camera.json");
+  const std::string exr = dir.file("g.exr");
+  ASSERT_TRUE(write_gbuffer(exr, gb, PlaneF(3, 2, 4, 0.25f), *cam, info).ok());
+  const auto slurp = [](const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+  const std::string before = slurp(exr);
+
+  info.camera_path = dir.file("folder.camera.json");
+  std::filesystem::create_directory(info.camera_path);
+  const Status st = write_gbuffer(exr, gb, PlaneF(3, 2, 4, 0.75f), *cam, info);
+  ASSERT_FALSE(st.ok());
+  EXPECT_EQ(st.kind(), ErrorKind::Input);
+  EXPECT_EQ(st.message(), info.camera_path + ": cannot put the camera sidecar in place: Is a directory; " + exr +
+                              " is as it was");
+  EXPECT_EQ(slurp(exr), before);
+
+  const Status fresh = write_gbuffer(dir.file("new.exr"), gb, PlaneF(3, 2, 4, 0.75f), *cam, info);
+  ASSERT_FALSE(fresh.ok());
+  EXPECT_FALSE(std::filesystem::exists(dir.file("new.exr")));
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(exr).parent_path()))
+    names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"folder.camera.json", "g.camera.json", "g.exr"}));
 }

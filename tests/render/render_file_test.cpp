@@ -219,3 +219,53 @@ TEST(RenderFile, CliRenderThenComposite) {
             0);
   EXPECT_TRUE(fs::exists(d.file("inked.png")));
 }
+
+// Both files a render writes are checked against its inputs before any work: `-o shot.exr
+// --camera shot.camera.json` would replace its own camera with the sidecar.
+TEST(RenderFile, OutputsThatAreInputsAreRefusedBeforeAnyWrite) {
+  TempDir d;
+  write_scene(d);
+  fs::copy_file(d.file("camera.json"), d.file("shot.camera.json"));
+  const auto slurp = [](const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+  const std::string camera_before = slurp(d.file("shot.camera.json"));
+  compositor::RenderRequest r;
+  r.scene = d.file("two.obj");
+  r.camera = d.file("shot.camera.json");
+  r.output = d.file("shot.exr");
+  const inkwell::Status s = compositor::render_file(r);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.kind(), ErrorKind::Usage);
+  EXPECT_EQ(s.message(), "camera sidecar " + d.file("shot.camera.json") + ": is the --camera input (" +
+                             d.file("shot.camera.json") + "); refusing to overwrite it");
+  EXPECT_EQ(slurp(d.file("shot.camera.json")), camera_before);
+  EXPECT_FALSE(fs::exists(d.file("shot.exr")));
+
+  // Through another spelling of the same path, and the CLI's exit code.
+  r.camera = (d.path / "." / "shot.camera.json").string();
+  EXPECT_EQ(compositor::render_file(r).kind(), ErrorKind::Usage);
+  EXPECT_EQ(run_cli("render " + d.file("two.obj") + " --camera " + d.file("shot.camera.json") + " -o " +
+                    d.file("shot.exr")),
+            2);
+  EXPECT_EQ(slurp(d.file("shot.camera.json")), camera_before);
+
+  // A folder where the sidecar would go: refused before the EXR is written.
+  fs::create_directory(d.file("p.camera.json"));
+  r.camera = d.file("camera.json");
+  r.output = d.file("p.exr");
+  const inkwell::Status folder = compositor::render_file(r);
+  ASSERT_FALSE(folder.ok());
+  EXPECT_EQ(folder.message(), d.file("p.camera.json") + ": is a folder");
+  EXPECT_FALSE(fs::exists(d.file("p.exr")));
+}
+
+TEST(RenderFile, SetWithoutAGraphIsAUsageError) {
+  TempDir d;
+  write_scene(d);
+  EXPECT_EQ(run_cli("render " + d.file("two.obj") + " --camera " + d.file("camera.json") + " -o " + d.file("g.exr") +
+                    " --set nonode.x=1"),
+            2);
+  EXPECT_FALSE(fs::exists(d.file("g.exr")));
+}

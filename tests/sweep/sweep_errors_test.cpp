@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "sweep_test_util.h"
 
 using inkwell::ErrorKind;
@@ -102,6 +104,25 @@ TEST(SweepErrors, DuplicateAxisAndBadOutputsAreRefused) {
   auto onto_input = run_sweep(r);
   ASSERT_FALSE(onto_input.ok());
   EXPECT_TRUE(has(onto_input.status().message(), "refusing to overwrite")) << onto_input.status().message();
+}
+
+// Every file a sweep writes is checked against every input: the camera and graph files too.
+TEST(SweepErrors, MetricsOrSheetOverAnInputIsRefused) {
+  auto r = sample_sweep({"ink.crease_deg=30"});
+  r.metrics = r.base.camera.substr(0, r.base.camera.size() - 5) + ".json";  // the --camera file
+  auto onto_camera = run_sweep(r);
+  ASSERT_FALSE(onto_camera.ok());
+  EXPECT_EQ(onto_camera.status().kind(), ErrorKind::Usage);
+  EXPECT_EQ(onto_camera.status().message(),
+            "--metrics " + r.metrics + ": is the --camera input (" + r.base.camera + "); refusing to overwrite it");
+
+  r.metrics = "";
+  r.base.graph_file = (std::filesystem::path(inkwell::test::source_dir()) / "samples/graphs/default.json").string();
+  r.sheet = r.base.graph_file.substr(0, r.base.graph_file.size() - 5) + ".png";
+  r.metrics = r.base.graph_file;
+  auto onto_graph = run_sweep(r);
+  ASSERT_FALSE(onto_graph.ok());
+  EXPECT_TRUE(has(onto_graph.status().message(), "is the --graph input")) << onto_graph.status().message();
 }
 
 TEST(SweepErrors, MissingInputAndReferenceAreInputErrors) {
