@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <fstream>
 
 namespace inkwell::scene::detail {
@@ -71,6 +72,33 @@ Expected<std::vector<double>> get_numbers(const json* j, const Where& w, size_t 
     auto x = get_number(&(*j)[i], w.at(i));
     if (!x) return x.status();
     v.push_back(*x);
+  }
+  return v;
+}
+
+namespace {
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+Expected<double> get_number_in(const json* j, const Where& w, double lo, double hi) {
+  auto v = get_number(j, w);
+  if (!v) return v.status();
+  if (*v < lo || *v > hi)
+    return w.error(number_text(*v) + " is outside [" + number_text(lo) + ", " + number_text(hi) + "]");
+  return v;
+}
+
+Expected<std::vector<double>> get_numbers_in(const json* j, const Where& w, size_t n, size_t n_alt, double lo,
+                                             double hi) {
+  auto v = get_numbers(j, w, n, n_alt);
+  if (!v) return v.status();
+  for (size_t i = 0; i < v->size(); ++i) {
+    if ((*v)[i] < lo || (*v)[i] > hi)
+      return w.at(i).error(number_text((*v)[i]) + " is outside [" + number_text(lo) + ", " + number_text(hi) + "]");
   }
   return v;
 }

@@ -46,6 +46,14 @@ Expected<int> get_int(const json* j, const Where& w);
 Expected<std::string> get_string(const json* j, const Where& w);
 /// Exactly n numbers (n_alt: a second accepted length, 0 = none).
 Expected<std::vector<double>> get_numbers(const json* j, const Where& w, size_t n, size_t n_alt = 0);
+/// get_numbers, each within [lo, hi]: values that reach pixels (colours, light energy) are
+/// checked at load, so that none turns into a float Inf or is clamped without a word.
+Expected<std::vector<double>> get_numbers_in(const json* j, const Where& w, size_t n, size_t n_alt, double lo,
+                                             double hi);
+/// get_number within [lo, hi].
+Expected<double> get_number_in(const json* j, const Where& w, double lo, double hi);
+/// The largest light energy accepted (watts in Blender's exports; a float holds it exactly enough).
+constexpr double kMaxLightEnergy = 1e9;
 /// 4 rows of 4 numbers, or 16 numbers row-major.
 Expected<Mat4> get_mat4(const json* j, const Where& w);
 

@@ -46,7 +46,7 @@ Status read_materials(const json* list, const Where& w, std::map<std::string, in
     mat.name = *name;
     mat.id = *id;
     if (const json* c = member(m, "base_color")) {
-      auto rgba = get_numbers(c, w.at(i).key("base_color"), 4, 3);
+      auto rgba = get_numbers_in(c, w.at(i).key("base_color"), 4, 3, 0, 1);
       if (!rgba) return rgba.status();
       for (size_t k = 0; k < rgba->size(); ++k) mat.base_color[k] = static_cast<float>((*rgba)[k]);
     }
@@ -75,7 +75,10 @@ Status read_lights(const json* list, const Where& w, Scene& scene) {
     auto read3 = [&](const char* key, auto& out) -> Status {
       const json* v = member(l, key);
       if (!v) return {};
-      auto x = get_numbers(v, wl.key(key), 3);
+      // Colours within [0, 1]; directions and positions reach pixels through a float: within
+      // its range.
+      const bool colour = std::string(key) == "color";
+      auto x = get_numbers_in(v, wl.key(key), 3, 0, colour ? 0 : -3e38, colour ? 1 : 3e38);
       if (!x) return x.status();
       for (int k = 0; k < 3; ++k) out[k] = static_cast<std::decay_t<decltype(out[k])>>((*x)[k]);
       return {};
@@ -84,7 +87,7 @@ Status read_lights(const json* list, const Where& w, Scene& scene) {
     INKWELL_TRY(read3("position_world", light.position));
     INKWELL_TRY(read3("color", light.color));
     if (const json* e = member(l, "energy")) {
-      auto v = get_number(e, wl.key("energy"));
+      auto v = get_number_in(e, wl.key("energy"), 0, kMaxLightEnergy);
       if (!v) return v.status();
       light.energy = static_cast<float>(*v);
     }

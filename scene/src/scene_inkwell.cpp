@@ -93,7 +93,7 @@ Status read_materials(const json* list, const Where& w, std::vector<Material>& o
       mat.id = *v;
     }
     if (const json* c = member(m, "base_color")) {
-      auto rgba = get_numbers(c, wm.key("base_color"), 3, 4);
+      auto rgba = get_numbers_in(c, wm.key("base_color"), 3, 4, 0, 1);
       if (!rgba) return rgba.status();
       for (size_t k = 0; k < rgba->size(); ++k) mat.base_color[k] = static_cast<float>((*rgba)[k]);
     }
@@ -131,14 +131,13 @@ Status read_lights(const json* list, const Where& w, std::vector<Light>& out) {
       for (int k = 0; k < 3; ++k) light.position[k] = (*p)[k];
     }
     if (const json* c = member(l, "color")) {
-      auto v = get_numbers(c, wl.key("color"), 3);
+      auto v = get_numbers_in(c, wl.key("color"), 3, 0, 0, 1);
       if (!v) return v.status();
       for (int k = 0; k < 3; ++k) light.color[k] = static_cast<float>((*v)[k]);
     }
     if (const json* e = member(l, "energy")) {
-      auto v = get_number(e, wl.key("energy"));
+      auto v = get_number_in(e, wl.key("energy"), 0, kMaxLightEnergy);
       if (!v) return v.status();
-      if (*v < 0) return wl.key("energy").error("must be >= 0");
       light.energy = static_cast<float>(*v);
     }
     out.push_back(light);

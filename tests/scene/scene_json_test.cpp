@@ -181,6 +181,16 @@ TEST(SceneJsonErrors, BadTransformsAndValues) {
             file + ": camera.fov_y_deg: 0 is outside (0, 180) degrees");
   EXPECT_EQ(error_of(dir, R"({"meshes": [{"file": "tri.obj"}], "materials": [{"name": "a", "id": 2}, {"name": "b", "id": 2}]})"),
             file + ": materials[1].id: 2 is also materials[0]'s id");
+  // Numbers that reach pixels are range-checked at load: 1e39 is a float Inf in Combined, -1 was
+  // clamped without a word.
+  EXPECT_EQ(error_of(dir, R"({"meshes": [{"file": "tri.obj"}], "materials": [{"name": "a", "base_color": [-1, 2, 1e39]}]})"),
+            file + ": materials[0].base_color[0]: -1 is outside [0, 1]");
+  EXPECT_EQ(error_of(dir, R"({"meshes": [{"file": "tri.obj"}], "materials": [{"name": "a", "base_color": [0, 0.5, 1e39]}]})"),
+            file + ": materials[0].base_color[2]: 1e+39 is outside [0, 1]");
+  EXPECT_EQ(error_of(dir, R"({"meshes": [{"file": "tri.obj"}], "lights": [{"type": "sun", "direction": [0, 0, 1], "color": [1, 1, 3]}]})"),
+            file + ": lights[0].color[2]: 3 is outside [0, 1]");
+  EXPECT_EQ(error_of(dir, R"({"meshes": [{"file": "tri.obj"}], "lights": [{"type": "sun", "direction": [0, 0, 1], "energy": 1e40}]})"),
+            file + ": lights[0].energy: 1e+40 is outside [0, 1e+09]");
   EXPECT_TRUE(contains(error_of(dir, R"({"nothing": 1})"), "neither an inkwell scene"));
   EXPECT_TRUE(contains(error_of(dir, R"({"meshes": [)"), "scene.json: not valid JSON"));
 }
