@@ -1,6 +1,8 @@
 // JSON <-> Graph. nlohmann-json stays private to this file.
 #include <inkwell/compositor/graph.h>
 
+#include <inkwell/gbuffer/json_text.h>
+
 #include <nlohmann/json.hpp>
 
 #include <fstream>
@@ -98,6 +100,7 @@ const NodeDecl* Graph::find(const std::string& name) const {
 }
 
 Expected<Graph> parse_graph_json(const std::string& text, const std::string& source_name) {
+  INKWELL_TRY(gbuffer::check_json_text(text, source_name, ErrorKind::Usage));
   json root;
   try {
     root = json::parse(text);
@@ -131,11 +134,9 @@ Expected<Graph> parse_graph_json(const std::string& text, const std::string& sou
 }
 
 Expected<Graph> load_graph_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return Status::input_error(path + ": cannot open graph file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_graph_json(ss.str(), path);
+  auto text = gbuffer::read_json_file_text(path);
+  if (!text) return text.status();
+  return parse_graph_json(*text, path);
 }
 
 std::string graph_to_json(const Graph& graph) {
@@ -161,9 +162,9 @@ std::string graph_to_json(const Graph& graph) {
 
 bool is_graph_file(const std::string& path) {
   if (path.size() < 5 || path.compare(path.size() - 5, 5, ".json") != 0) return false;
-  std::ifstream in(path);
-  if (!in) return false;
-  const json j = json::parse(in, nullptr, false);
+  auto text = gbuffer::read_json_file_text(path);
+  if (!text) return false;
+  const json j = json::parse(*text, nullptr, false);
   return !j.is_discarded() && j.is_object() && j.contains("nodes");
 }
 

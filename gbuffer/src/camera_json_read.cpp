@@ -1,6 +1,8 @@
 // camera.json (Blender's exporter, `inkwell render`) -> Camera.
 #include "camera_math.h"
 
+#include <inkwell/gbuffer/json_text.h>
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -89,20 +91,25 @@ Status read_intrinsics(const std::string& path, const Json& k, Camera& cam) {
 }
 
 Status load_impl(const std::string& path, CameraUse use, Camera& cam) {
-  std::ifstream in(path);
-  if (!in) {
-    std::error_code ec;
-    return Status::input_error(path + (std::filesystem::exists(path, ec) ? ": cannot open the file" : ": file not found"));
-  }
+  auto text = read_json_file_text(path);
+  if (!text) return text.status();
+  INKWELL_TRY(check_json_text(*text, path, ErrorKind::Input));
   Json j;
   try {
-    j = Json::parse(in);
-  } catch (const Json::parse_error& e) {  // carries line and column
+    j = Json::parse(*text);
+  } catch (const Json::exception& e) {  // checked above; kept for what check_json_text misses
     return Status::input_error(path + ": not valid JSON: " + e.what());
   }
   if (!j.is_object()) return Status::input_error(path + ": expected a JSON object");
   cam.source = path;
   const bool render = use == CameraUse::Render;
+  // The intrinsics and the 1/z rules are perspective ones: an orthographic or panoramic camera
+  // read as perspective would give wrong borders without a word.
+  if (j.contains("camera_type")) {
+    const Json& t = j["camera_type"];
+    if (!t.is_string() || t.get<std::string>() != "PERSP")
+      return key_error(path, "camera_type", t.dump() + ": inkwell reads perspective cameras only (\"PERSP\")");
+  }
   // Keys in the order Blender's exporter writes them, so the first bad one is reported.
   if (j.contains("resolution")) {
     INKWELL_TRY(read_resolution(path, j["resolution"], cam));
@@ -124,9 +131,16 @@ Status load_impl(const std::string& path, CameraUse use, Camera& cam) {
       return key_error(path, key, "missing");
     }
   }
-  if (render) {
-    if (Status s = validate(cam); !s) return Status::input_error(path + ": " + s.message());
+  // Every use checks what the file holds with the same rules: a use that needs less (normals)
+  // validates the keys present, the absent ones standing in with values that pass.
+  Camera checked = cam;
+  if (!render) {
+    if (!j.contains("resolution")) checked.width = checked.height = 1;
+    if (!j.contains("intrinsics_px")) checked.fx = checked.fy = 1, checked.cx = checked.cy = 0;
+    if (!j.contains("clip_start")) checked.near_clip = j.contains("clip_end") ? checked.far_clip / 2 : 0.1;
+    if (!j.contains("clip_end")) checked.far_clip = checked.near_clip * 2;
   }
+  if (Status s = validate(checked); !s) return Status::input_error(path + ": " + s.message());
   return {};
 }
 

@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <string>
 
 namespace inkwell::gbuffer {
@@ -116,12 +115,23 @@ Status finalize_gbuffer(GBuffer& gb, const BackgroundParams& p) {
   // is background, not a surface at distance 0. Finite background depths
   // (Blender's 1e10) are left in the plane as the file had them, so consumers
   // must use `valid`, never a depth threshold of their own.
+  // A surface lies in front of the camera at a depth whose 1/z the filters can difference in
+  // float: at or below 0, or below kMinSurfaceDepth (denormals among them), 1/z and its Sobel
+  // sums overflow. Such pixels are background too, with a note: a depth the file cannot mean
+  // (camera-space z with its sign, say).
   if (PlaneF* depth = gb.planes.count(kDepth) ? &gb.planes[kDepth] : nullptr) {
     const float cutoff = static_cast<float>(p.depth_cutoff);
+    const float nearest = kMinSurfaceDepth;
+    size_t too_near = 0;
     for (size_t i = 0; i < pixels; ++i) {
       const float d = depth->data[i];
-      gb.valid.data[i] = (std::isfinite(d) && d < cutoff) ? 1 : 0;
+      const bool near_ok = d >= nearest;
+      too_near += std::isfinite(d) && !near_ok;
+      gb.valid.data[i] = (std::isfinite(d) && near_ok && d < cutoff) ? 1 : 0;
     }
+    if (too_near > 0)
+      gb.notes.push_back("depth: " + std::to_string(too_near) +
+                         " px at or below 0, or below 1e-30 (where 1/z overflows the filters' floats): background");
   }
 
   for (auto& [name, plane] : gb.planes) {

@@ -2,6 +2,8 @@
 // "did you mean" (the same helper as the compositor's graph errors).
 #include "json_util.h"
 
+#include <inkwell/gbuffer/json_text.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -11,14 +13,12 @@
 namespace inkwell::scene::detail {
 
 Expected<json> read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    std::error_code ec;
-    return Status::input_error(path + (std::filesystem::exists(path, ec) ? ": cannot open the file" : ": file not found"));
-  }
+  auto text = gbuffer::read_json_file_text(path);
+  if (!text) return text.status();
+  INKWELL_TRY(gbuffer::check_json_text(*text, path, ErrorKind::Input));
   try {
-    return json::parse(in);
-  } catch (const json::exception& e) {  // parse_error carries line and column
+    return json::parse(*text);
+  } catch (const json::exception& e) {  // checked above; kept for what check_json_text misses
     return Status::input_error(path + ": not valid JSON: " + e.what());
   }
 }

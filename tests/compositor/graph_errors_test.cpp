@@ -111,6 +111,34 @@ TEST(GraphErrors, DuplicateNodeName) {
   EXPECT_EQ(compile_error(g), "test.json: node \"in\": defined twice");
 }
 
+// A key given twice in one object was accepted, the last winning; a node name given twice is a
+// key twice in "nodes". A number beyond a double is named, not "not valid JSON" alone.
+TEST(GraphJsonErrors, DuplicateKeysAndOverflowingNumbersAreRefused) {
+  auto type_twice = parse_graph_json(R"({"nodes": {"a": {"type": "nope", "type": "over"}}})", "g.json");
+  ASSERT_FALSE(type_twice.ok());
+  EXPECT_EQ(type_twice.status().kind(), ErrorKind::Usage);
+  EXPECT_EQ(type_twice.status().message(),
+            "g.json: key \"type\" is given twice in \"nodes.a\" (the last would win silently)");
+  auto node_twice = parse_graph_json(R"({"nodes": {"a": {"type": "over"}, "a": {"type": "over"}}})", "g.json");
+  EXPECT_EQ(node_twice.status().message(), "g.json: key \"a\" is given twice in \"nodes\" (the last would win silently)");
+  auto top_twice = parse_graph_json(R"({"nodes": {"a": {"type": "over"}}, "nodes": {}})", "g.json");
+  EXPECT_EQ(top_twice.status().message(), "g.json: key \"nodes\" is given twice in the top object (the last would win silently)");
+  auto huge = parse_graph_json(R"({"nodes": {"a": {"type": "over", "params": {"x": 1e999}}}})", "g.json");
+  ASSERT_FALSE(huge.ok());
+  EXPECT_NE(huge.status().message().find("number overflow parsing '1e999'"), std::string::npos) << huge.status().message();
+}
+
+// A graph path that is a folder, or a stream without end, is named as such before any parse.
+TEST(GraphJsonErrors, FoldersAndEndlessFilesAreRefused) {
+  auto folder = load_graph_file(".");
+  ASSERT_FALSE(folder.ok());
+  EXPECT_EQ(folder.status().message(), ".: is a folder, not a JSON file");
+  auto endless = load_graph_file("/dev/zero");
+  ASSERT_FALSE(endless.ok());
+  EXPECT_EQ(endless.status().kind(), ErrorKind::Input);
+  EXPECT_EQ(endless.status().message(), "/dev/zero: larger than 16 MiB, the most a JSON file may hold");
+}
+
 TEST(GraphJsonErrors, MalformedDocumentsNameTheKey) {
   auto bad_json = parse_graph_json("{nodes:", "g.json");
   ASSERT_FALSE(bad_json.ok());

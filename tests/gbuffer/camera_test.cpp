@@ -71,6 +71,22 @@ TEST(CameraError, MissingAndBadKeysAreNamed) {
       {"{\"camera_to_world\": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]], \"intrinsics_px\": {\"fx\": 1}}",
        "key \"intrinsics_px.fy\": missing"},
       {"{not json", "not valid JSON"},
+      // The keys a normals-only use reads are checked as render checks them (fx = 0 turned
+      // borders off without a word), and a camera that is not perspective is refused.
+      {"{\"camera_to_world\": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]], \"intrinsics_px\": {\"fx\": 0, \"fy\": 1, "
+       "\"cx\": 0, \"cy\": 0}}",
+       "Camera: fx = 0 px must be finite and > 0"},
+      {"{\"camera_to_world\": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]], \"intrinsics_px\": {\"fx\": 5, \"fy\": -5, "
+       "\"cx\": 0, \"cy\": 0}}",
+       "Camera: fy = -5 px must be finite and > 0"},
+      {"{\"camera_to_world\": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]], \"clip_start\": 2, \"clip_end\": 1}",
+       "far_clip = 1 must be finite and > near_clip = 2"},
+      {"{\"camera_type\": \"ORTHO\", \"camera_to_world\": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}",
+       "key \"camera_type\": \"ORTHO\": inkwell reads perspective cameras only (\"PERSP\")"},
+      {"{\"clip_start\": 1, \"clip_start\": 2, \"camera_to_world\": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}",
+       "key \"clip_start\" is given twice in the top object"},
+      {"{\"camera_type\": \"PANO\", \"camera_to_world\": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}",
+       "perspective cameras only"},
   };
   int i = 0;
   for (const Case& c : cases) {

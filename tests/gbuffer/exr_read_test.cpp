@@ -197,6 +197,9 @@ TEST(ExrRead, NegativeDisplayOriginAndDataPartlyOutside) {
   p.full_y = -3;
   p.full_width = 5;
   p.full_height = 4;
+  // Depth 20 + x + y: positive at these negative coordinates (depth at or below 0 is background).
+  const auto value = p.value;
+  p.value = [value](int c, int x, int y) { return c == 7 ? 20.0f + x + y : value(c, x, y); };
   ASSERT_EQ(write_exr(f, {p}), "");
   GBuffer gb = read_ok(f);
   ASSERT_EQ(gb.width, 5);
@@ -205,7 +208,7 @@ TEST(ExrRead, NegativeDisplayOriginAndDataPartlyOutside) {
     for (int col = 0; col < 5; ++col) {
       const int x = col - 5, y = row - 3;  // absolute coordinates
       const bool inside = x <= -2;
-      EXPECT_EQ(gb.planes[kDepth].at(col, row), inside ? 1.0f + x + y : 0.0f) << col << "," << row;
+      EXPECT_EQ(gb.planes[kDepth].at(col, row), inside ? 20.0f + x + y : 0.0f) << col << "," << row;
       EXPECT_EQ(gb.valid.at(col, row), inside ? 1 : 0);
     }
   }

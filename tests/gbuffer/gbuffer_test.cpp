@@ -12,6 +12,15 @@ using namespace inkwell::gbuffer;
 namespace {
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr float kInf = std::numeric_limits<float>::infinity();
+
+// A w x h G-buffer with only a depth plane, every pixel at `fill`.
+GBuffer depth_only(int w, int h, float fill) {
+  GBuffer gb;
+  gb.width = w;
+  gb.height = h;
+  gb.planes[kDepth] = PlaneF(w, h, 1, fill);
+  return gb;
+}
 }  // namespace
 
 TEST(GBuffer, SemanticChannelCounts) {
@@ -25,10 +34,7 @@ TEST(GBuffer, SemanticChannelCounts) {
 }
 
 TEST(GBuffer, FinalizeDepthDecidesValidityAndCountsNonFinite) {
-  GBuffer gb;
-  gb.width = 3;
-  gb.height = 2;
-  gb.planes[kDepth] = PlaneF(3, 2, 1, 2.0f);
+  GBuffer gb = depth_only(3, 2, 2.0f);
   PlaneF& d = gb.planes[kDepth];
   d.at(0, 0) = kNaN;
   d.at(1, 0) = kInf;
@@ -43,6 +49,24 @@ TEST(GBuffer, FinalizeDepthDecidesValidityAndCountsNonFinite) {
   ASSERT_EQ(gb.notes.size(), 1u);
   EXPECT_EQ(gb.notes[0], "depth: 1 NaN, 2 Inf replaced by 0");
   EXPECT_EQ(gb.bytes(), 6 * sizeof(float) + 6);
+}
+
+// A depth at or below 0 or below kMinSurfaceDepth (a denormal 3e-39 was read as a surface whose
+// 1/z is Inf, failing the ink with "input value inf") is background, counted in a note; 1e-30
+// itself is a surface.
+TEST(GBuffer, FinalizeDepthAtOrBelowZeroOrDenormalIsBackground) {
+  GBuffer gb = depth_only(3, 2, 2.0f);
+  PlaneF& d = gb.planes[kDepth];
+  d.at(0, 0) = 0.0f;
+  d.at(1, 0) = -1.0f;
+  d.at(2, 0) = 3e-39f;
+  d.at(0, 1) = 9e-31f;
+  d.at(1, 1) = kMinSurfaceDepth;
+  ASSERT_TRUE(finalize_gbuffer(gb).ok());
+  EXPECT_EQ(gb.valid.data, (std::vector<std::uint8_t>{0, 0, 0, 0, 1, 1}));
+  EXPECT_EQ(d.at(2, 0), 3e-39f);  // the value stays, as 1e10's does
+  ASSERT_EQ(gb.notes.size(), 1u);
+  EXPECT_EQ(gb.notes[0], "depth: 4 px at or below 0, or below 1e-30 (where 1/z overflows the filters' floats): background");
 }
 
 TEST(GBuffer, FinalizeNormalNaNBecomesZeroVectorAndInvalid) {

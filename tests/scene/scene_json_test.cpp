@@ -191,6 +191,10 @@ TEST(SceneJsonErrors, BadTransformsAndValues) {
             file + ": lights[0].color[2]: 3 is outside [0, 1]");
   EXPECT_EQ(error_of(dir, R"({"meshes": [{"file": "tri.obj"}], "lights": [{"type": "sun", "direction": [0, 0, 1], "energy": 1e40}]})"),
             file + ": lights[0].energy: 1e+40 is outside [0, 1e+09]");
+  EXPECT_EQ(error_of(dir, R"({"meshes": [{"file": "tri.obj", "object_id": 2, "object_id": 3}]})"),
+            file + ": key \"object_id\" is given twice in \"meshes\" (the last would win silently)");
+  EXPECT_EQ(error_of(dir, "."), file + ": not valid JSON: [json.exception.parse_error.101] parse error at line 1, "
+                                       "column 1: syntax error while parsing value - invalid literal; last read: '.'");
   EXPECT_TRUE(contains(error_of(dir, R"({"nothing": 1})"), "neither an inkwell scene"));
   EXPECT_TRUE(contains(error_of(dir, R"({"meshes": [)"), "scene.json: not valid JSON"));
 }

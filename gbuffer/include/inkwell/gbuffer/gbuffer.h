@@ -59,6 +59,10 @@ struct GBuffer {
   size_t bytes() const;
 };
 
+/// The nearest depth a surface may have (scene units): nearer (0, negative, denormal) is
+/// background, noted. 1/z up to 1e30 keeps every Sobel sum of it inside a float.
+constexpr float kMinSurfaceDepth = 1e-30f;
+
 /// How background pixels are recognised (described in background_fields()).
 struct BackgroundParams {
   double depth_cutoff = 1e9;
