@@ -183,6 +183,22 @@ std::vector<T> encode_integer(const PlaneF& img) {
   return out;
 }
 
+// Samples as a half EXR can hold them: beyond ±65504 (the largest half) a value would be written
+// as Inf (a beauty pass with Blender's 1e10 background in it), so it saturates there. The
+// samples come back unchanged when all fit, or in `scratch`, saturated.
+constexpr float kHalfMax = 65504.0f;
+const float* fitted_to(SampleType type, const std::vector<float>& samples, std::vector<float>& scratch) {
+  if (type != SampleType::Half) return samples.data();
+  const auto too_big = [](float v) { return !(v >= -kHalfMax && v <= kHalfMax); };
+  if (std::none_of(samples.begin(), samples.end(), too_big)) return samples.data();
+  scratch.resize(samples.size());
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const float v = samples[i];
+    scratch[i] = std::isnan(v) ? 0.0f : std::clamp(v, -kHalfMax, kHalfMax);
+  }
+  return scratch.data();
+}
+
 }  // namespace
 
 Status write_image(const std::string& path, const PlaneF& image, const WriteParams& p) {
@@ -201,7 +217,8 @@ Status write_image(const std::string& path, const PlaneF& image, const WritePara
     spec.attribute("compression", "zip");
     for (const auto& [name, value] : p.attributes)
       if (!name.empty()) spec.attribute(name, value);
-    return write_file(path, *target, spec, OIIO::TypeDesc::FLOAT, image.data.data());
+    std::vector<float> fitted;
+    return write_file(path, *target, spec, OIIO::TypeDesc::FLOAT, fitted_to(*type, image.data, fitted));
   }
   const bool u16 = *type == SampleType::U16;
   OIIO::ImageSpec spec(image.width, image.height, nch, u16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
@@ -278,7 +295,8 @@ Status write_exr_layers(const std::string& path, const std::vector<std::pair<std
   spec.attribute("compression", "zip");
   for (const auto& [name, value] : p.attributes)
     if (!name.empty()) spec.attribute(name, value);
-  return write_file(path, *target, spec, OIIO::TypeDesc::FLOAT, data.data());
+  std::vector<float> fitted;
+  return write_file(path, *target, spec, OIIO::TypeDesc::FLOAT, fitted_to(*type, data, fitted));
 }
 
 }  // namespace inkwell::gbuffer

@@ -132,6 +132,33 @@ TEST(ImageWrite, ExrHalfAndFloatAreLinearAsIs) {
   }
 }
 
+// Beyond ±65504 a half is Inf: a beauty with Blender's 1e10 background wrote Inf into its EXR.
+// Half outputs saturate there (images and layers); float outputs keep the value.
+TEST(ImageWrite, HalfExrSaturatesWhatAHalfCannotHold) {
+  ScratchDir dir;
+  PlaneF img(2, 1, 4);
+  img.data = {1e10f, -1e10f, 65504.0f, 0.5f, 70000.0f, 3e38f, -65520.0f, 1.0f};
+  const std::vector<float> want = {65504.0f, -65504.0f, 65504.0f, 0.5f, 65504.0f, 65504.0f, -65504.0f, 1.0f};
+  WriteParams p;
+  p.type = SampleType::Half;
+  const std::string image = dir.file("image.exr"), layers = dir.file("layers.exr");
+  ASSERT_TRUE(write_image(image, img, p).ok());
+  ASSERT_TRUE(write_exr_layers(layers, {{"image", &img}}, p).ok());
+  for (const std::string& f : {image, layers}) {
+    auto in = OIIO::ImageInput::open(f);
+    ASSERT_TRUE(in) << f;
+    std::vector<float> back(8);
+    ASSERT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, back.data()));
+    EXPECT_EQ(back, want) << f;
+  }
+  p.type = SampleType::Float;
+  ASSERT_TRUE(write_image(dir.file("float.exr"), img, p).ok());
+  auto in = OIIO::ImageInput::open(dir.file("float.exr"));
+  std::vector<float> back(8);
+  ASSERT_TRUE(in && in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, back.data()));
+  EXPECT_EQ(back, img.data);
+}
+
 TEST(ImageWrite, ExrLayersNameTheirChannels) {
   ScratchDir dir;
   const std::string f = dir.file("layers.exr");
