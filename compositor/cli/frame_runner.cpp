@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <filesystem>
 #include <cstdio>
 #include <mutex>
 #include <unistd.h>
@@ -69,7 +70,11 @@ Status run_frames(const compositor::CompositeRequest& pattern, const std::vector
     r.input = compositor::expand_frame(pattern.input, frames[i]);
     r.output = compositor::expand_frame(pattern.output, frames[i]);
     compositor::Trace t;
-    statuses[i] = compositor::composite_file(r, trace ? &t : nullptr);
+    // A missing frame costs a stat, not a graph build: a list far longer than the sequence
+    // (--frames 1-1000000 over 4 files) ends in seconds.
+    std::error_code ec;
+    statuses[i] = std::filesystem::exists(r.input, ec) ? compositor::composite_file(r, trace ? &t : nullptr)
+                                                       : Status::input_error(r.input + ": no such file");
     std::lock_guard<std::mutex> lock(io);
     if (progress) std::fprintf(stderr, "\r\033[K");
     if (!statuses[i].ok()) {

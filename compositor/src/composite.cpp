@@ -60,6 +60,12 @@ Expected<Graph> request_graph(const CompositeRequest& r) {
                                  "or only scene nodes (set files with --set NODE.file=...)");
     }
   }
+  // --ch items are checked as `info` checks them: an empty or malformed one is refused, never
+  // dropped when the list is joined into the node's parameter.
+  if (!r.channels.empty()) {
+    auto overrides = gbuffer::parse_channel_overrides(r.channels);
+    if (!overrides) return overrides.status();
+  }
   for (NodeDecl* n : readers) {
     if (!r.camera.empty()) n->params["camera"] = r.camera;
     if (!r.preset.empty()) n->params["preset"] = r.preset;

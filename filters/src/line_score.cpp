@@ -89,7 +89,7 @@ Status score_lines(const PlaneF& ours, const PlaneF& ref, LineScore& out, const 
                                size_text(ref) + " (reference)");
   }
   if (ours.width != ref.width || ours.height != ref.height) {
-    return Status::usage_error("line score: size mismatch: ours is " + std::to_string(ours.width) + "x" +
+    return Status::input_error("line score: size mismatch: ours is " + std::to_string(ours.width) + "x" +
                                std::to_string(ours.height) + ", the reference is " + std::to_string(ref.width) + "x" +
                                std::to_string(ref.height));
   }

@@ -28,6 +28,10 @@ Expected<TriangleMesh> load_mesh(const std::string& path, const MeshLoadParams& 
   if (!std::filesystem::is_regular_file(path, ec)) {
     return Status::input_error(path + (std::filesystem::exists(path, ec) ? ": not a regular file" : ": file not found"));
   }
+  if (const auto bytes = std::filesystem::file_size(path, ec); !ec && bytes > kMaxMeshFileBytes) {
+    return Status::input_error(path + ": " + std::to_string(bytes >> 20) + " MiB, more than the " +
+                               std::to_string(kMaxMeshFileBytes >> 30) + " GiB a mesh file may hold");
+  }
   const std::string ext = detail::lower_extension(path);
   size_t unread = 0;
   Expected<TriangleMesh> mesh = Status::internal_error("unset");

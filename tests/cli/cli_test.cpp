@@ -225,6 +225,16 @@ TEST_F(Cli, OutputOverTheGraphOrCameraFileIsRefused) {
   EXPECT_EQ(files(), (std::vector<std::string>{"cam.png", "g.png"}));
 }
 
+// composite and info read --ch with one parser: an empty item is refused by both.
+TEST_F(Cli, EmptyChannelOverrideIsRefusedByCompositeAndInfo) {
+  for (const std::string& verb : {"composite " + sample() + " -o o.png", "info " + sample()}) {
+    auto r = run_cli(verb + " --ch ''", m_dir);
+    EXPECT_EQ(r.exit_code, 2) << verb;
+    EXPECT_EQ(r.err, "inkwell: channel override \"\": expected semantic=channels (e.g. normal=N)\n") << verb;
+  }
+  EXPECT_FALSE(fs::exists(m_dir / "o.png"));
+}
+
 TEST_F(Cli, UnknownCommandIsNamed) {
   auto r = run_cli("frobnicate", m_dir);
   EXPECT_EQ(r.exit_code, 2);

@@ -125,11 +125,12 @@ TEST(LineScore, LevelIsStrict) {
   EXPECT_EQ(s.ref_px, 30u);
 }
 
-TEST(LineScore, SizeMismatchIsAUsageErrorNamingBothSizes) {
+// The reference is an input (a file of the wrong size is bad input, exit 3), not a usage slip.
+TEST(LineScore, SizeMismatchIsAnInputErrorNamingBothSizes) {
   LineScore s;
   const inkwell::Status st = score_lines(PlaneF(40, 30), PlaneF(50, 30), s);
   ASSERT_FALSE(st.ok());
-  EXPECT_EQ(st.kind(), inkwell::ErrorKind::Usage);
+  EXPECT_EQ(st.kind(), inkwell::ErrorKind::Input);
   EXPECT_NE(st.message().find("40x30"), std::string::npos) << st.message();
   EXPECT_NE(st.message().find("50x30"), std::string::npos) << st.message();
 }

@@ -48,6 +48,9 @@ struct MeshReport {
   size_t unread_faces = 0;            ///< faces the file lists but its reader could not keep (see load_mesh)
 };
 
+/// The largest mesh file read: 4 GiB (a 980k-triangle OBJ is about 60 MB); read whole.
+constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{4} << 30;
+
 struct MeshLoadParams {
   bool sanitize = true;  // run sanitize_mesh after reading (the G-buffer pass needs its invariants)
 };
