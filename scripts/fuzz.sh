@@ -20,7 +20,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:?usage: scripts/fuzz.sh SECONDS [TARGET...]}
 shift
 targets=("$@")
-((${#targets[@]})) || targets=(exr_loader graph_json pass_mapping)
+((${#targets[@]})) || targets=(exr_loader graph_json pass_mapping scene_json camera_json)
 
 preset=asan
 build=build/$preset
@@ -31,9 +31,9 @@ fi
 cmake --build "$build" -j"$jobs" --target "${targets[@]/#/fuzz_}" >/dev/null
 bash tests/fuzz/gather_seeds.sh "$build/fuzz-seeds"
 
-# Largest input per target: an EXR big enough for small real files; graphs and
-# channel lists are text.
-declare -A max_len=([exr_loader]=262144 [graph_json]=16384 [pass_mapping]=4096)
+# Largest input per target: an EXR big enough for small real files; graphs, scenes,
+# cameras and channel lists are text.
+declare -A max_len=([exr_loader]=262144 [graph_json]=16384 [pass_mapping]=4096 [scene_json]=16384 [camera_json]=4096)
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/cmake/lsan.supp:print_suppressions=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:suppressions=$PWD/cmake/ubsan.supp}

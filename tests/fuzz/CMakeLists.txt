@@ -1,5 +1,6 @@
-# Fuzz targets (issue 8): the EXR G-buffer loader, the graph JSON parser (with
-# compile/run), the pass-name/channel mapping. See README.md.
+# Fuzz targets: the EXR G-buffer loader, the graph JSON parser (with compile/run), the
+# pass-name/channel mapping, the scene loader (scene JSON and OBJ) and the camera reader.
+# See README.md.
 #
 # With INKWELL_FUZZ (clang; the asan preset) they are libFuzzer binaries that
 # scripts/fuzz.sh runs. Without it they link replay_main.cpp and only replay
@@ -40,3 +41,5 @@ inkwell_add_fuzz(exr_loader MAX_LEN 262144 LABEL gbuffer
 # It narrows OpenEXR's process-wide limits after gbuffer::install_exr_limits() (exr_io.h).
 inkwell_add_fuzz(graph_json MAX_LEN 16384 LABEL compositor LIBS inkwell::compositor)
 inkwell_add_fuzz(pass_mapping MAX_LEN 4096 LABEL gbuffer LIBS inkwell::gbuffer)
+inkwell_add_fuzz(scene_json MAX_LEN 16384 LABEL scene LIBS inkwell::scene)
+inkwell_add_fuzz(camera_json MAX_LEN 4096 LABEL gbuffer LIBS inkwell::gbuffer)

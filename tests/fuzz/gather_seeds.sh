@@ -8,6 +8,9 @@
 #   graph_json   the committed seeds and samples/graphs/*.json.
 #   pass_mapping the committed seeds and, for every shared EXR whose header
 #                iinfo reads, its channel names (all parts) under each preset.
+#   scene_json   the committed seeds, samples/scenes/*.json and tests/scenes/*/scene.json.
+#   camera_json  the committed seeds, samples/gbuffers/*.camera.json and every shared
+#                scene's camera.json.
 # Large binaries stay out of git: only OUT is written. Without ../shared the
 # committed seeds alone are gathered (a failure under CI=true, as for the tests
 # that need the data). Prints one line per target with the seed count.
@@ -16,7 +19,7 @@ out=${1:?usage: gather_seeds.sh OUT_DIR}
 here=$(cd "$(dirname "$0")" && pwd)
 src=$(cd "$here/../.." && pwd)
 shared=${INKWELL_SHARED_DATA:-$src/../shared/data}
-targets=(exr_loader graph_json pass_mapping)
+targets=(exr_loader graph_json pass_mapping scene_json camera_json)
 max_exr=262144  # the exr_loader's -max_len in scripts/fuzz.sh and tests/fuzz/CMakeLists.txt
 
 for t in "${targets[@]}"; do
@@ -86,6 +89,14 @@ if ((have_shared)) && command -v iinfo >/dev/null; then
       printf '%s\n%s\n' "$preset" "$names" > "$out/pass_mapping/$(flat "$f")${preset:+.$preset}.txt"
     done
   done
+fi
+
+# scene_json, camera_json ----------------------------------------------------
+cp "$src"/samples/scenes/*.json "$out/scene_json/"
+for f in "$src"/tests/scenes/*/scene.json; do cp "$f" "$out/scene_json/$(basename "$(dirname "$f")").json"; done
+cp "$src"/samples/gbuffers/*.camera.json "$out/camera_json/"
+if ((have_shared)); then
+  for f in "$shared"/scenes/*/camera.json; do cp "$f" "$out/camera_json/$(basename "$(dirname "$f")").json"; done
 fi
 
 for t in "${targets[@]}"; do
