@@ -11,7 +11,7 @@ PACKAGES=(
   libosmesa6-dev libopenmesh-dev libglm-dev
   libcli11-dev nlohmann-json3-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3-opencv python3-numpy
+  python3-opencv python3-numpy python3-openimageio  # tests: golden scoring, hostile_cli.py
   clang libclang-rt-14-dev  # the asan preset: ASan + UBSan + libFuzzer (scripts/asan.sh, scripts/fuzz.sh)
 )
 

@@ -13,3 +13,10 @@ if(TARGET inkwell_gl)
     LIBS OpenImageIO::OpenImageIO)
   add_dependencies(faults_gl_tests inkwell)
 endif()
+
+# The CLI over a seeded table of hostile runs (hostile_cli.py's header lists the kinds and the
+# promises checked on each): about 240 runs, 1-2 minutes on 2 cores.
+add_test(NAME faults.hostile_cli
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hostile_cli.py $<TARGET_FILE:inkwell> --cases 240 --seed 1)
+set_tests_properties(faults.hostile_cli PROPERTIES LABELS "faults;stability;cli" SKIP_RETURN_CODE 77 TIMEOUT 900
+                     COST 50 ENVIRONMENT "${INKWELL_TEST_ENV}")
