@@ -48,7 +48,10 @@ bool in_range(const ParamSpec& s, double v) {
 }
 
 Status type_error(const ParamSpec& s, const ParamValue& v) {
-  return Status::usage_error("key \"" + s.key + "\" expects a " + to_string(s.type) + ", got " + format_param(v));
+  // An array shows as one ("[45]"): format_param's "45" read as the number it expects.
+  const bool array = std::holds_alternative<std::vector<double>>(v);
+  const std::string got = array ? "an array [" + format_param(v) + "]" : format_param(v);
+  return Status::usage_error("key \"" + s.key + "\" expects a " + to_string(s.type) + ", got " + got);
 }
 
 }  // namespace

@@ -20,8 +20,12 @@
 #endif
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+#include <OpenMesh/Core/System/omstream.hh>
 
+#include <array>
 #include <cstring>
+#include <iostream>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <unordered_map>
@@ -63,6 +67,50 @@ std::vector<std::uint32_t> vertex_map(const PolyMesh& m, std::vector<int>& kept)
   return map;
 }
 
+// OpenMesh reports on its own streams (omerr, omlog, omout: std::cerr and std::clog by default),
+// which put lines of its own before our one-line error. While it reads, they go to `said`
+// instead, and the first line joins our message. One read at a time: the streams are global.
+class QuietOpenMesh {
+ public:
+  QuietOpenMesh() : m_lock(mutex()) {
+    for (OpenMesh::mostream* s : streams()) {
+      s->disconnect(std::cerr);
+      s->disconnect(std::clog);
+      s->disconnect(std::cout);
+      s->connect(m_said);
+    }
+  }
+  ~QuietOpenMesh() {
+    for (OpenMesh::mostream* s : streams()) {
+      s->flush();
+      s->disconnect(m_said);
+    }
+    omerr().connect(std::cerr);
+    omlog().connect(std::clog);
+    omout().connect(std::cout);
+  }
+  QuietOpenMesh(const QuietOpenMesh&) = delete;
+  QuietOpenMesh& operator=(const QuietOpenMesh&) = delete;
+  /// The first line OpenMesh said, "" if none.
+  std::string first_line() {
+    for (OpenMesh::mostream* s : streams()) s->flush();
+    std::string line;
+    std::istringstream in(m_said.str());
+    while (std::getline(in, line))
+      if (!line.empty()) return line;
+    return "";
+  }
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  static std::array<OpenMesh::mostream*, 3> streams() { return {&omerr(), &omlog(), &omout()}; }
+  std::lock_guard<std::mutex> m_lock;
+  std::ostringstream m_said;
+};
+
 }  // namespace
 
 Expected<TriangleMesh> read_with_openmesh(const std::string& path, size_t* unread_faces) {
@@ -77,17 +125,26 @@ Expected<TriangleMesh> read_with_openmesh(const std::string& path, size_t* unrea
   m.request_vertex_normals();
   OpenMesh::IO::Options opt = OpenMesh::IO::Options::VertexNormal;
   bool ok = false;
-  try {
-    if (!off_text.empty()) {  // ASCII OFF, its comments cut (see openmesh_guard.cpp)
-      std::istringstream in(off_text);
-      ok = OpenMesh::IO::read_mesh(m, in, "off", opt);
-    } else {
-      ok = OpenMesh::IO::read_mesh(m, path, opt);
+  std::string said;
+  {
+    QuietOpenMesh quiet;
+    try {
+      if (!off_text.empty()) {  // ASCII OFF, its comments cut (see openmesh_guard.cpp)
+        std::istringstream in(off_text);
+        ok = OpenMesh::IO::read_mesh(m, in, "off", opt);
+      } else {
+        ok = OpenMesh::IO::read_mesh(m, path, opt);
+      }
+    } catch (const std::exception& e) {
+      return Status::input_error(path + ": OpenMesh failed reading it: " + e.what());
     }
-  } catch (const std::exception& e) {
-    return Status::input_error(path + ": OpenMesh failed reading it: " + e.what());
+    said = quiet.first_line();
   }
-  if (!ok) return Status::input_error(path + ": OpenMesh could not read it as " + ext.substr(1) + " (malformed file?)");
+  if (!ok) {
+    return Status::input_error(path + ": OpenMesh could not read it as " + ext.substr(1) + " (malformed file?)" +
+                               (said.empty() ? "" : ": " + said));
+  }
+
 
   TriangleMesh out;
   std::vector<int> kept;
@@ -129,7 +186,8 @@ Expected<TriangleMesh> read_with_openmesh(const std::string& path, size_t* unrea
   *unread_faces = 0;
   if (listed && *listed > 0 && m.n_faces() == 0) {
     return Status::input_error(path + ": no triangles: the file lists " + std::to_string(*listed) +
-                               " faces, OpenMesh read none (malformed or an unsupported variant?)");
+                               " faces, OpenMesh read none (malformed or an unsupported variant?)" +
+                               (said.empty() ? "" : ": " + said));
   }
   if (listed && *listed > m.n_faces()) {
     *unread_faces = *listed - m.n_faces();
@@ -137,6 +195,7 @@ Expected<TriangleMesh> read_with_openmesh(const std::string& path, size_t* unrea
                         " faces not read (OpenMesh drops faces with a repeated or out-of-range vertex index; "
                         "a repeated vertex has zero area and draws nothing)");
   }
+  if (!said.empty()) out.notes.push_back(path + ": OpenMesh: " + said);
   return out;
 }
 

@@ -41,6 +41,9 @@ TEST(GraphErrors, WrongValueType) {
   Graph g = test::memory_graph();
   g.find("ink")->params["crease"] = std::string("yes");
   EXPECT_EQ(compile_error(g), "test.json: node \"ink\": key \"crease\" expects a bool, got \"yes\"");
+  g.find("ink")->params["crease"] = true;
+  g.find("ink")->params["crease_deg"] = std::vector<double>{45};  // "got 45" read as the number it wants
+  EXPECT_EQ(compile_error(g), "test.json: node \"ink\": key \"crease_deg\" expects a number, got an array [45]");
 }
 
 TEST(GraphErrors, ValueOutOfRange) {

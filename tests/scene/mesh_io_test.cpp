@@ -154,6 +154,21 @@ TEST(MeshFormats, FacesOpenMeshCannotKeepAreCounted) {
   EXPECT_TRUE(contains(m->notes.front(), "1 of 5 faces not read")) << m->notes.front();
 }
 
+// OpenMesh's own lines (omerr) printed before our one-line error; they join it (or the notes).
+TEST(MeshFormats, WhatOpenMeshSaysJoinsOurMessageNotStderr) {
+  ScratchDir dir;
+  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                          "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                          "0 0 0\n1 0 0\n0 1\n";
+  testing::internal::CaptureStderr();
+  auto m = load_mesh(dir.write("short.ply", ply));
+  const std::string printed = testing::internal::GetCapturedStderr();
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(m.status().message(), dir.file("short.ply") + ": OpenMesh could not read it as ply (malformed file?): "
+                                                          "Unexpected end of file while reading.");
+  EXPECT_EQ(printed, "");
+}
+
 TEST(MeshFormats, OffCommentsAreAllowed) {
   ScratchDir dir;
   // OpenMesh's OFF reader alone reads nothing from this (it takes '#' for data).
