@@ -24,7 +24,6 @@
 
 #include <array>
 #include <cstring>
-#include <iostream>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -68,38 +67,22 @@ std::vector<std::uint32_t> vertex_map(const PolyMesh& m, std::vector<int>& kept)
 }
 
 // OpenMesh reports on its own streams (omerr, omlog, omout: std::cerr and std::clog by default),
-// which put lines of its own before our one-line error. While it reads, they go to `said`
-// instead, and the first line joins our message. One read at a time: the streams are global.
+// which put lines of its own before our one-line error. They are disabled while it reads (a
+// disabled stream drops what it is given), not re-targeted: OpenMesh's disconnect() never frees
+// the target connect() allocated. One read at a time: the streams are global.
 class QuietOpenMesh {
  public:
   QuietOpenMesh() : m_lock(mutex()) {
-    for (OpenMesh::mostream* s : streams()) {
-      s->disconnect(std::cerr);
-      s->disconnect(std::clog);
-      s->disconnect(std::cout);
-      s->connect(m_said);
-    }
+    for (OpenMesh::mostream* s : streams()) s->disable();
   }
   ~QuietOpenMesh() {
     for (OpenMesh::mostream* s : streams()) {
-      s->flush();
-      s->disconnect(m_said);
+      s->flush();  // drops what is buffered while still disabled
+      s->enable();
     }
-    omerr().connect(std::cerr);
-    omlog().connect(std::clog);
-    omout().connect(std::cout);
   }
   QuietOpenMesh(const QuietOpenMesh&) = delete;
   QuietOpenMesh& operator=(const QuietOpenMesh&) = delete;
-  /// The first line OpenMesh said, "" if none.
-  std::string first_line() {
-    for (OpenMesh::mostream* s : streams()) s->flush();
-    std::string line;
-    std::istringstream in(m_said.str());
-    while (std::getline(in, line))
-      if (!line.empty()) return line;
-    return "";
-  }
 
  private:
   static std::mutex& mutex() {
@@ -108,7 +91,6 @@ class QuietOpenMesh {
   }
   static std::array<OpenMesh::mostream*, 3> streams() { return {&omerr(), &omlog(), &omout()}; }
   std::lock_guard<std::mutex> m_lock;
-  std::ostringstream m_said;
 };
 
 }  // namespace
@@ -125,9 +107,8 @@ Expected<TriangleMesh> read_with_openmesh(const std::string& path, size_t* unrea
   m.request_vertex_normals();
   OpenMesh::IO::Options opt = OpenMesh::IO::Options::VertexNormal;
   bool ok = false;
-  std::string said;
   {
-    QuietOpenMesh quiet;
+    const QuietOpenMesh quiet;
     try {
       if (!off_text.empty()) {  // ASCII OFF, its comments cut (see openmesh_guard.cpp)
         std::istringstream in(off_text);
@@ -138,13 +119,8 @@ Expected<TriangleMesh> read_with_openmesh(const std::string& path, size_t* unrea
     } catch (const std::exception& e) {
       return Status::input_error(path + ": OpenMesh failed reading it: " + e.what());
     }
-    said = quiet.first_line();
   }
-  if (!ok) {
-    return Status::input_error(path + ": OpenMesh could not read it as " + ext.substr(1) + " (malformed file?)" +
-                               (said.empty() ? "" : ": " + said));
-  }
-
+  if (!ok) return Status::input_error(path + ": OpenMesh could not read it as " + ext.substr(1) + " (malformed file?)");
 
   TriangleMesh out;
   std::vector<int> kept;
@@ -186,8 +162,7 @@ Expected<TriangleMesh> read_with_openmesh(const std::string& path, size_t* unrea
   *unread_faces = 0;
   if (listed && *listed > 0 && m.n_faces() == 0) {
     return Status::input_error(path + ": no triangles: the file lists " + std::to_string(*listed) +
-                               " faces, OpenMesh read none (malformed or an unsupported variant?)" +
-                               (said.empty() ? "" : ": " + said));
+                               " faces, OpenMesh read none (malformed or an unsupported variant?)");
   }
   if (listed && *listed > m.n_faces()) {
     *unread_faces = *listed - m.n_faces();
@@ -195,7 +170,6 @@ Expected<TriangleMesh> read_with_openmesh(const std::string& path, size_t* unrea
                         " faces not read (OpenMesh drops faces with a repeated or out-of-range vertex index; "
                         "a repeated vertex has zero area and draws nothing)");
   }
-  if (!said.empty()) out.notes.push_back(path + ": OpenMesh: " + said);
   return out;
 }
 

@@ -154,8 +154,9 @@ TEST(MeshFormats, FacesOpenMeshCannotKeepAreCounted) {
   EXPECT_TRUE(contains(m->notes.front(), "1 of 5 faces not read")) << m->notes.front();
 }
 
-// OpenMesh's own lines (omerr) printed before our one-line error; they join it (or the notes).
-TEST(MeshFormats, WhatOpenMeshSaysJoinsOurMessageNotStderr) {
+// OpenMesh's own lines (omerr: "Unexpected end of file while reading.") printed before our
+// one-line error; only ours is said.
+TEST(MeshFormats, OpenMeshPrintsNothingOfItsOwn) {
   ScratchDir dir;
   const std::string ply = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
@@ -164,8 +165,7 @@ TEST(MeshFormats, WhatOpenMeshSaysJoinsOurMessageNotStderr) {
   auto m = load_mesh(dir.write("short.ply", ply));
   const std::string printed = testing::internal::GetCapturedStderr();
   ASSERT_FALSE(m.ok());
-  EXPECT_EQ(m.status().message(), dir.file("short.ply") + ": OpenMesh could not read it as ply (malformed file?): "
-                                                          "Unexpected end of file while reading.");
+  EXPECT_EQ(m.status().message(), dir.file("short.ply") + ": OpenMesh could not read it as ply (malformed file?)");
   EXPECT_EQ(printed, "");
 }
 
