@@ -4,16 +4,29 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <unistd.h>
 
 namespace inkwell::fuzz {
 
+// The folder's name, in a buffer with no destructor: the exit handler runs after the statics
+// made later (the path itself) are gone.
+inline char* scratch_name() {
+  static char name[4096];
+  return name;
+}
+
 inline const std::filesystem::path& scratch_dir() {
   static const std::filesystem::path dir = [] {
     auto d = std::filesystem::temp_directory_path() / ("inkwell_fuzz_" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
+    std::snprintf(scratch_name(), 4096, "%s", d.c_str());
+    std::atexit([] {
+      std::error_code ec;
+      std::filesystem::remove_all(scratch_name(), ec);
+    });
     return d;
   }();
   return dir;
