@@ -18,7 +18,7 @@ Status check_output_folder(const std::string& path) {
   return {};
 }
 
-bool same_existing_file(const std::string& output, const std::string& input) {
+bool same_file(const std::string& output, const std::string& input) {
   std::error_code ec, ec_in;
   const fs::path a = fs::weakly_canonical(output, ec), b = fs::weakly_canonical(input, ec_in);
   if (!ec && !ec_in && a == b) return true;
@@ -40,7 +40,7 @@ std::vector<NamedInput> graph_inputs(const Graph& g) {
 Status check_output(const std::string& flag, const std::string& path, const std::vector<NamedInput>& inputs) {
   INKWELL_TRY(check_output_folder(path));
   for (const NamedInput& in : inputs) {
-    if (!in.path.empty() && same_existing_file(path, in.path)) {
+    if (!in.path.empty() && same_file(path, in.path)) {
       return Status::usage_error(flag + " " + path + ": is the " + in.kind + " input (" + in.path +
                                  "); refusing to overwrite it");
     }

@@ -16,7 +16,7 @@ Status check_output_folder(const std::string& path);
 /// True when `output` and `input` name one file: the same path once resolved (symlinks, "..",
 /// an output not yet there), or both exist and are one file (a hard link). An output must never
 /// replace an input.
-bool same_existing_file(const std::string& output, const std::string& input);
+bool same_file(const std::string& output, const std::string& input);
 
 /// The check every file a command writes goes through before any work: check_output_folder,
 /// then a Usage error "FLAG PATH: is the INPUT_KIND input (INPUT); refusing to overwrite it"

@@ -2,10 +2,10 @@
 // The GL part is compiled only with INKWELL_HAVE_GL (compositor/CMakeLists.txt); without it
 // the verb answers with an Input error and everything else in the compositor works.
 #include <inkwell/compositor/render.h>
-
-#include "output_path.h"
 #include <inkwell/gbuffer/exr_io.h>
 #include <inkwell/scene/scene.h>
+
+#include "output_path.h"
 
 #ifdef INKWELL_HAVE_GL
 #include <inkwell/gl/context.h>

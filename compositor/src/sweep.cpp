@@ -85,7 +85,7 @@ Expected<std::vector<SweepRow>> run_sweep(const SweepRequest& r, std::vector<Pla
   for (detail::NamedInput& in : detail::graph_inputs(*base)) inputs.push_back(std::move(in));
   INKWELL_TRY(check_output_file("-o", r.sheet, {".png", ".tif", ".tiff", ".exr"}, inputs));
   INKWELL_TRY(check_output_file("--metrics", r.metrics, {".csv", ".json"}, inputs));
-  if (!r.sheet.empty() && !r.metrics.empty() && detail::same_existing_file(r.sheet, r.metrics)) {
+  if (!r.sheet.empty() && !r.metrics.empty() && detail::same_file(r.sheet, r.metrics)) {
     return Status::usage_error("--metrics " + r.metrics + ": is the sheet's path too");
   }
   INKWELL_TRY(filters::validate(r.score));

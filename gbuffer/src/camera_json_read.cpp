@@ -6,8 +6,6 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 
 namespace inkwell::gbuffer {
 

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
-#include <fstream>
 
 namespace inkwell::scene::detail {
 
