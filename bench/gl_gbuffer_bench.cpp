@@ -7,6 +7,9 @@
 // GLIBC_TUNABLES=glibc.malloc.mmap_threshold=33554432:glibc.malloc.trim_threshold=4294967296
 // Scene: ../shared/data/scenes/suzanne_trio (7022 triangles) when it is there (argv[1], or
 // INKWELL_SHARED_DATA, or the path compiled in), else a procedural one of similar size.
+// Then instances: one 1152-triangle sphere placed n times beside the same triangles merged into
+// one mesh, upload (the CPU flatten and the buffer upload) in ns per triangle: instances must
+// cost what their triangles cost (median of 3 runs after a warm-up, 960x540 float32).
 // Prints figures only; nothing is asserted (STYLE.md §7).
 #include <inkwell/gl/context.h>
 #include <inkwell/gl/gbuffer_pass.h>
@@ -60,6 +63,75 @@ scene::Scene procedural(gbuffer::Camera& cam) {
   s.meshes.push_back({"ground", std::move(ground), scene::identity()});
   cam = *gbuffer::look_at_camera({0, 3, 4}, {0, 0.5, -6}, {0, 1, 0}, 40, 960, 540, 0.1, 200);
   return s;
+}
+
+// A 24x24 UV sphere of radius 0.4 (1152 triangles), ids 1.
+scene::TriangleMesh sphere() {
+  const double pi = 3.14159265358979323846;
+  const int n = 24;
+  scene::TriangleMesh m;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const double th = pi * j / n, ph = 2 * pi * i / n;
+      m.positions.insert(m.positions.end(), {float(0.4 * std::sin(th) * std::cos(ph)), float(0.4 * std::cos(th)),
+                                             float(0.4 * std::sin(th) * std::sin(ph))});
+    }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const std::uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 2, e = a + n + 1;
+      m.indices.insert(m.indices.end(), {a, b, c, a, c, e});
+    }
+  m.object_id.assign(m.indices.size() / 3, 1);
+  m.material_id.assign(m.indices.size() / 3, 1);
+  return m;
+}
+
+// Median upload time (ms) of render_gbuffer on `s`; negative on an error (printed).
+double upload_ms(inkwell::gl::Context& ctx, const scene::Scene& s, const gbuffer::Camera& cam) {
+  std::vector<double> up;
+  for (int r = 0; r <= 3; ++r) {
+    inkwell::gbuffer::GBuffer gb;
+    inkwell::gl::GBufferPassTimings t;
+    const inkwell::Status st = inkwell::gl::render_gbuffer(ctx, s, cam, {}, gb, &t);
+    if (!st) {
+      std::fprintf(stderr, "%s\n", st.message().c_str());
+      return -1;
+    }
+    if (r > 0) up.push_back(t.upload_ms);
+  }
+  return median(up);
+}
+
+// n spheres on a grid in the z = -6 plane, as n instances and as one merged mesh.
+int instances(inkwell::gl::Context& ctx) {
+  const gbuffer::Camera cam = *gbuffer::look_at_camera({0, 0, 40}, {0, 0, -6}, {0, 1, 0}, 60, 960, 540, 0.1, 200);
+  const scene::TriangleMesh one = sphere();
+  std::printf("\n%-10s %10s %12s %12s %12s %12s\n", "instances", "triangles", "inst_ms", "merged_ms", "inst_ns/tri",
+              "merged_ns/tri");
+  for (int n : {1, 10, 100, 1000, 4000}) {
+    const int side = int(std::ceil(std::sqrt(double(n))));
+    scene::Scene inst, merged;
+    scene::TriangleMesh all;
+    for (int k = 0; k < n; ++k) {
+      scene::Mat4 m = scene::identity();
+      m[0][3] = (k % side - side / 2.0) * 50.0 / side;
+      m[1][3] = (k / side - side / 2.0) * 50.0 / side;
+      m[2][3] = -6;
+      inst.meshes.push_back({"sphere" + std::to_string(k), one, m});
+      const std::uint32_t base = std::uint32_t(all.positions.size() / 3);
+      for (size_t v = 0; v < one.positions.size(); v += 3)
+        for (int c = 0; c < 3; ++c) all.positions.push_back(float(one.positions[v + size_t(c)] + m[size_t(c)][3]));
+      for (std::uint32_t i : one.indices) all.indices.push_back(base + i);
+    }
+    all.object_id.assign(all.indices.size() / 3, 1);
+    all.material_id.assign(all.indices.size() / 3, 1);
+    merged.meshes.push_back({"merged", std::move(all), scene::identity()});
+    const double a = upload_ms(ctx, inst, cam), b = upload_ms(ctx, merged, cam);
+    if (a < 0 || b < 0) return 4;
+    const double tri = double(inst.triangle_count());
+    std::printf("%-10d %10.0f %12.2f %12.2f %12.1f %12.1f\n", n, tri, a, b, a * 1e6 / tri, b * 1e6 / tri);
+  }
+  return 0;
 }
 
 }  // namespace
@@ -123,5 +195,5 @@ int main(int argc, char** argv) {
                   *std::min_element(total.begin(), total.end()));
     }
   }
-  return 0;
+  return instances(**ctx);
 }

@@ -101,6 +101,8 @@ Status flatten(const scene::MeshInstance& inst, size_t index, const gbuffer::Cam
 Status build_fur_geometry(const scene::Scene& s, const gbuffer::Camera& cam, bool fins, double texture_scale,
                           FurGeometry& out) {
   out = FurGeometry{};
+  INKWELL_TRY(scene::check_scene_size(s, "scene"));
+  out.base.reserve(s.triangle_count() * 3);
   for (size_t i = 0; i < s.meshes.size(); ++i) INKWELL_TRY(flatten(s.meshes[i], i, cam, fins, texture_scale, out));
   if (out.dropped_triangles)
     out.notes.push_back(std::to_string(out.dropped_triangles) + " triangles dropped: a corner not finite or beyond 1e18");

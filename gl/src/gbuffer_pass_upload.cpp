@@ -134,7 +134,6 @@ Status flatten(const scene::MeshInstance& inst, size_t index, const gbuffer::Cam
     if (!smooth) out_space[v] = world ? transform_point(inst.model, &mesh.positions[v * 3]) : view[v];
   }
 
-  out.vertices.reserve(out.vertices.size() + triangles * 3);
   for (size_t t = 0; t < triangles; ++t) {
     const std::uint32_t* tri = &mesh.indices[t * 3];
     if (tri[0] >= vertex_count || tri[1] >= vertex_count || tri[2] >= vertex_count) {
@@ -201,6 +200,10 @@ Mat4 projection(const gbuffer::Camera& c) {
 Status build_scene_vertices(const scene::Scene& s, const gbuffer::Camera& c, gbuffer::NormalSpace space,
                             bool ids, SceneVertices& out) {
   out = SceneVertices{};
+  // One reservation for the whole scene: an exact reserve per instance reallocates and copies
+  // the array every time, quadratic in the instances.
+  INKWELL_TRY(scene::check_scene_size(s, "scene"));
+  out.vertices.reserve(s.triangle_count() * 3);
   for (size_t i = 0; i < s.meshes.size(); ++i) INKWELL_TRY(flatten(s.meshes[i], i, c, space, ids, out));
   return {};
 }

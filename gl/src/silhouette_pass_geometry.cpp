@@ -47,7 +47,6 @@ Status flatten(const scene::MeshInstance& inst, size_t index, const gbuffer::Cam
   std::vector<size_t> slot;
   std::vector<Vec3> sum;
   if (push) welded_normals(mesh, vm, slot, sum);
-  out.triangles.reserve(out.triangles.size() + nt * 3);
   for (size_t t = 0; t < nt; ++t) {
     const std::uint32_t* tri = &mesh.indices[t * 3];
     if (!ok[tri[0]] || !ok[tri[1]] || !ok[tri[2]]) {
@@ -71,7 +70,6 @@ Status flatten(const scene::MeshInstance& inst, size_t index, const gbuffer::Cam
   INKWELL_TRY(toon::classify_edges(mesh, me, ep).with_context(where));
   if (expand) append_expanded_hull(mesh, view, ok, face, me, vm.model_view, req.expand_per_depth, out);
   if (!edges) return {};
-  out.edges.reserve(out.edges.size() + me.edges.size() * 2);
   for (const toon::MeshEdge& e : me.edges) {
     if (e.face0 < 0) continue;
     const Vec3 p0 = transform_point(vm.model_view, &me.positions[e.v0 * 3]);
@@ -127,6 +125,8 @@ Status append_intersections(const scene::Scene& s, const gbuffer::Camera& cam, S
 Status build_silhouette_geometry(const scene::Scene& s, const gbuffer::Camera& cam, const SilGeometryRequest& r,
                                  SilGeometry& out) {
   out = SilGeometry{};
+  INKWELL_TRY(scene::check_scene_size(s, "scene"));
+  out.triangles.reserve(s.triangle_count() * 3);  // once: an exact reserve per instance copies it each time
   for (size_t i = 0; i < s.meshes.size(); ++i) INKWELL_TRY(flatten(s.meshes[i], i, cam, r, out));
   if (r.edges && r.intersections) INKWELL_TRY(append_intersections(s, cam, out));
   out.scene_corners = out.triangles.size();

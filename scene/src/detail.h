@@ -30,8 +30,11 @@ std::string file_stem(const std::string& path);
 std::string lower_extension(const std::string& path);
 
 /// The triangles of `src` listed in `triangles` (in that order), with only the vertices
-/// they use (kept in their original order). Names are copied, notes are not.
-TriangleMesh subset(const TriangleMesh& src, const std::vector<std::uint32_t>& triangles);
+/// they use (kept in their original order). Ids are copied; names and notes are not
+/// (an instance's names are the scene's tables).
+/// `scratch`: empty, or what the last call on `src` left (kept between calls).
+TriangleMesh subset(const TriangleMesh& src, const std::vector<std::uint32_t>& triangles,
+                    std::vector<std::uint32_t>& scratch);
 
 /// names[id - 1] = name for each (id, name); ids nobody names stay "".
 std::vector<std::string> name_table(const std::vector<std::pair<int, std::string>>& ids);

@@ -62,6 +62,6 @@ std::string resolve_path(const std::string& json_path, const std::string& relati
 
 /// The two scene formats (scene_blender.cpp, scene_inkwell.cpp); `j` is the parsed file.
 Expected<Scene> load_blender_scene(const std::string& path, const json& j);
-Expected<Scene> load_inkwell_scene(const std::string& path, const json& j);
+Expected<Scene> load_inkwell_scene(const std::string& path, const json& j, const SceneLimits& limits);
 
 }  // namespace inkwell::scene::detail

@@ -136,6 +136,7 @@ struct Instancing {
   const std::map<std::string, int>& global_materials;
   Groups groups;
   std::vector<std::pair<int, std::string>> object_names, material_names;  // (id, name)
+  std::vector<std::uint32_t> scratch;  // subset()'s vertex table, shared by every object
 };
 
 // usemtl index -> pass_index (0 = none): the object's own list, then materials[]; a group without
@@ -171,7 +172,7 @@ Status add_instance(Instancing& in, const BlenderObject& b, size_t i, const Wher
   const std::vector<int> remap = material_remap(in, b);
   MeshInstance inst;
   inst.name = b.name;
-  inst.mesh = subset(in.mesh, in.groups.triangles[g]);
+  inst.mesh = subset(in.mesh, in.groups.triangles[g], in.scratch);
   for (size_t t = 0; t < inst.mesh.triangle_count(); ++t) {
     const int src = inst.mesh.material_id[t];
     if (remap[size_t(src - 1)] == 0) {
@@ -201,11 +202,8 @@ Status add_instances(Instancing& in, const std::vector<BlenderObject>& objs, con
                                     std::to_string(groups.triangles[g].size()) + " triangles in that group");
     }
   }
-  const std::vector<std::string> onames = name_table(in.object_names), mnames = name_table(in.material_names);
-  for (MeshInstance& inst : scene.meshes) {
-    inst.mesh.object_names = onames;
-    inst.mesh.material_names = mnames;
-  }
+  scene.object_names = name_table(in.object_names);
+  scene.material_names = name_table(in.material_names);
   for (const auto& [id, name] : in.material_names) {
     bool known = false;
     for (const Material& m : scene.materials) known = known || m.name == name;
@@ -244,7 +242,7 @@ Expected<Scene> load_blender_scene(const std::string& path, const json& j) {
   if (!mesh) return mesh.status().with_context(w.key("files.geometry").str());
   scene.notes = mesh->notes;
   scene.notes.push_back(path + ": " + *geometry + " is in world space: objects[].matrix_world not applied");
-  Instancing in{*mesh, *geometry, global_materials, Groups(*mesh), {}, {}};
+  Instancing in{*mesh, *geometry, global_materials, Groups(*mesh), {}, {}, {}};
   INKWELL_TRY(add_instances(in, objs, w, scene));
 
   INKWELL_TRY(read_lights(member(j, "lights"), w.key("lights"), scene));

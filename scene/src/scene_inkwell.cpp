@@ -34,6 +34,19 @@ Mat4 rotation(int axis, double deg) {
   return m;
 }
 
+// The largest |value| a transform may hold (matrix entries, translate, scale), scene units.
+// Beyond it a float vertex has no precision left and the passes would drop the triangles
+// (view coordinates above 1e18) or draw them nowhere: the key is named instead.
+constexpr double kMaxTransformValue = 1e15;
+// The largest |rotate_deg|: beyond it cos and sin of the angle in radians keep few digits.
+constexpr double kMaxRotationDeg = 1e6;
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 // 16 numbers (or 4 rows of 4), or {translate, rotate_deg, scale}: model = T * Rz * Ry * Rx * S
 // (rotate_deg is Blender's default XYZ Euler: about X first).
 Expected<Mat4> read_transform(const json* t, const Where& w) {
@@ -42,18 +55,26 @@ Expected<Mat4> read_transform(const json* t, const Where& w) {
     if (!m) return m.status();
     const auto& r = (*m)[3];
     if (r[0] != 0 || r[1] != 0 || r[2] != 0 || r[3] != 1) return w.error("last row must be 0 0 0 1 (an affine transform)");
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 4; ++j) {
+        if (std::abs((*m)[i][j]) > kMaxTransformValue) {
+          return w.error("row " + std::to_string(i) + ", column " + std::to_string(j) + ": " + number_text((*m)[i][j]) +
+                         " is outside [-1e+15, 1e+15]");
+        }
+      }
+    }
     return *m;
   }
   if (!t->is_object()) return w.error("expected 16 numbers (row-major) or {\"translate\", \"rotate_deg\", \"scale\"}");
   INKWELL_TRY(check_keys(*t, {"translate", "rotate_deg", "scale"}, w));
   Mat4 T = identity(), S = identity(), R = identity();
   if (const json* v = member(*t, "translate")) {
-    auto x = get_numbers(v, w.key("translate"), 3);
+    auto x = get_numbers_in(v, w.key("translate"), 3, 0, -kMaxTransformValue, kMaxTransformValue);
     if (!x) return x.status();
     for (int k = 0; k < 3; ++k) T[k][3] = (*x)[k];
   }
   if (const json* v = member(*t, "rotate_deg")) {
-    auto x = get_numbers(v, w.key("rotate_deg"), 3);
+    auto x = get_numbers_in(v, w.key("rotate_deg"), 3, 0, -kMaxRotationDeg, kMaxRotationDeg);
     if (!x) return x.status();
     R = mul(rotation(2, (*x)[2]), mul(rotation(1, (*x)[1]), rotation(0, (*x)[0])));
   }
@@ -67,7 +88,8 @@ Expected<Mat4> read_transform(const json* t, const Where& w) {
       s = *x;
     }
     for (int k = 0; k < 3; ++k) {
-      if (!(std::abs(s[k]) > 0) || !std::isfinite(s[k])) return w.key("scale").error("must be finite and non-zero");
+      if (!(std::abs(s[k]) > 0) || !(std::abs(s[k]) <= kMaxTransformValue))
+        return w.key("scale").error(number_text(s[k]) + ": must be non-zero and within [-1e+15, 1e+15]");
       S[k][k] = s[k];
     }
   }
@@ -203,9 +225,40 @@ Expected<gbuffer::Camera> read_camera(const std::string& path, const json& c, co
   return cam;
 }
 
+// Every file the instances name, each read once (by resolved path), then the limits checked
+// against what the instances would draw: before any instance copies its mesh.
+Status read_instance_meshes(const std::string& path, const json& meshes, const Where& w, const SceneLimits& limits,
+                            std::map<std::string, TriangleMesh>& loaded, std::vector<std::string>& notes) {
+  if (meshes.size() > limits.max_instances) {
+    return w.error(std::to_string(meshes.size()) + " instances; at most " + std::to_string(limits.max_instances) +
+                   " are drawn (scene::SceneLimits)");
+  }
+  size_t drawn = 0;
+  for (size_t i = 0; i < meshes.size(); ++i) {
+    const Where wm = w.at(i);
+    INKWELL_TRY(check_keys(meshes[i], {"file", "name", "transform", "object_id", "material"}, wm));
+    auto file = get_string(member(meshes[i], "file"), wm.key("file"));
+    if (!file) return file.status();
+    const std::string resolved = resolve_path(path, *file);
+    auto it = loaded.find(resolved);
+    if (it == loaded.end()) {
+      auto mesh = load_mesh(resolved);
+      if (!mesh) return mesh.status().with_context(wm.key("file").str());
+      notes.insert(notes.end(), mesh->notes.begin(), mesh->notes.end());
+      it = loaded.emplace(resolved, std::move(*mesh)).first;
+    }
+    drawn += it->second.triangle_count();
+  }
+  if (drawn > limits.max_triangles) {
+    return w.error(std::to_string(meshes.size()) + " instances draw " + std::to_string(drawn) +
+                   " triangles; at most " + std::to_string(limits.max_triangles) + " are drawn (scene::SceneLimits)");
+  }
+  return {};
+}
+
 }  // namespace
 
-Expected<Scene> load_inkwell_scene(const std::string& path, const json& j) {
+Expected<Scene> load_inkwell_scene(const std::string& path, const json& j, const SceneLimits& limits) {
   const Where w{path, "", true};
   INKWELL_TRY(check_keys(j, {"description", "meshes", "materials", "lights", "camera"}, w));
   if (const json* d = member(j, "description"); d && !d->is_string()) return w.key("description").error("expected a string");
@@ -215,24 +268,18 @@ Expected<Scene> load_inkwell_scene(const std::string& path, const json& j) {
   const json* meshes = member(j, "meshes");
   if (!meshes || !meshes->is_array() || meshes->empty()) return w.key("meshes").error("expected a non-empty array");
   std::map<std::string, TriangleMesh> loaded;  // a file placed twice is read once
+  INKWELL_TRY(read_instance_meshes(path, *meshes, w.key("meshes"), limits, loaded, scene.notes));
   std::vector<std::pair<int, std::string>> object_names;
   for (size_t i = 0; i < meshes->size(); ++i) {
     const json& m = (*meshes)[i];
     const Where wm = w.key("meshes").at(i);
-    INKWELL_TRY(check_keys(m, {"file", "name", "transform", "object_id", "material"}, wm));
-    auto file = get_string(member(m, "file"), wm.key("file"));
-    if (!file) return file.status();
+    const std::string* file = member(m, "file")->get_ptr<const std::string*>();  // checked above
     const std::string resolved = resolve_path(path, *file);
-    auto it = loaded.find(resolved);
-    if (it == loaded.end()) {
-      auto mesh = load_mesh(resolved);
-      if (!mesh) return mesh.status().with_context(wm.key("file").str());
-      scene.notes.insert(scene.notes.end(), mesh->notes.begin(), mesh->notes.end());
-      it = loaded.emplace(resolved, std::move(*mesh)).first;
-    }
+    const TriangleMesh& source = loaded.at(resolved);
     MeshInstance inst;
-    inst.mesh = it->second;
+    inst.mesh = source;
     inst.mesh.notes.clear();
+    inst.mesh.object_names.clear();  // the scene's tables name the ids (Scene::object_names)
     inst.name = file_stem(resolved);
     if (const json* n = member(m, "name")) {
       auto v = get_string(n, wm.key("name"));
@@ -286,16 +333,14 @@ Expected<Scene> load_inkwell_scene(const std::string& path, const json& j) {
       }
     }
     for (auto& id : inst.mesh.material_id) id = remap[size_t(id - 1)];
+    inst.mesh.material_names.clear();
     scene.meshes.push_back(std::move(inst));
   }
 
   std::vector<std::pair<int, std::string>> material_names;
   for (const Material& x : scene.materials) material_names.emplace_back(x.id, x.name);
-  const std::vector<std::string> onames = name_table(object_names), mnames = name_table(material_names);
-  for (MeshInstance& inst : scene.meshes) {
-    inst.mesh.object_names = onames;
-    inst.mesh.material_names = mnames;
-  }
+  scene.object_names = name_table(object_names);
+  scene.material_names = name_table(material_names);
   INKWELL_TRY(read_lights(member(j, "lights"), w.key("lights"), scene.lights));
   if (const json* c = member(j, "camera")) {
     auto cam = read_camera(path, *c, w.key("camera"));

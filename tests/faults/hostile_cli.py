@@ -13,7 +13,8 @@ Cases (one per draw of the seeded generator, the kinds in turn):
   set       composite with --set values out of range or of the wrong type on the default graph;
   collide   -o, --metrics or a frame pattern pointing at an input (the EXR, camera or graph);
   scene     render of a one-triangle scene JSON with hostile materials, lights, transforms and
-            meshes (empty, degenerate, NaN vertices, indices out of range).
+            meshes (empty, degenerate, NaN vertices, indices out of range), some placed 2,000 or
+            16,000 times.
 For each run: exit code 0, 2 or 3 (never 4, never a signal), within --timeout seconds; every
 input byte-identical afterwards; every EXR written finite in every channel; no temporary file
 left; peak memory (the child's max RSS) under --max-rss-mib. Prints one line per kind (runs,
@@ -227,6 +228,14 @@ def case_scene(rng, d):
              "camera": {"eye": [0, 0, 2], "target": [0, 0, -3], "fov_y_deg": 40, "size": [64, 48]}}
     for _ in range(rng.randint(0, 2)):
         mutate_json(rng, scene)
+    if obj_kind in ("tri", "many") and isinstance(scene.get("meshes"), list) and scene["meshes"] and \
+            rng.random() < 0.3:
+        # The file placed thousands of times: instances cost what their triangles cost.
+        n = rng.choice([2000, 16000])
+        first = scene["meshes"][0]
+        scene["meshes"] = [dict(first, transform={"translate": [(i % 127) * 0.01, (i // 127) * 0.01, -3]})
+                           if isinstance(first, dict) else first for i in range(n)]
+        obj_kind += f" x{n}"
     path = os.path.join(d, "in", "scene.json")
     open(path, "w").write(json.dumps(scene))
     return ["render", path, "-o", os.path.join(d, "out", "g.exr")], obj_kind + " " + json.dumps(scene)[:120]

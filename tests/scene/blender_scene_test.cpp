@@ -66,8 +66,9 @@ TEST(BlenderScene, SplitsPerObjectAndRemapsIdsToPassIndex) {
   EXPECT_EQ(block.mesh.indices, (std::vector<std::uint32_t>{0, 1, 2, 0, 1, 3}));
   EXPECT_EQ(block.mesh.corner_normals, (std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1, 0, -1, 0, 0, -1, 0, 0, -1, 0}));
   // Name tables indexed by the G-buffer ids.
-  EXPECT_EQ(block.mesh.object_names, (std::vector<std::string>{"ground", "", "", "", "block"}));
-  EXPECT_EQ(block.mesh.material_names, (std::vector<std::string>{"steel", "paint", "floor"}));
+  EXPECT_EQ(s->object_names, (std::vector<std::string>{"ground", "", "", "", "block"}));
+  EXPECT_EQ(s->material_names, (std::vector<std::string>{"steel", "paint", "floor"}));
+  EXPECT_TRUE(block.mesh.object_names.empty());
   ASSERT_EQ(s->materials.size(), 3u);
   EXPECT_EQ(s->materials[1].name, "paint");
   EXPECT_EQ(s->materials[1].id, 2);

@@ -46,9 +46,11 @@ TEST(SampleScene, TrioLoadsFromTheSourceTree) {
     EXPECT_EQ(m.name, names[i]);
     EXPECT_EQ(m.mesh.object_id, std::vector<std::int32_t>(m.mesh.triangle_count(), i + 1));
     EXPECT_EQ(m.mesh.material_id, std::vector<std::int32_t>(m.mesh.triangle_count(), i + 1));
-    EXPECT_EQ(m.mesh.object_names, (std::vector<std::string>{"ground", "suzanne", "bunny"}));
-    EXPECT_EQ(m.mesh.material_names, (std::vector<std::string>{"ground", "suzanne", "bunny"}));
+    EXPECT_TRUE(m.mesh.object_names.empty());  // one table per scene, not per instance
+    EXPECT_TRUE(m.mesh.material_names.empty());
   }
+  EXPECT_EQ(s->object_names, (std::vector<std::string>{"ground", "suzanne", "bunny"}));
+  EXPECT_EQ(s->material_names, (std::vector<std::string>{"ground", "suzanne", "bunny"}));
   expect_matrix(s->meshes[0].model, Mat4{{{10, 0, 0, 0}, {0, 10, 0, 0}, {0, 0, 10, 0}, {0, 0, 0, 1}}}, 1e-12);
   ASSERT_TRUE(s->camera.has_value());
   EXPECT_EQ(s->camera->width, 960);
@@ -104,9 +106,43 @@ TEST(SceneJson, DefaultIdsAndFileMaterials) {
   bool noted = false;
   for (const auto& n : s->notes) noted = noted || contains(n, "meshes[1]: material \"default\" of tri.ply is not in materials[]: given id 8");
   EXPECT_TRUE(noted);
-  EXPECT_EQ(s->meshes[2].mesh.object_names.size(), 9u);
-  EXPECT_EQ(s->meshes[2].mesh.object_names[8], "tri");
-  EXPECT_EQ(s->meshes[2].mesh.object_names[4], "");
+  EXPECT_EQ(s->object_names.size(), 9u);
+  EXPECT_EQ(s->object_names[8], "tri");
+  EXPECT_EQ(s->object_names[4], "");
+}
+
+TEST(SceneJson, InstancesShareOneNameTableAndStayWithinTheLimits) {
+  ScratchDir dir;
+  dir.write("tri.obj", kTri);
+  std::string meshes;
+  for (int i = 0; i < 2000; ++i) meshes += std::string(i ? "," : "") + R"({"file": "tri.obj"})";
+  const std::string path = dir.write("many.json", R"({"meshes": [)" + meshes + "]}");
+  auto s = load_scene(path);
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  ASSERT_EQ(s->meshes.size(), 2000u);
+  EXPECT_EQ(s->object_names.size(), 2000u);  // one table for the scene ...
+  for (const auto& m : s->meshes) ASSERT_TRUE(m.mesh.object_names.empty() && m.mesh.material_names.empty());  // ... none per instance
+  EXPECT_EQ(s->meshes[1999].mesh.object_id[0], 2000);
+
+  inkwell::scene::SceneLimits few;
+  few.max_instances = 1999;
+  auto over = load_scene(path, few);
+  ASSERT_FALSE(over.ok());
+  EXPECT_TRUE(contains(over.status().message(), "many.json: meshes: 2000 instances; at most 1999")) << over.status().message();
+  few = {};
+  few.max_triangles = 1999;
+  over = load_scene(path, few);
+  ASSERT_FALSE(over.ok());
+  EXPECT_TRUE(contains(over.status().message(), "meshes: 2000 instances draw 2000 triangles; at most 1999")) << over.status().message();
+  // A bare mesh file and a scene built by hand meet the same limits.
+  few.max_triangles = 0;
+  over = load_scene((dir.path() / "tri.obj").string(), few);
+  ASSERT_FALSE(over.ok());
+  EXPECT_TRUE(contains(over.status().message(), "tri.obj: the scene draws 1 triangles; at most 0")) << over.status().message();
+  few.max_triangles = 1999;
+  const auto st = inkwell::scene::check_scene_size(*s, "by hand", few);
+  EXPECT_TRUE(contains(st.message(), "by hand: the scene draws 2000 triangles")) << st.message();
+  EXPECT_TRUE(inkwell::scene::check_scene_size(*s, "by hand").ok());
 }
 
 TEST(SceneJson, CameraFromCameraJsonResized) {
@@ -169,7 +205,17 @@ TEST(SceneJsonErrors, BadTransformsAndValues) {
   EXPECT_EQ(error_of(dir, R"({"meshes": [{"file": "tri.obj", "transform": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 1, 1]}]})"),
             file + ": meshes[0].transform: last row must be 0 0 0 1 (an affine transform)");
   EXPECT_EQ(error_of(dir, R"({"meshes": [{"file": "tri.obj", "transform": {"scale": 0}}]})"),
-            file + ": meshes[0].transform.scale: must be finite and non-zero");
+            file + ": meshes[0].transform.scale: 0: must be non-zero and within [-1e+15, 1e+15]");
+  // Transforms are bounded at load (a vertex out there has no float precision left, and the
+  // pass would drop its triangles without naming the key).
+  EXPECT_EQ(error_of(dir, R"({"meshes": [{"file": "tri.obj", "transform": {"scale": [1, -1e16, 1]}}]})"),
+            file + ": meshes[0].transform.scale: -1e+16: must be non-zero and within [-1e+15, 1e+15]");
+  EXPECT_EQ(error_of(dir, R"({"meshes": [{"file": "tri.obj", "transform": {"translate": [0, 2e15, 0]}}]})"),
+            file + ": meshes[0].transform.translate[1]: 2e+15 is outside [-1e+15, 1e+15]");
+  EXPECT_EQ(error_of(dir, R"({"meshes": [{"file": "tri.obj", "transform": {"rotate_deg": [0, 0, 1e7]}}]})"),
+            file + ": meshes[0].transform.rotate_deg[2]: 1e+07 is outside [-1e+06, 1e+06]");
+  EXPECT_EQ(error_of(dir, R"({"meshes": [{"file": "tri.obj", "transform": [1, 0, 0, 0, 0, 1, 0, 1e300, 0, 0, 1, 0, 0, 0, 0, 1]}]})"),
+            file + ": meshes[0].transform: row 1, column 3: 1e+300 is outside [-1e+15, 1e+15]");
   EXPECT_EQ(error_of(dir, R"({"meshes": [{"file": "tri.obj", "object_id": 0}]})"),
             file + ": meshes[0].object_id: 0 must be >= 1 (0 is the G-buffer's background)");
   EXPECT_EQ(error_of(dir, R"({"meshes": [{"file": "tri.obj", "object_id": 1.5}]})"),

@@ -39,17 +39,34 @@ struct Light {
 };
 
 /// One mesh placed in the world. Its ids are already the G-buffer's (remapped by the loader:
-/// a Blender export's pass_index values, inkwell JSON's object_id / materials[].id), and its
-/// object_names / material_names are the scene-wide tables indexed by those ids (id - 1;
-/// ids nobody uses have an empty name).
+/// a Blender export's pass_index values, inkwell JSON's object_id / materials[].id). The
+/// names of those ids are Scene::object_names / material_names; a loaded instance's own
+/// mesh.object_names / material_names are empty (one table per scene, not per instance:
+/// 16,000 instances would otherwise hold 16,000 copies of a 16,000-name table).
 struct MeshInstance {
   std::string name;      // object name (for messages and the trace)
   TriangleMesh mesh;
   Mat4 model = identity();  // object -> world
 };
 
+/// The most instances a scene may place.
+constexpr size_t kMaxSceneInstances = 1'000'000;
+/// The most triangles a scene may draw (each instance counts its mesh's triangles). A render
+/// peaks at about 300 bytes per drawn triangle (the instances' meshes, the flattened corners and
+/// the driver's copy; 7.9 million triangles peaked at 2.2 GB): 50 million is about 14 GB.
+constexpr size_t kMaxSceneTriangles = 50'000'000;
+
+/// How large a scene may be; checked before the instances are built. A host with less memory
+/// lowers them; tests lower them to reach the errors cheaply.
+struct SceneLimits {
+  size_t max_instances = kMaxSceneInstances;
+  size_t max_triangles = kMaxSceneTriangles;  // drawn: the sum over instances
+};
+
 struct Scene {
   std::vector<MeshInstance> meshes;
+  std::vector<std::string> object_names;    // object_names[id - 1]; ids nobody names are ""
+  std::vector<std::string> material_names;  // material_names[id - 1]; ids nobody names are ""
   std::vector<Material> materials;   // materials[i].id is what the triangles carry
   std::vector<Light> lights;
   std::optional<gbuffer::Camera> camera;
@@ -65,7 +82,13 @@ struct Scene {
 /// export: only the keys inkwell uses are read (the exporter writes many descriptive ones);
 /// its geometry is already in world space, so matrix_world is not applied; the OBJ is split
 /// into one instance per objects[].obj_group, and a group no object claims is an error
-/// (every triangle the renderer drew must be drawn). Cost: that of load_mesh per file.
-Expected<Scene> load_scene(const std::string& path);
+/// (every triangle the renderer drew must be drawn). `limits` are checked once every file is
+/// read and before any instance is built (errors name the file and the counts).
+/// Cost: load_mesh once per distinct file, then O(triangles) per instance.
+Expected<Scene> load_scene(const std::string& path, const SceneLimits& limits = {});
+
+/// Error (Input) when `s` is over `limits`; `where` starts the message. load_scene and every
+/// pass that builds vertices from a scene check it before allocating.
+Status check_scene_size(const Scene& s, const std::string& where, const SceneLimits& limits = {});
 
 }  // namespace inkwell::scene
