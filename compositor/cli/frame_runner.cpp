@@ -61,6 +61,7 @@ Status run_frames(const compositor::CompositeRequest& pattern, const std::vector
   std::mutex io;
   std::atomic<size_t> done{0};
   size_t failed_lines = 0;  // under `io`
+  size_t warned_frames = 0;  // under `io`: frames with warnings (the first kFramesNamed print them)
   std::vector<Status> statuses(frames.size());
   std::vector<size_t> index(frames.size());
   for (size_t i = 0; i < index.size(); ++i) index[i] = i;
@@ -73,7 +74,7 @@ Status run_frames(const compositor::CompositeRequest& pattern, const std::vector
     // A missing frame costs a stat, not a graph build: a list far longer than the sequence
     // (--frames 1-1000000 over 4 files) ends in seconds.
     std::error_code ec;
-    statuses[i] = std::filesystem::exists(r.input, ec) ? compositor::composite_file(r, trace ? &t : nullptr)
+    statuses[i] = std::filesystem::exists(r.input, ec) ? compositor::composite_file(r, &t)
                                                        : Status::input_error(r.input + ": no such file");
     std::lock_guard<std::mutex> lock(io);
     if (progress) std::fprintf(stderr, "\r\033[K");
@@ -82,9 +83,15 @@ Status run_frames(const compositor::CompositeRequest& pattern, const std::vector
         std::fprintf(stderr, "inkwell: frame %d: %s\n", frames[i], statuses[i].message().c_str());
     } else if (trace) {
       std::fprintf(stderr, "trace: frame %d -> %s\n%s", frames[i], r.output.c_str(), t.to_text().c_str());
+    } else if (const auto w = t.warnings(); !w.empty() && ++warned_frames <= kFramesNamed) {
+      for (const std::string& line : w) std::fprintf(stderr, "inkwell: frame %d: %s\n", frames[i], line.c_str());
     }
     if (progress) draw_progress(++done, frames.size());
   });
+  if (warned_frames > kFramesNamed) {
+    std::fprintf(stderr, "inkwell: %zu frames had warnings; the first %zu are above (--trace lists every frame's)\n",
+                 warned_frames, kFramesNamed);
+  }
 
   // The summary names the failed frames and their inputs (the first kFramesNamed; the rest as
   // ranges), so the list can be acted on even when the per-frame lines above have scrolled away.

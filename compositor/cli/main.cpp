@@ -63,8 +63,12 @@ int cmd_composite(const compositor::CompositeRequest& req, const std::string& fr
     return cli::kExitOk;
   }
   compositor::Trace t;
-  Status s = compositor::composite_file(req, trace ? &t : nullptr);
-  if (trace) std::fputs(t.to_text().c_str(), stderr);
+  Status s = compositor::composite_file(req, &t);
+  if (trace) {
+    std::fputs(t.to_text().c_str(), stderr);
+  } else {
+    for (const std::string& w : t.warnings()) std::fprintf(stderr, "inkwell: %s\n", w.c_str());
+  }
   if (!s.ok()) return fail(s);
   std::printf("wrote %s\n", req.output.c_str());
   return cli::kExitOk;

@@ -2,6 +2,7 @@
 #include <inkwell/compositor/evaluate.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cstdio>
 #include <new>
 
@@ -160,6 +161,16 @@ std::string human_bytes(size_t bytes) {
 }
 
 }  // namespace
+
+std::vector<std::string> Trace::warnings() const {
+  std::vector<std::string> out;
+  for (const auto& e : entries) {
+    for (const auto& n : e.notes) {
+      if (n.rfind("warning: ", 0) == 0 && std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+    }
+  }
+  return out;
+}
 
 std::string Trace::to_text() const {
   std::string out;

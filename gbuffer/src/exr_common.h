@@ -46,6 +46,11 @@ Expected<OpenExr> open_exr(const std::string& path, const ReadLimits& limits);
 /// Run `body`, turning any exception into an Input error "path: <what>".
 Status guard_exceptions(const std::string& path, const std::function<Status()>& body);
 
+/// The lossy compression ("DWAA", "DWAB", "B44", "B44A", "PXR24") that changed the values of
+/// `channel` (of `type`) in a part whose "compression" attribute is `compression_attribute`,
+/// or "" when it is stored losslessly (exr_lossy.cpp gives OpenEXR's rules).
+std::string lossy_storage(const std::string& compression_attribute, OIIO::TypeDesc type, const std::string& channel);
+
 /// "WxH" of a window, for messages.
 std::string window_text(int width, int height, int x, int y);
 

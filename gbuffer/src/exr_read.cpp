@@ -277,7 +277,29 @@ Status decode_planes(const std::string& path, const ReadParams& p, detail::OpenE
     gb.normal_space = NormalSpace::World;  // both renderers write world-space shading normals
   }
   gb.notes.insert(gb.notes.begin(), "passes: preset " + mapping.preset + (p.preset.empty() ? " (auto-detected)" : ""));
-
+  // A plane lines are drawn from, decoded from lossily stored channels, is approximate: say so
+  // (one line per plane). Colour is left out: a beauty is what DWA is made for, and no line
+  // is found in it.
+  for (const std::string& s : wanted) {
+    if (s == kColor) continue;
+    std::string lossy, channels;
+    for (const std::string& ch : mapping.channels[s]) {
+      const ChannelRef ref = where[ch];
+      const OIIO::ImageSpec& spec = exr.parts[ref.part].spec;
+      const std::string kind =
+          detail::lossy_storage(spec.get_string_attribute("compression"), spec.channelformat(ref.index), ch);
+      if (kind.empty()) continue;
+      if (lossy.empty()) lossy = kind;
+      channels += (channels.empty() ? "" : ", ") + ch;
+    }
+    if (lossy.empty()) continue;
+    const char* why = lossy[0] == 'D'  ? "OpenEXR's default DWA rules compress channels named *.R, *.G, *.B, *.Y lossily"
+                      : lossy[0] == 'P' ? "PXR24 rounds float channels to 24 bits"
+                                        : "B44 quantises half channels in 4x4 blocks";
+    gb.notes.push_back("warning: " + path + ": " + s + " (" + channels + ") is stored with lossy " + lossy +
+                       " compression: its values are approximate and lines drawn from it can move (" + why +
+                       "); ZIP or PIZ keep them exact");
+  }
   INKWELL_TRY(finalize_gbuffer(gb, p.background).with_context(path));
   size_t uncovered = 0;
   for (size_t i = 0; i < gb.valid.data.size(); ++i) {

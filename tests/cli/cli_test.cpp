@@ -290,3 +290,37 @@ TEST_F(Cli, HelpHasExamplesAndExitsZero) {
   EXPECT_NE(r.out.find("Examples:"), std::string::npos);
   EXPECT_NE(r.out.find("Exit codes"), std::string::npos);
 }
+
+namespace {
+
+// The sample re-written with DWAA compression (one part, every channel as it was), through
+// OIIO as a host's EXR writer would.
+bool write_dwaa_copy(const fs::path& src, const fs::path& dst) {
+  auto in = OIIO::ImageInput::open(src.string());
+  if (!in) return false;
+  OIIO::ImageSpec spec = in->spec();
+  std::vector<float> px(size_t(spec.width) * spec.height * spec.nchannels);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data())) return false;
+  spec.attribute("compression", "dwaa");
+  auto out = OIIO::ImageOutput::create("openexr");
+  return out && out->open(dst.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, px.data()) && out->close();
+}
+
+}  // namespace
+
+// A plane the ink reads from lossily stored channels is said on stderr without --trace (DWA
+// quantises Blender's Normal.Y), once, naming the file, the plane and the channel; the lossy
+// beauty (Combined.R, G, B) is not.
+TEST_F(Cli, LossyNormalsAreWarnedAboutWithoutTrace) {
+  ASSERT_TRUE(write_dwaa_copy(m_sample, m_dir / "dwaa.exr"));
+  auto r = run_cli("composite dwaa.exr -o o.png", m_dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("inkwell: warning: dwaa.exr: normal (ViewLayer.Normal.Y) is stored with lossy DWAA compression"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("warning", r.err.find("warning") + 1), std::string::npos) << "one warning: " << r.err;
+  // The sample itself (ZIP) gives none.
+  r = run_cli("composite " + sample() + " -o p.png", m_dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+}

@@ -2,7 +2,7 @@
 // material ids: tests/filters/ink_scene_read.h), world normals (border off) and view normals
 // through the scene's camera.json (border on): float32 with every kernel in both spaces,
 // rgba16 and rgba8 with every kernel in view space, plus a wide stroke (9.5 px, radius 6) and
-// depth-scaled widths. Tolerances: gl_ink_test_util.h / README.md. Skipped without ../shared
+// depth-scaled widths (suzanne_trio_1080p: the default settings only). Tolerances: gl_ink_test_util.h / README.md. Skipped without ../shared
 // (fails under CI=true).
 #include <inkwell/filters/ink.h>
 #include <inkwell/gbuffer/camera.h>
@@ -94,6 +94,13 @@ TEST_P(GlInkScene, EveryFormatAndKernelMatchesCpu) {
   ASSERT_TRUE(read_scene(GetParam(), world, view, error)) << error;
   std::printf("[%s] %s %dx%d (lines diff/cpu per type: silhouette border crease material object)\n",
               ctx->renderer().c_str(), GetParam().c_str(), world.width, world.height);
+  // suzanne_trio_1080p is suzanne_trio's scene at four times the pixels, and every format and
+  // kernel runs on suzanne_trio: at full size one setting (the default's) shows that the tiles
+  // and the larger targets agree too, for a quarter of the time.
+  if (GetParam() == "suzanne_trio_1080p") {
+    run_pair(*ctx, view, filters::InkParams{}, GetParam() + " view float32 sobel3");
+    return;
+  }
   for (const filters::GBufferFormat format :
        {filters::GBufferFormat::Float32, filters::GBufferFormat::Rgba16, filters::GBufferFormat::Rgba8})
     for (const bool in_view : {false, true}) {

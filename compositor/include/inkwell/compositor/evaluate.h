@@ -62,6 +62,9 @@ struct Trace {
   std::vector<std::string> culled;  ///< nodes that did not run
   size_t peak_bytes = 0;            ///< most bytes of results alive at once
   std::string to_text() const;      ///< human-readable, one node per line
+  /// The notes that start with "warning: " (a guess or an approximation the user should know
+  /// of even without --trace: the CLI prints them on stderr), each once, in order.
+  std::vector<std::string> warnings() const;
 };
 
 struct Results {
