@@ -178,6 +178,9 @@ Status read_impl(const std::string& path, const ReadParams& p, GBuffer& gb) {
     }
   }
   INKWELL_TRY(require_semantics(path, mapping, names, wanted));
+  const std::vector<std::string> layer_notes =
+      detail::layer_warnings(path, mapping, wanted, std::set<std::string>(names.begin(), names.end()), p.overrides);
+  gb.notes.insert(gb.notes.end(), layer_notes.begin(), layer_notes.end());
   for (const std::string& s : p.optional_semantics) {
     if (mapping.channels.count(s) && std::find(wanted.begin(), wanted.end(), s) == wanted.end()) wanted.push_back(s);
   }

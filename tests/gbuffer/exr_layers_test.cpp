@@ -1,0 +1,84 @@
+// Two view layers carrying the same planes: which one was read is said, never silent; a --ch
+// that mixes layers is said too; one layer, or --ch choosing one layer for every plane, says
+// nothing. The suggested --ch reads the other layer.
+#include <inkwell/gbuffer/exr_io.h>
+
+#include "exr_fixture.h"
+
+#include <inkwell/test/text.h>
+
+namespace {
+
+using inkwell::gbuffer::GBuffer;
+using inkwell::test::contains;
+using inkwell::test::ScratchDir;
+using inkwell::test::TestPart;
+using inkwell::test::write_exr;
+
+// Blender's layout for each of `layers`, in that order; depth = 10 * (layer index + 1).
+TestPart blender_layers(const std::vector<std::string>& layers) {
+  TestPart p;
+  p.name = "layers";
+  p.channels.clear();
+  for (const std::string& l : layers) {
+    for (const char* c : {"Depth.Z", "Normal.X", "Normal.Y", "Normal.Z"}) p.channels.push_back(l + "." + c);
+  }
+  p.value = [](int c, int, int) { return c % 4 == 0 ? 10.0f * float(c / 4 + 1) : c % 4 == 3 ? 1.0f : 0.0f; };
+  return p;
+}
+
+std::vector<std::string> warnings(const GBuffer& gb) {
+  std::vector<std::string> w;
+  for (const auto& n : gb.notes)
+    if (n.rfind("warning: ", 0) == 0) w.push_back(n);
+  return w;
+}
+
+GBuffer read(const std::string& f, const std::map<std::string, std::string>& overrides = {}) {
+  inkwell::gbuffer::ReadParams rp;
+  rp.semantics = {"normal", "depth"};
+  rp.overrides = overrides;
+  auto gb = inkwell::gbuffer::read_gbuffer(f, rp);
+  EXPECT_TRUE(gb.ok()) << gb.status().message();
+  return gb.ok() ? *gb : GBuffer{};
+}
+
+TEST(ExrLayers, TwoCompleteLayersSayWhichWasReadAndHowToReadTheOther) {
+  ScratchDir dir;
+  const std::string f = dir.file("two.exr");
+  ASSERT_EQ(write_exr(f, {blender_layers({"Background", "ViewLayer"})}), "");
+  GBuffer gb = read(f);
+  EXPECT_EQ(gb.planes["depth"].at(0, 0), 10.0f);  // Background: first in the file
+  const auto w = warnings(gb);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_TRUE(contains(w[0], f + ": layers Background, ViewLayer each carry normal, depth; read from Background")) << w[0];
+  EXPECT_TRUE(contains(w[0], "--ch normal=ViewLayer.Normal --ch depth=ViewLayer.Depth")) << w[0];
+
+  // The --ch it suggests reads the other layer, and says nothing more.
+  gb = read(f, {{"normal", "ViewLayer.Normal"}, {"depth", "ViewLayer.Depth"}});
+  EXPECT_EQ(gb.planes["depth"].at(0, 0), 20.0f);
+  EXPECT_TRUE(warnings(gb).empty()) << warnings(gb)[0];
+
+  // Half of it mixes the layers: said.
+  gb = read(f, {{"normal", "ViewLayer.Normal"}});
+  const auto mixed = warnings(gb);
+  ASSERT_EQ(mixed.size(), 1u);
+  EXPECT_TRUE(contains(mixed[0], "the planes read come from different layers (normal from ViewLayer, depth from "
+                                 "Background): --ch asked for it"))
+      << mixed[0];
+}
+
+TEST(ExrLayers, OneLayerOrAnIncompleteSecondSaysNothing) {
+  ScratchDir dir;
+  const std::string one = dir.file("one.exr");
+  ASSERT_EQ(write_exr(one, {blender_layers({"ViewLayer"})}), "");
+  EXPECT_TRUE(warnings(read(one)).empty());
+  // A second layer without normals cannot be read for these planes: no guess was made.
+  TestPart p = blender_layers({"ViewLayer"});
+  p.channels.push_back("Shadow.Depth.Z");
+  const std::string partial = dir.file("partial.exr");
+  ASSERT_EQ(write_exr(partial, {p}), "");
+  EXPECT_TRUE(warnings(read(partial)).empty());
+}
+
+}  // namespace
