@@ -2,6 +2,7 @@
 // OIIO directly) for synthetic files with chosen parts, windows and types.
 #pragma once
 
+#include <inkwell/gbuffer/gbuffer.h>
 #include <inkwell/test/scratch_dir.h>
 
 #include <OpenImageIO/imageio.h>
@@ -83,6 +84,14 @@ inline std::string write_exr(const std::string& path, const std::vector<TestPart
   }
   if (!out->close()) return out->geterror();
   return "";
+}
+
+/// The notes of `gb` that are warnings (they start "warning: "; the CLI prints them on stderr).
+inline std::vector<std::string> warnings_of(const inkwell::gbuffer::GBuffer& gb) {
+  std::vector<std::string> w;
+  for (const auto& n : gb.notes)
+    if (n.rfind("warning: ", 0) == 0) w.push_back(n);
+  return w;
 }
 
 /// Sets max.x / max.y of the second "displayWindow" box2i attribute in the file (little endian).

@@ -13,6 +13,7 @@ using inkwell::gbuffer::GBuffer;
 using inkwell::test::contains;
 using inkwell::test::ScratchDir;
 using inkwell::test::TestPart;
+using inkwell::test::warnings_of;
 using inkwell::test::write_exr;
 
 // Blender's layout for each of `layers`, in that order; depth = 10 * (layer index + 1).
@@ -25,13 +26,6 @@ TestPart blender_layers(const std::vector<std::string>& layers) {
   }
   p.value = [](int c, int, int) { return c % 4 == 0 ? 10.0f * float(c / 4 + 1) : c % 4 == 3 ? 1.0f : 0.0f; };
   return p;
-}
-
-std::vector<std::string> warnings(const GBuffer& gb) {
-  std::vector<std::string> w;
-  for (const auto& n : gb.notes)
-    if (n.rfind("warning: ", 0) == 0) w.push_back(n);
-  return w;
 }
 
 GBuffer read(const std::string& f, const std::map<std::string, std::string>& overrides = {}) {
@@ -49,7 +43,7 @@ TEST(ExrLayers, TwoCompleteLayersSayWhichWasReadAndHowToReadTheOther) {
   ASSERT_EQ(write_exr(f, {blender_layers({"Background", "ViewLayer"})}), "");
   GBuffer gb = read(f);
   EXPECT_EQ(gb.planes["depth"].at(0, 0), 10.0f);  // Background: first in the file
-  const auto w = warnings(gb);
+  const auto w = warnings_of(gb);
   ASSERT_EQ(w.size(), 1u);
   EXPECT_TRUE(contains(w[0], f + ": layers Background, ViewLayer each carry normal, depth; read from Background")) << w[0];
   EXPECT_TRUE(contains(w[0], "--ch normal=ViewLayer.Normal --ch depth=ViewLayer.Depth")) << w[0];
@@ -57,11 +51,11 @@ TEST(ExrLayers, TwoCompleteLayersSayWhichWasReadAndHowToReadTheOther) {
   // The --ch it suggests reads the other layer, and says nothing more.
   gb = read(f, {{"normal", "ViewLayer.Normal"}, {"depth", "ViewLayer.Depth"}});
   EXPECT_EQ(gb.planes["depth"].at(0, 0), 20.0f);
-  EXPECT_TRUE(warnings(gb).empty()) << warnings(gb)[0];
+  EXPECT_TRUE(warnings_of(gb).empty()) << warnings_of(gb)[0];
 
   // Half of it mixes the layers: said.
   gb = read(f, {{"normal", "ViewLayer.Normal"}});
-  const auto mixed = warnings(gb);
+  const auto mixed = warnings_of(gb);
   ASSERT_EQ(mixed.size(), 1u);
   EXPECT_TRUE(contains(mixed[0], "the planes read come from different layers (normal from ViewLayer, depth from "
                                  "Background): --ch asked for it"))
@@ -72,13 +66,13 @@ TEST(ExrLayers, OneLayerOrAnIncompleteSecondSaysNothing) {
   ScratchDir dir;
   const std::string one = dir.file("one.exr");
   ASSERT_EQ(write_exr(one, {blender_layers({"ViewLayer"})}), "");
-  EXPECT_TRUE(warnings(read(one)).empty());
+  EXPECT_TRUE(warnings_of(read(one)).empty());
   // A second layer without normals cannot be read for these planes: no guess was made.
   TestPart p = blender_layers({"ViewLayer"});
   p.channels.push_back("Shadow.Depth.Z");
   const std::string partial = dir.file("partial.exr");
   ASSERT_EQ(write_exr(partial, {p}), "");
-  EXPECT_TRUE(warnings(read(partial)).empty());
+  EXPECT_TRUE(warnings_of(read(partial)).empty());
 }
 
 }  // namespace

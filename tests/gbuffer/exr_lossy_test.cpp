@@ -21,6 +21,7 @@ using inkwell::gbuffer::GBuffer;
 using inkwell::test::contains;
 using inkwell::test::ScratchDir;
 using inkwell::test::TestPart;
+using inkwell::test::warnings_of;
 using inkwell::test::write_exr;
 
 // A value in [0, 1) from (c, x, y) with every mantissa bit used. Lossy codecs are exact on
@@ -51,13 +52,6 @@ TestPart blender_part(const std::string& compression, OIIO::TypeDesc type) {
 std::string upper(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::toupper(c)); });
   return s;
-}
-
-std::vector<std::string> warnings(const GBuffer& gb) {
-  std::vector<std::string> w;
-  for (const auto& n : gb.notes)
-    if (n.rfind("warning: ", 0) == 0) w.push_back(n);
-  return w;
 }
 
 // Which of the part's channels come back different from what was written.
@@ -107,7 +101,7 @@ TEST(ExrLossy, WarningsNameThePlanesOpenExrChanged) {
     rp.semantics = {"normal", "depth"};
     auto gb = inkwell::gbuffer::read_gbuffer(f, rp);
     ASSERT_TRUE(gb.ok()) << what << ": " << gb.status().message();
-    const std::vector<std::string> w = warnings(*gb);
+    const std::vector<std::string> w = warnings_of(*gb);
     bool normal = false, depth = false;
     for (const std::string& ch : c.lossy) (ch.find("Normal") != std::string::npos ? normal : depth) = true;
     ASSERT_EQ(w.size(), size_t(normal) + size_t(depth)) << what << ": " << (w.empty() ? "" : w[0]);
@@ -136,7 +130,7 @@ TEST(ExrLossy, ColourIsNotWarnedAbout) {
   rp.semantics = {"color"};
   auto gb = inkwell::gbuffer::read_gbuffer(f, rp);
   ASSERT_TRUE(gb.ok()) << gb.status().message();
-  EXPECT_TRUE(warnings(*gb).empty());
+  EXPECT_TRUE(warnings_of(*gb).empty());
 }
 
 TEST(ExrLossy, OnlyDecodedPlanesAreWarnedAbout) {
@@ -147,7 +141,7 @@ TEST(ExrLossy, OnlyDecodedPlanesAreWarnedAbout) {
   rp.semantics = {"depth"};  // the lossy Normal.Y is not read
   auto gb = inkwell::gbuffer::read_gbuffer(f, rp);
   ASSERT_TRUE(gb.ok()) << gb.status().message();
-  EXPECT_TRUE(warnings(*gb).empty());
+  EXPECT_TRUE(warnings_of(*gb).empty());
 }
 
 }  // namespace
