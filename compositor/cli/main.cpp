@@ -75,8 +75,8 @@ int cmd_composite(const compositor::CompositeRequest& req, const std::string& fr
 }
 
 int cmd_info(const std::string& path, const std::string& preset, const std::vector<std::string>& ch,
-             const std::string& camera, bool decode) {
-  auto text = compositor::info_text(path, preset, ch, camera);
+             const std::string& camera, const std::string& layer, bool decode) {
+  auto text = compositor::info_text(path, preset, ch, camera, layer);
   if (!text) return fail(text.status());
   std::fputs(text->c_str(), stdout);
   if (decode) {
@@ -117,6 +117,8 @@ int real_main(int argc, char** argv) {
                                                 "layers); default graph: image, ink, ink.silhouette, "
                                                 "ink.border, ink.crease, ink.material, ink.object, beauty");
   comp->add_option("--preset", req.preset, "pass-name preset: blender, arnold, nuke, generic (default: auto)");
+  comp->add_option("--layer", req.layer, "view layer to read (`inkwell info` lists them; default: the one with "
+                                         "the most planes)");
   comp->add_option("--ch", req.channels, "channel override, oiiotool style: normal=Layer.N, depth=Z (repeatable)");
   comp->add_option("--camera", req.camera, "camera.json: brings world-space normals into view space");
   comp->add_option("--set", req.sets, "node.param=value (repeatable), e.g. ink.crease_deg=45");
@@ -127,13 +129,14 @@ int real_main(int argc, char** argv) {
       ->check(CLI::IsMember({"cpu", "gl"}));
   comp->add_flag("--trace", trace, "print each node that ran, its time and memory (stderr)");
 
-  std::string info_path, info_preset, info_camera;
+  std::string info_path, info_preset, info_camera, info_layer;
   std::vector<std::string> info_ch;
   bool decode = false;
   auto* info = app.add_subcommand("info", "channels, preset, mapping and what each node needs");
   info->add_option("input", info_path, "EXR file")->required();
   info->add_option("--preset", info_preset, "pass-name preset (default: auto)");
   info->add_option("--ch", info_ch, "channel override (repeatable)");
+  info->add_option("--layer", info_layer, "view layer to map");
   info->add_option("--camera", info_camera, "camera.json to check");
   info->add_flag("--decode", decode, "also decode every pixel of every channel (a full read check)");
 
@@ -166,7 +169,7 @@ int real_main(int argc, char** argv) {
     return cli::kExitUsage;
   }
   if (comp->parsed()) return cmd_composite(req, frames, trace);
-  if (info->parsed()) return cmd_info(info_path, info_preset, info_ch, info_camera, decode);
+  if (info->parsed()) return cmd_info(info_path, info_preset, info_ch, info_camera, info_layer, decode);
   if (nodes->parsed()) return cmd_nodes();
   if (sweep->parsed()) return run_sweep();
   if (render->parsed()) return run_render();

@@ -69,6 +69,7 @@ Expected<Graph> request_graph(const CompositeRequest& r) {
   for (NodeDecl* n : readers) {
     if (!r.camera.empty()) n->params["camera"] = r.camera;
     if (!r.preset.empty()) n->params["preset"] = r.preset;
+    if (!r.layer.empty()) n->params["layer"] = r.layer;
     if (!r.channels.empty()) n->params["channels"] = join(r.channels, ";");
   }
   if (!r.backend.empty())

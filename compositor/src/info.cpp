@@ -9,14 +9,16 @@
 namespace inkwell::compositor {
 
 Expected<std::string> info_text(const std::string& path, const std::string& preset,
-                                const std::vector<std::string>& channels, const std::string& camera) {
+                                const std::vector<std::string>& channels, const std::string& camera,
+                                const std::string& layer) {
   auto info = gbuffer::probe_exr(path);
   if (!info) return info.status();
   auto overrides = gbuffer::parse_channel_overrides(channels);
   if (!overrides) return overrides.status();
   const std::vector<std::string> names = info->channel_names();
-  auto mapping = gbuffer::map_passes(names, preset, *overrides);
+  auto mapping = gbuffer::map_passes(names, preset, *overrides, layer);
   if (!mapping) return mapping.status().with_context(path);
+  const std::vector<std::string> layers = gbuffer::layer_names(names);
 
   std::ostringstream os;
   os << path << ": " << info->width << "x" << info->height << " (display window origin " << info->display_x << ","
@@ -27,6 +29,23 @@ Expected<std::string> info_text(const std::string& path, const std::string& pres
     os << "  " << c.name << "  " << c.type;
     if (info->parts > 1) os << "  part " << c.part;
     os << "\n";
+  }
+  if (!layers.empty()) {
+    // Each layer with the planes the preset finds in it: which one to pass to --layer.
+    os << "layers (" << layers.size() << "):\n";
+    for (const std::string& l : layers) {
+      auto in_layer = gbuffer::map_passes(names, preset, {}, l);
+      os << "  " << l << ":";
+      if (in_layer) {
+        for (const auto& [sem, chans] : in_layer->channels) os << " " << sem;
+        if (in_layer->channels.empty()) os << " (no plane the preset knows)";
+      }
+      os << (l == mapping->layer ? "  <- read" : "") << "\n";
+    }
+    if (layers.size() > 1 && layer.empty()) {
+      os << "layer: " << (mapping->layer.empty() ? std::string("none") : mapping->layer)
+         << " (the one with the most planes, the first in the file on a tie; --layer NAME reads another)\n";
+    }
   }
   os << "preset: " << mapping->preset << (preset.empty() ? " (auto-detected)" : "") << "\n";
   os << "mapping:\n";

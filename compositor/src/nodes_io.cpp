@@ -43,6 +43,7 @@ Status run_read_exr(NodeContext& ctx) {
   const ParamSet& p = *ctx.params;
   gbuffer::ReadParams rp = fill_params(p, read_node_fields());
   rp.preset = p.text("preset");
+  rp.layer = p.text("layer");
   auto overrides = parse_channels_param(p.text("channels"));
   if (!overrides) return overrides.status();
   rp.overrides = *overrides;
@@ -118,6 +119,8 @@ void add_io_nodes(std::map<std::string, NodeType>& types) {
       string_param("preset", "", "pass-name preset; empty = auto-detect",
                    {"", "blender", "arnold", "nuke", "generic"}),
       string_param("channels", "", "overrides, oiiotool --ch style, ';'-separated: normal=Layer.N;depth=Z"),
+      string_param("layer", "", "view layer to read (ViewLayer of ViewLayer.Normal.X); empty = the one with "
+                                "the most planes, a tie warned about"),
   };
   append_params(read.params, param_specs(read_node_fields()));
   read.run = run_read_exr;

@@ -54,11 +54,11 @@ Status guard_exceptions(const std::string& path, const std::function<Status()>& 
 std::string lossy_storage(const std::string& compression_attribute, OIIO::TypeDesc type, const std::string& channel);
 
 /// Warnings (notes starting "warning: ") about view layers (exr_layers.cpp): the planes of
-/// `wanted` coming from different layers, or another layer carrying the same planes as the one
-/// the blender preset chose. `have`: every channel name of the file.
+/// `wanted` coming from different layers, or, when p.layer chose none, another layer carrying
+/// the same planes as the one the blender preset took. `have`: every channel name of the file.
 std::vector<std::string> layer_warnings(const std::string& path, const PassMapping& mapping,
                                         const std::vector<std::string>& wanted, const std::set<std::string>& have,
-                                        const std::map<std::string, std::string>& overrides);
+                                        const ReadParams& p);
 
 /// "WxH" of a window, for messages.
 std::string window_text(int width, int height, int x, int y);

@@ -1,9 +1,9 @@
 // View layers: a Blender multilayer EXR holds one set of passes per view layer
-// ("Background.Normal.X", "ViewLayer.Normal.X"). The blender preset reads the layer that
-// carries the most planes, the first in the file's channel order on a tie: with two complete
-// layers that is a guess, and reading the wrong one loses every line of the other. Until a
-// layer can be chosen by name, the guess is said (a warning naming the layers and how to read
-// another with --ch), and so is a --ch that mixes planes of different layers.
+// ("Background.Normal.X", "ViewLayer.Normal.X"). Without ReadParams::layer (--layer) the
+// blender preset reads the layer that carries the most planes, the first in the file's channel
+// order on a tie: with two complete layers that is a guess, and reading the wrong one loses
+// every line of the other. The guess is said (a warning naming the layers and the --layer that
+// reads another), and so is a --ch that mixes planes of different layers.
 #include "exr_common.h"
 
 #include <algorithm>
@@ -11,13 +11,6 @@
 namespace inkwell::gbuffer::detail {
 
 namespace {
-
-// "ViewLayer" for "ViewLayer.Normal.X"; "" when the name has fewer than two dots (N.X, Z).
-std::string layer_of(const std::string& channel) {
-  const size_t dot = channel.find('.');
-  if (dot == std::string::npos || channel.find('.', dot + 1) == std::string::npos) return "";
-  return channel.substr(0, dot);
-}
 
 std::string join(const std::vector<std::string>& v) {
   std::string out;
@@ -29,7 +22,8 @@ std::string join(const std::vector<std::string>& v) {
 
 std::vector<std::string> layer_warnings(const std::string& path, const PassMapping& mapping,
                                         const std::vector<std::string>& wanted, const std::set<std::string>& have,
-                                        const std::map<std::string, std::string>& overrides) {
+                                        const ReadParams& p) {
+  const std::map<std::string, std::string>& overrides = p.overrides;
   std::vector<std::string> planes;  // the wanted planes that come from a layer, and their layers
   std::vector<std::string> layers;
   for (const std::string& s : wanted) {
@@ -52,7 +46,7 @@ std::vector<std::string> layer_warnings(const std::string& path, const PassMappi
                   (overrides.empty() ? "" : ": --ch asked for it"));
     return out;
   }
-  if (!overrides.empty() || mapping.preset != "blender") return out;
+  if (!p.layer.empty() || !overrides.empty() || mapping.preset != "blender") return out;
 
   // Every other layer that carries the same planes under its own name.
   const std::string chosen = distinct.front();
@@ -67,13 +61,8 @@ std::vector<std::string> layer_warnings(const std::string& path, const PassMappi
     if (complete) others.push_back(q);
   }
   if (others.empty()) return out;
-  std::string ch;
-  for (const std::string& s : planes) {
-    const std::string& first = mapping.channels.at(s).front();
-    ch += " --ch " + s + "=" + others.front() + first.substr(chosen.size(), first.rfind('.') - chosen.size());
-  }
   out.push_back("warning: " + path + ": layers " + chosen + ", " + join(others) + " each carry " + join(planes) +
-                "; read from " + chosen + " (the first in the file); to read " + others.front() + ":" + ch);
+                "; read from " + chosen + " (the first in the file); --layer " + others.front() + " reads the other");
   return out;
 }
 

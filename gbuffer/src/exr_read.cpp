@@ -162,7 +162,7 @@ Status read_impl(const std::string& path, const ReadParams& p, GBuffer& gb) {
     }
   }
 
-  Expected<PassMapping> mapped = map_passes(names, p.preset, p.overrides);
+  Expected<PassMapping> mapped = map_passes(names, p.preset, p.overrides, p.layer);
   if (!mapped) return mapped.status().with_context(path);
   PassMapping& mapping = *mapped;
   std::vector<std::string> wanted = p.semantics;
@@ -179,7 +179,7 @@ Status read_impl(const std::string& path, const ReadParams& p, GBuffer& gb) {
   }
   INKWELL_TRY(require_semantics(path, mapping, names, wanted));
   const std::vector<std::string> layer_notes =
-      detail::layer_warnings(path, mapping, wanted, std::set<std::string>(names.begin(), names.end()), p.overrides);
+      detail::layer_warnings(path, mapping, wanted, std::set<std::string>(names.begin(), names.end()), p);
   gb.notes.insert(gb.notes.end(), layer_notes.begin(), layer_notes.end());
   for (const std::string& s : p.optional_semantics) {
     if (mapping.channels.count(s) && std::find(wanted.begin(), wanted.end(), s) == wanted.end()) wanted.push_back(s);

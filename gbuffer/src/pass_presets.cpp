@@ -75,8 +75,10 @@ std::map<std::string, Names> apply_preset(const Preset& preset, const std::strin
 
 // For prefixed presets, every "<layer>." in front of a known pass name is a
 // candidate layer; the one that yields the most semantics wins (file order on ties).
+// `forced`: the one prefix to use ("ViewLayer."), for every preset.
 std::map<std::string, Names> match_preset(const Preset& preset, const Names& file_channels,
-                                          const std::set<std::string>& have) {
+                                          const std::set<std::string>& have, const std::string& forced) {
+  if (!forced.empty()) return apply_preset(preset, forced, have);
   if (!preset.layer_prefix) return apply_preset(preset, "", have);
   Names prefixes;
   for (const std::string& ch : file_channels) {
@@ -142,6 +144,21 @@ Expected<Names> resolve_override(const std::string& semantic, const std::string&
 
 }  // namespace
 
+std::string layer_of(const std::string& channel) {
+  const size_t dot = channel.find('.');
+  if (dot == std::string::npos || channel.find('.', dot + 1) == std::string::npos) return "";
+  return channel.substr(0, dot);
+}
+
+std::vector<std::string> layer_names(const std::vector<std::string>& file_channels) {
+  Names out;
+  for (const std::string& c : file_channels) {
+    const std::string l = layer_of(c);
+    if (!l.empty() && std::find(out.begin(), out.end(), l) == out.end()) out.push_back(l);
+  }
+  return out;
+}
+
 const std::vector<std::string>& preset_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n;
@@ -171,16 +188,24 @@ Expected<std::map<std::string, std::string>> parse_channel_overrides(const std::
 }
 
 Expected<PassMapping> map_passes(const std::vector<std::string>& file_channels, const std::string& preset,
-                                 const std::map<std::string, std::string>& overrides) {
+                                 const std::map<std::string, std::string>& overrides, const std::string& layer) {
   const std::set<std::string> have(file_channels.begin(), file_channels.end());
   PassMapping mapping;
+  const std::string forced = layer.empty() ? "" : layer + ".";
+  if (!layer.empty()) {
+    const Names layers = layer_names(file_channels);
+    if (std::find(layers.begin(), layers.end(), layer) == layers.end()) {
+      return Status::input_error("no layer \"" + layer + "\" (layers: " +
+                                 (layers.empty() ? std::string("none") : join(layers, ", ")) + ")");
+    }
+  }
   if (preset.empty()) {
     // Auto-detect: a preset that finds geometry (normal or depth) beats one
     // that does not; then more semantics win; then table order.
     int best_score = -1;
     for (const Preset& p : presets()) {
       mapping.tried.push_back(p.name);
-      auto found = match_preset(p, file_channels, have);
+      auto found = match_preset(p, file_channels, have, forced);
       const bool geometry = found.count(kNormal) || found.count(kDepth);
       const int score = (geometry ? 100 : 0) + static_cast<int>(found.size());
       if (score > best_score) {
@@ -196,7 +221,7 @@ Expected<PassMapping> map_passes(const std::vector<std::string>& file_channels, 
     }
     mapping.preset = it->name;
     mapping.tried = {it->name};
-    mapping.channels = match_preset(*it, file_channels, have);
+    mapping.channels = match_preset(*it, file_channels, have, forced);
   }
 
   for (const auto& [semantic, spec] : overrides) {
@@ -210,6 +235,10 @@ Expected<PassMapping> map_passes(const std::vector<std::string>& file_channels, 
     mapping.channels[semantic] = std::move(*names);
   }
   if (!overrides.empty() && mapping.channels.size() == overrides.size()) mapping.preset = "override";
+  mapping.layer = layer;
+  for (const auto& [semantic, names] : mapping.channels) {
+    if (mapping.layer.empty() && !names.empty()) mapping.layer = layer_of(names.front());
+  }
   return mapping;
 }
 

@@ -324,3 +324,61 @@ TEST_F(Cli, LossyNormalsAreWarnedAboutWithoutTrace) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");
 }
+
+namespace {
+
+// The sample with a second view layer, "Background", holding the same passes and listed first
+// (Blender orders layers alphabetically).
+bool write_two_layer_copy(const fs::path& src, const fs::path& dst) {
+  auto in = OIIO::ImageInput::open(src.string());
+  if (!in) return false;
+  const OIIO::ImageSpec& s = in->spec();
+  std::vector<float> px(size_t(s.width) * s.height * s.nchannels);
+  if (!in->read_image(0, 0, 0, s.nchannels, OIIO::TypeDesc::FLOAT, px.data())) return false;
+  OIIO::ImageSpec spec(s.width, s.height, 2 * s.nchannels, OIIO::TypeDesc::FLOAT);
+  spec.channelnames.clear();
+  for (int c = 0; c < s.nchannels; ++c) {
+    const std::string n = s.channel_name(c);
+    spec.channelnames.push_back("Background" + n.substr(n.find('.')));
+  }
+  for (int c = 0; c < s.nchannels; ++c) spec.channelnames.push_back(s.channel_name(c));
+  spec.alpha_channel = -1;
+  std::vector<float> two(px.size() * 2);
+  const size_t n = size_t(s.nchannels);
+  for (size_t i = 0; i < size_t(s.width) * s.height; ++i) {
+    std::copy_n(&px[i * n], n, &two[i * 2 * n]);
+    std::copy_n(&px[i * n], n, &two[i * 2 * n + n]);
+  }
+  auto out = OIIO::ImageOutput::create("openexr");
+  return out && out->open(dst.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, two.data()) && out->close();
+}
+
+}  // namespace
+
+// Two view layers: info lists both with their planes and says which is read; composite warns
+// about the tie and --layer reads the other without a word; an unknown layer names the layers.
+TEST_F(Cli, ViewLayersAreListedChosenByNameAndATieIsSaid) {
+  ASSERT_TRUE(write_two_layer_copy(m_sample, m_dir / "two.exr"));
+  auto r = run_cli("info two.exr", m_dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("layers (2):\n  Background: color depth material_id normal object_id  <- read\n"
+                       "  ViewLayer: color depth material_id normal object_id\n"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("normal <- Background.Normal.X"), std::string::npos) << r.out;
+  r = run_cli("info two.exr --layer ViewLayer", m_dir);
+  EXPECT_NE(r.out.find("normal <- ViewLayer.Normal.X"), std::string::npos) << r.out;
+
+  r = run_cli("composite two.exr -o a.png", m_dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("inkwell: warning: two.exr: layers Background, ViewLayer each carry"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("--layer ViewLayer reads the other"), std::string::npos) << r.err;
+  r = run_cli("composite two.exr --layer ViewLayer -o b.png", m_dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  r = run_cli("composite two.exr --layer Foreground -o c.png", m_dir);
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("no layer \"Foreground\" (layers: Background, ViewLayer)"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(m_dir / "c.png"));
+}

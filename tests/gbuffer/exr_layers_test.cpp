@@ -1,6 +1,6 @@
-// Two view layers carrying the same planes: which one was read is said, never silent; a --ch
-// that mixes layers is said too; one layer, or --ch choosing one layer for every plane, says
-// nothing. The suggested --ch reads the other layer.
+// Two view layers carrying the same planes: which one was read is said, never silent, and
+// ReadParams::layer (--layer) reads the other; a --ch that mixes layers is said too; one layer,
+// a chosen layer, or --ch choosing one layer for every plane, says nothing.
 #include <inkwell/gbuffer/exr_io.h>
 
 #include "exr_fixture.h"
@@ -28,10 +28,12 @@ TestPart blender_layers(const std::vector<std::string>& layers) {
   return p;
 }
 
-GBuffer read(const std::string& f, const std::map<std::string, std::string>& overrides = {}) {
+GBuffer read(const std::string& f, const std::map<std::string, std::string>& overrides = {},
+             const std::string& layer = "") {
   inkwell::gbuffer::ReadParams rp;
   rp.semantics = {"normal", "depth"};
   rp.overrides = overrides;
+  rp.layer = layer;
   auto gb = inkwell::gbuffer::read_gbuffer(f, rp);
   EXPECT_TRUE(gb.ok()) << gb.status().message();
   return gb.ok() ? *gb : GBuffer{};
@@ -46,9 +48,23 @@ TEST(ExrLayers, TwoCompleteLayersSayWhichWasReadAndHowToReadTheOther) {
   const auto w = warnings_of(gb);
   ASSERT_EQ(w.size(), 1u);
   EXPECT_TRUE(contains(w[0], f + ": layers Background, ViewLayer each carry normal, depth; read from Background")) << w[0];
-  EXPECT_TRUE(contains(w[0], "--ch normal=ViewLayer.Normal --ch depth=ViewLayer.Depth")) << w[0];
+  EXPECT_TRUE(contains(w[0], "--layer ViewLayer reads the other")) << w[0];
 
-  // The --ch it suggests reads the other layer, and says nothing more.
+  // The --layer it suggests reads the other layer and says nothing more; so does the first,
+  // chosen by name.
+  gb = read(f, {}, "ViewLayer");
+  EXPECT_EQ(gb.planes["depth"].at(0, 0), 20.0f);
+  EXPECT_TRUE(warnings_of(gb).empty()) << warnings_of(gb)[0];
+  gb = read(f, {}, "Background");
+  EXPECT_EQ(gb.planes["depth"].at(0, 0), 10.0f);
+  EXPECT_TRUE(warnings_of(gb).empty()) << warnings_of(gb)[0];
+  inkwell::gbuffer::ReadParams rp;
+  rp.layer = "Viewlayer";
+  auto bad = inkwell::gbuffer::read_gbuffer(f, rp);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.status().message(), f + ": no layer \"Viewlayer\" (layers: Background, ViewLayer)");
+
+  // --ch choosing one layer for every plane says nothing either.
   gb = read(f, {{"normal", "ViewLayer.Normal"}, {"depth", "ViewLayer.Depth"}});
   EXPECT_EQ(gb.planes["depth"].at(0, 0), 20.0f);
   EXPECT_TRUE(warnings_of(gb).empty()) << warnings_of(gb)[0];

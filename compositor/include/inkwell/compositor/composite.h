@@ -17,6 +17,7 @@ struct CompositeRequest {
   std::string output_name = "image";      ///< graph output to write; "a,b" or "all": one EXR layer each
   std::string camera;                     ///< camera.json for every read_exr node (empty = none)
   std::string preset;                     ///< pass-name preset (empty = auto)
+  std::string layer;                      ///< view layer to read (empty = the one with the most planes)
   std::vector<std::string> channels;      ///< --ch overrides "semantic=channels"
   std::vector<std::string> sets;          ///< --set "node.key=value", applied last
   std::string backend;                    ///< "cpu" | "gl": backend of every ink_lines node (empty = the graph's)
@@ -34,6 +35,7 @@ Status composite_file(const CompositeRequest& request, Trace* trace = nullptr);
 /// `inkwell info`: channels found, parts and windows, the preset chosen and its
 /// mapping, and what each default-graph node needs and whether the file has it.
 Expected<std::string> info_text(const std::string& path, const std::string& preset = "",
-                                const std::vector<std::string>& channels = {}, const std::string& camera = "");
+                                const std::vector<std::string>& channels = {}, const std::string& camera = "",
+                                const std::string& layer = "");
 
 }  // namespace inkwell::compositor

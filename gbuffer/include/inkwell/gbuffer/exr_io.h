@@ -63,6 +63,7 @@ Expected<ExrInfo> probe_exr(const std::string& path, const ReadLimits& limits = 
 
 struct ReadParams {
   std::string preset;                           ///< empty = auto-detect
+  std::string layer;                            ///< view layer to read ("ViewLayer"); empty = see map_passes
   std::map<std::string, std::string> overrides; ///< semantic -> channel spec (--ch)
   std::vector<std::string> semantics;           ///< planes to decode; empty = every mapped one
   std::vector<std::string> optional_semantics;  ///< decoded when the file has them, skipped silently otherwise

@@ -23,7 +23,16 @@ struct PassMapping {
   /// Presets consulted, in order: all of preset_names() when auto-detecting, else the one
   /// asked for. require_semantics names them in its message.
   std::vector<std::string> tried;
+  /// The view layer read ("ViewLayer" for ViewLayer.Normal.X), "" when the names carry none.
+  std::string layer;
 };
+
+/// The view layers of a file: the first name component of every channel with at least two
+/// dots ("ViewLayer" of "ViewLayer.Normal.X"; N.X and Z carry none), in file order.
+std::vector<std::string> layer_names(const std::vector<std::string>& file_channels);
+
+/// "ViewLayer" for "ViewLayer.Normal.X"; "" for a name with fewer than two dots.
+std::string layer_of(const std::string& channel);
 
 /// Names of the built-in presets, in auto-detection order.
 const std::vector<std::string>& preset_names();
@@ -33,10 +42,14 @@ Expected<std::map<std::string, std::string>> parse_channel_overrides(const std::
 
 /// Map file channels to semantics. `preset` empty = auto-detect (first preset
 /// that finds a normal or depth pass wins; ties broken by how many semantics it finds).
+/// `layer` non-empty: only channels named "<layer>.<pass>" are matched, by every preset (the
+/// prefix taken off); Input error naming the layers there are when none is. Empty: the blender
+/// preset takes the layer with the most planes, the first in file order on a tie.
 /// Never fails for a missing semantic: callers decide what they need (see require_semantics).
 Expected<PassMapping> map_passes(const std::vector<std::string>& file_channels,
                                  const std::string& preset = "",
-                                 const std::map<std::string, std::string>& overrides = {});
+                                 const std::map<std::string, std::string>& overrides = {},
+                                 const std::string& layer = "");
 
 /// Error unless every semantic in `needed` is mapped. The message names the
 /// file, lists the channels found and the presets tried, e.g.
