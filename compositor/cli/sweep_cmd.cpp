@@ -67,6 +67,7 @@ std::function<int()> add_sweep_command(CLI::App& app, CLI::App*& sub) {
   sub->add_option("--graph", r.base.graph_file, "graph JSON (default: read -> ink -> over the beauty)");
   sub->add_option("--camera", r.base.camera, "camera.json: brings world-space normals into view space");
   sub->add_option("--preset", r.base.preset, "pass-name preset: blender, arnold, nuke, generic (default: auto)");
+  sub->add_option("--layer", r.base.layer, "view layer to read (`inkwell info` lists them)");
   sub->add_option("--ch", r.base.channels, "channel override, oiiotool style (repeatable)");
   sub->add_option("--set", r.base.sets, "node.param=value applied to every combination (repeatable)");
   sub->add_option("--max-width", f->max_width, "widest sheet in pixels before tiles are scaled down (default 4096)");

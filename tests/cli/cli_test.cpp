@@ -381,4 +381,10 @@ TEST_F(Cli, ViewLayersAreListedChosenByNameAndATieIsSaid) {
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_NE(r.err.find("no layer \"Foreground\" (layers: Background, ViewLayer)"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(m_dir / "c.png"));
+  // sweep reads through the same node: its --layer is the same choice.
+  r = run_cli("sweep two.exr --layer Foreground --vary ink.crease_deg=30,60 -o sheet.png", m_dir);
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("no layer \"Foreground\""), std::string::npos) << r.err;
+  r = run_cli("sweep two.exr --layer ViewLayer --vary ink.crease_deg=30,60 -o sheet.png", m_dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
 }
