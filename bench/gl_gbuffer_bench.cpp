@@ -18,6 +18,7 @@
 #include "bench_util.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -32,28 +33,33 @@ namespace scene = inkwell::scene;
 
 using inkwell::bench::median;
 
-// 12 UV spheres of 24x24 quads (~13k triangles) on a ground quad, seen by a look-at camera.
-scene::Scene procedural(gbuffer::Camera& cam) {
-  scene::Scene s;
+// A 24x24 UV sphere (1152 triangles) of `radius` around `centre`, with the given ids.
+scene::TriangleMesh sphere(double radius, const std::array<double, 3>& centre, int object_id, int material_id) {
   const double pi = 3.14159265358979323846;
   const int n = 24;
+  scene::TriangleMesh m;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const double th = pi * j / n, ph = 2 * pi * i / n;
+      const double d[3] = {std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph)};
+      for (int c = 0; c < 3; ++c) m.positions.push_back(float(centre[size_t(c)] + radius * d[c]));
+    }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const std::uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 2, e = a + n + 1;
+      m.indices.insert(m.indices.end(), {a, b, c, a, c, e});
+    }
+  m.object_id.assign(m.indices.size() / 3, object_id);
+  m.material_id.assign(m.indices.size() / 3, material_id);
+  return m;
+}
+
+// 12 UV spheres (~13k triangles) on a ground quad, seen by a look-at camera.
+scene::Scene procedural(gbuffer::Camera& cam) {
+  scene::Scene s;
   for (int k = 0; k < 12; ++k) {
-    scene::TriangleMesh m;
     const double cx = (k % 4) * 2.5 - 3.75, cz = -(k / 4) * 2.5 - 4;
-    for (int j = 0; j <= n; ++j)
-      for (int i = 0; i <= n; ++i) {
-        const double th = pi * j / n, ph = 2 * pi * i / n;
-        const double d[3] = {std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph)};
-        m.positions.insert(m.positions.end(), {float(cx + d[0]), float(1 + d[1]), float(cz + d[2])});
-      }
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        const std::uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 2, e = a + n + 1;
-        m.indices.insert(m.indices.end(), {a, b, c, a, c, e});
-        m.object_id.insert(m.object_id.end(), {k + 2, k + 2});
-        m.material_id.insert(m.material_id.end(), {2, 2});
-      }
-    s.meshes.push_back({"sphere" + std::to_string(k), std::move(m), scene::identity()});
+    s.meshes.push_back({"sphere" + std::to_string(k), sphere(1, {cx, 1, cz}, k + 2, 2), scene::identity()});
   }
   scene::TriangleMesh ground;
   ground.positions = {-50, 0, 50, 50, 0, 50, 50, 0, -50, -50, 0, -50};
@@ -63,27 +69,6 @@ scene::Scene procedural(gbuffer::Camera& cam) {
   s.meshes.push_back({"ground", std::move(ground), scene::identity()});
   cam = *gbuffer::look_at_camera({0, 3, 4}, {0, 0.5, -6}, {0, 1, 0}, 40, 960, 540, 0.1, 200);
   return s;
-}
-
-// A 24x24 UV sphere of radius 0.4 (1152 triangles), ids 1.
-scene::TriangleMesh sphere() {
-  const double pi = 3.14159265358979323846;
-  const int n = 24;
-  scene::TriangleMesh m;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) {
-      const double th = pi * j / n, ph = 2 * pi * i / n;
-      m.positions.insert(m.positions.end(), {float(0.4 * std::sin(th) * std::cos(ph)), float(0.4 * std::cos(th)),
-                                             float(0.4 * std::sin(th) * std::sin(ph))});
-    }
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const std::uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 2, e = a + n + 1;
-      m.indices.insert(m.indices.end(), {a, b, c, a, c, e});
-    }
-  m.object_id.assign(m.indices.size() / 3, 1);
-  m.material_id.assign(m.indices.size() / 3, 1);
-  return m;
 }
 
 // Median upload time (ms) of render_gbuffer on `s`; negative on an error (printed).
@@ -105,7 +90,7 @@ double upload_ms(inkwell::gl::Context& ctx, const scene::Scene& s, const gbuffer
 // n spheres on a grid in the z = -6 plane, as n instances and as one merged mesh.
 int instances(inkwell::gl::Context& ctx) {
   const gbuffer::Camera cam = *gbuffer::look_at_camera({0, 0, 40}, {0, 0, -6}, {0, 1, 0}, 60, 960, 540, 0.1, 200);
-  const scene::TriangleMesh one = sphere();
+  const scene::TriangleMesh one = sphere(0.4, {0, 0, 0}, 1, 1);
   std::printf("\n%-10s %10s %12s %12s %12s %12s\n", "instances", "triangles", "inst_ms", "merged_ms", "inst_ns/tri",
               "merged_ns/tri");
   for (int n : {1, 10, 100, 1000, 4000}) {

@@ -75,13 +75,11 @@ Expected<std::vector<double>> get_numbers(const json* j, const Where& w, size_t 
   return v;
 }
 
-namespace {
 std::string number_text(double v) {
   std::ostringstream s;
   s << v;
   return s.str();
 }
-}  // namespace
 
 Expected<double> get_number_in(const json* j, const Where& w, double lo, double hi) {
   auto v = get_number(j, w);

@@ -50,6 +50,8 @@ Expected<std::vector<double>> get_numbers(const json* j, const Where& w, size_t 
 /// checked at load, so that none turns into a float Inf or is clamped without a word.
 Expected<std::vector<double>> get_numbers_in(const json* j, const Where& w, size_t n, size_t n_alt, double lo,
                                              double hi);
+/// `v` as messages print it (ostream's default: "1e+15", "0.5").
+std::string number_text(double v);
 /// get_number within [lo, hi].
 Expected<double> get_number_in(const json* j, const Where& w, double lo, double hi);
 /// The largest light energy accepted (watts in Blender's exports; a float holds it exactly enough).

@@ -41,12 +41,6 @@ constexpr double kMaxTransformValue = 1e15;
 // The largest |rotate_deg|: beyond it cos and sin of the angle in radians keep few digits.
 constexpr double kMaxRotationDeg = 1e6;
 
-std::string number_text(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 // 16 numbers (or 4 rows of 4), or {translate, rotate_deg, scale}: model = T * Rz * Ry * Rx * S
 // (rotate_deg is Blender's default XYZ Euler: about X first).
 Expected<Mat4> read_transform(const json* t, const Where& w) {
@@ -59,7 +53,7 @@ Expected<Mat4> read_transform(const json* t, const Where& w) {
       for (int j = 0; j < 4; ++j) {
         if (std::abs((*m)[i][j]) > kMaxTransformValue) {
           return w.error("row " + std::to_string(i) + ", column " + std::to_string(j) + ": " + number_text((*m)[i][j]) +
-                         " is outside [-1e+15, 1e+15]");
+                         " is outside [" + number_text(-kMaxTransformValue) + ", " + number_text(kMaxTransformValue) + "]");
         }
       }
     }
@@ -89,7 +83,8 @@ Expected<Mat4> read_transform(const json* t, const Where& w) {
     }
     for (int k = 0; k < 3; ++k) {
       if (!(std::abs(s[k]) > 0) || !(std::abs(s[k]) <= kMaxTransformValue))
-        return w.key("scale").error(number_text(s[k]) + ": must be non-zero and within [-1e+15, 1e+15]");
+        return w.key("scale").error(number_text(s[k]) + ": must be non-zero and within [" +
+                                    number_text(-kMaxTransformValue) + ", " + number_text(kMaxTransformValue) + "]");
       S[k][k] = s[k];
     }
   }

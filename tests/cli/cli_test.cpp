@@ -293,14 +293,21 @@ TEST_F(Cli, HelpHasExamplesAndExitsZero) {
 
 namespace {
 
+// Every channel of `src` (one part) as float, and its spec.
+bool read_floats(const fs::path& src, OIIO::ImageSpec& spec, std::vector<float>& px) {
+  auto in = OIIO::ImageInput::open(src.string());
+  if (!in) return false;
+  spec = in->spec();
+  px.resize(size_t(spec.width) * spec.height * spec.nchannels);
+  return in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data());
+}
+
 // The sample re-written with DWAA compression (one part, every channel as it was), through
 // OIIO as a host's EXR writer would.
 bool write_dwaa_copy(const fs::path& src, const fs::path& dst) {
-  auto in = OIIO::ImageInput::open(src.string());
-  if (!in) return false;
-  OIIO::ImageSpec spec = in->spec();
-  std::vector<float> px(size_t(spec.width) * spec.height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data())) return false;
+  OIIO::ImageSpec spec;
+  std::vector<float> px;
+  if (!read_floats(src, spec, px)) return false;
   spec.attribute("compression", "dwaa");
   auto out = OIIO::ImageOutput::create("openexr");
   return out && out->open(dst.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, px.data()) && out->close();
@@ -330,11 +337,9 @@ namespace {
 // The sample with a second view layer, "Background", holding the same passes and listed first
 // (Blender orders layers alphabetically).
 bool write_two_layer_copy(const fs::path& src, const fs::path& dst) {
-  auto in = OIIO::ImageInput::open(src.string());
-  if (!in) return false;
-  const OIIO::ImageSpec& s = in->spec();
-  std::vector<float> px(size_t(s.width) * s.height * s.nchannels);
-  if (!in->read_image(0, 0, 0, s.nchannels, OIIO::TypeDesc::FLOAT, px.data())) return false;
+  OIIO::ImageSpec s;
+  std::vector<float> px;
+  if (!read_floats(src, s, px)) return false;
   OIIO::ImageSpec spec(s.width, s.height, 2 * s.nchannels, OIIO::TypeDesc::FLOAT);
   spec.channelnames.clear();
   for (int c = 0; c < s.nchannels; ++c) {
