@@ -4,7 +4,7 @@
 # Builds the fuzz targets in the asan preset's build (clang, ASan + UBSan +
 # libFuzzer; configured if needed), gathers the seed corpora from ../shared/data
 # (tests/fuzz/gather_seeds.sh), then runs each target (default: all) for SECONDS
-# and prints one line per target:
+# (as many at once as JOBS, default nproc) and prints one line per target:
 #   fuzz <target>: <N> executions in <S> s, <K> crashes
 # Crash, leak, timeout and oom inputs are saved under
 # build/asan/fuzz-artifacts/<target>/; inputs that found new coverage under
@@ -47,8 +47,9 @@ new_artifacts() {
        -newer "$stamp"
 }
 
-failed=0
-for t in "${targets[@]}"; do
+# One target for `seconds`: prints its summary line (and any artifacts); status 1 when it crashed.
+fuzz_target() {
+  local t=$1
   exe=$build/tests/fuzz/fuzz_$t
   corpus=$build/fuzz-corpus/$t
   artifacts=$build/fuzz-artifacts/$t
@@ -94,8 +95,24 @@ for t in "${targets[@]}"; do
   [[ $status == ok ]] || line+=" ($status)"
   echo "$line (log: $log)"
   if ((crashes > 0)) || [[ $status != ok ]]; then
-    failed=1
     new_artifacts | sort | sed 's/^/  artifact: /'
+    return 1
   fi
+}
+
+# Each target is one process on one core: run as many at once as there are jobs, and print
+# their summaries in the order the targets were given.
+summaries=$build/fuzz-logs/summaries
+mkdir -p "$summaries"
+rm -f "$summaries"/*
+for i in "${!targets[@]}"; do
+  { fuzz_target "${targets[$i]}" || touch "$summaries/$i.failed"; } >"$summaries/$i.txt" 2>&1 &
+  while (($(jobs -rp | wc -l) >= jobs)); do wait -n || true; done
+done
+wait
+failed=0
+for i in "${!targets[@]}"; do
+  cat "$summaries/$i.txt"
+  [[ ! -e $summaries/$i.failed ]] || failed=1
 done
 exit "$failed"
