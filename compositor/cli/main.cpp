@@ -116,7 +116,7 @@ int real_main(int argc, char** argv) {
   comp->add_option("--output", req.output_name, "which graph output to write: a name, \"a,b\" or \"all\" (EXR "
                                                 "layers); default graph: image, ink, ink.silhouette, "
                                                 "ink.border, ink.crease, ink.material, ink.object, beauty");
-  comp->add_option("--preset", req.preset, "pass-name preset: blender, arnold, nuke, generic (default: auto)");
+  comp->add_option("--preset", req.preset, "pass-name preset: blender, arnold, renderman, vray, redshift, karma, nuke, generic (default: auto, plane by plane)");
   comp->add_option("--layer", req.layer, "view layer to read (`inkwell info` lists them; default: the one with "
                                          "the most planes)");
   comp->add_option("--ch", req.channels, "channel override, oiiotool style: normal=Layer.N, depth=Z (repeatable)");

@@ -66,7 +66,7 @@ std::function<int()> add_sweep_command(CLI::App& app, CLI::App*& sub) {
   sub->add_option("--output", r.base.output_name, "which graph output goes on the sheet (default: image)");
   sub->add_option("--graph", r.base.graph_file, "graph JSON (default: read -> ink -> over the beauty)");
   sub->add_option("--camera", r.base.camera, "camera.json: brings world-space normals into view space");
-  sub->add_option("--preset", r.base.preset, "pass-name preset: blender, arnold, nuke, generic (default: auto)");
+  sub->add_option("--preset", r.base.preset, "pass-name preset: blender, arnold, renderman, vray, redshift, karma, nuke, generic (default: auto, plane by plane)");
   sub->add_option("--layer", r.base.layer, "view layer to read (`inkwell info` lists them)");
   sub->add_option("--ch", r.base.channels, "channel override, oiiotool style (repeatable)");
   sub->add_option("--set", r.base.sets, "node.param=value applied to every combination (repeatable)");

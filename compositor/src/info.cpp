@@ -47,17 +47,34 @@ Expected<std::string> info_text(const std::string& path, const std::string& pres
          << " (the one with the most planes, the first in the file on a tie; --layer NAME reads another)\n";
     }
   }
-  os << "preset: " << mapping->preset << (preset.empty() ? " (auto-detected)" : "") << "\n";
-  os << "mapping:\n";
+  os << "preset: " << (mapping->preset.empty() ? std::string("none matched") : mapping->preset)
+     << (preset.empty() ? " (auto-detected: the one whose names explain the most planes)" : "") << "\n";
+  os << "mapping (each plane on its own: the first preset, in the order blender, arnold, ..., generic, whose "
+        "name for it is in the file):\n";
+  for (const std::string& line : gbuffer::describe_mapping(*mapping)) os << "  " << line << "\n";
   for (const auto& sem : gbuffer::semantic_names()) {
-    auto it = mapping->channels.find(sem);
-    os << "  " << sem << " <- ";
-    if (it == mapping->channels.end()) {
-      os << "(missing)\n";
-      continue;
+    if (!mapping->channels.count(sem)) os << "  " << sem << " <- (missing)\n";
+  }
+  for (const std::string& w : gbuffer::mapping_warnings(path, *mapping, gbuffer::semantic_names())) os << w << "\n";
+  if (mapping->channels.count(gbuffer::kDepth)) {
+    // What the depth values are read as needs the values: decode the depth plane alone.
+    gbuffer::ReadParams rp;
+    rp.preset = preset;
+    rp.layer = layer;
+    rp.overrides = *overrides;
+    rp.semantics = {gbuffer::kDepth};
+    auto depth = gbuffer::read_gbuffer(path, rp);
+    if (!depth) {
+      os << "depth: cannot be read as it is: " << depth.status().message() << "\n";
+    } else {
+      bool said = false;
+      for (const std::string& n : depth->notes) {
+        if (n.find("depth") == std::string::npos || n.rfind("passes: ", 0) == 0) continue;
+        os << n << "\n";
+        said = true;
+      }
+      if (!said) os << "depth: planar camera depth, as the pass name documents\n";
     }
-    for (size_t i = 0; i < it->second.size(); ++i) os << (i ? ", " : "") << it->second[i];
-    os << "\n";
   }
 
   // What the default graph's nodes read, and whether this file can feed them.

@@ -6,6 +6,7 @@
 #include <inkwell/gbuffer/camera.h>
 #include <inkwell/gbuffer/exr_io.h>
 
+#include <optional>
 #include <sstream>
 
 namespace inkwell::compositor {
@@ -36,6 +37,12 @@ const gbuffer::FieldTable<gbuffer::ReadParams>& read_node_fields() {
       renamed(nested_field(&P::background, pick_field(background_fields(), "depth_cutoff")), "background_depth"),
       nested_field(&P::limits, pick_field(read_limits_fields(), "max_pixels")),
   };
+  static const FieldTable<P> with_depth = [] {
+    FieldTable<P> t = table;
+    for (const auto& f : gbuffer::nested_fields(&P::depth, gbuffer::depth_fields())) t.push_back(f);
+    return t;
+  }();
+  return with_depth;
   return table;
 }
 
@@ -49,6 +56,15 @@ Status run_read_exr(NodeContext& ctx) {
   rp.overrides = *overrides;
   rp.semantics = ctx.semantics;
   rp.optional_semantics = ctx.optional_semantics;
+  // The camera first: a ray-distance depth is converted with its intrinsics while reading, a
+  // world-space position with its view.
+  std::optional<gbuffer::Camera> camera;
+  if (!p.text("camera").empty()) {
+    auto cam = gbuffer::load_camera_json(p.text("camera"), gbuffer::CameraUse::Normals);
+    if (!cam) return cam.status();
+    camera = *cam;
+    rp.camera = *cam;
+  }
   auto gb = gbuffer::read_gbuffer(p.text("file"), rp);
   if (!gb) return gb.status();
   std::vector<std::string> planes;
@@ -57,14 +73,25 @@ Status run_read_exr(NodeContext& ctx) {
                       std::to_string(gb->height) + "), planes: " + join(planes));
   for (const auto& n : gb->notes) ctx.notes.push_back(n);
   const bool wants_normal = gb->has(gbuffer::kNormal);
-  if (!p.text("camera").empty()) {
-    auto cam = gbuffer::load_camera_json(p.text("camera"), gbuffer::CameraUse::Normals);
-    if (!cam) return cam.status();
-    if (wants_normal) {
-      INKWELL_TRY(gbuffer::normals_to_view(*gb, *cam));
-      ctx.notes.push_back("normals rotated to view space with " + p.text("camera"));
+  if (camera && wants_normal && gb->normal_space == gbuffer::NormalSpace::View) {
+    // Already in view space (V-Ray's, RenderMan's): only the intrinsics are taken.
+    if (camera->width > 0 && (camera->width != gb->width || camera->height != gb->height)) {
+      return Status::input_error(p.text("camera") + ": camera resolution " + std::to_string(camera->width) + "x" +
+                                 std::to_string(camera->height) + " differs from the G-buffer's " +
+                                 std::to_string(gb->width) + "x" + std::to_string(gb->height));
     }
-  } else if (wants_normal) {
+    const gbuffer::Intrinsics k{camera->fx, camera->fy, camera->cx, camera->cy};
+    if (k.known()) gb->intrinsics = k;
+    ctx.notes.push_back("normals are in view space already; " + p.text("camera") + " gives the intrinsics");
+  } else if (camera && wants_normal) {
+    if (gb->normal_space == gbuffer::NormalSpace::Unknown) {
+      ctx.notes.push_back("warning: " + p.text("file") +
+                          ": the normal pass's name does not say its space; read as world space and rotated with " +
+                          p.text("camera") + " (--preset RENDERER says which renderer wrote it, and so its space)");
+    }
+    INKWELL_TRY(gbuffer::normals_to_view(*gb, *camera));
+    ctx.notes.push_back("normals rotated to view space with " + p.text("camera"));
+  } else if (wants_normal && gb->normal_space != gbuffer::NormalSpace::View) {
     ctx.notes.push_back("no camera: normals kept in the file's space (Blender writes world space); "
                         "crease angles do not depend on it; border lines need view-space normals and stay off");
   }
@@ -117,7 +144,7 @@ void add_io_nodes(std::map<std::string, NodeType>& types) {
       string_param("file", "", "EXR file to read (required)", {}, true),
       string_param("camera", "", "camera.json sidecar; brings world-space normals into view space"),
       string_param("preset", "", "pass-name preset; empty = auto-detect",
-                   {"", "blender", "arnold", "nuke", "generic"}),
+                   {"", "blender", "arnold", "renderman", "vray", "redshift", "karma", "nuke", "generic"}),
       string_param("channels", "", "overrides, oiiotool --ch style, ';'-separated: normal=Layer.N;depth=Z"),
       string_param("layer", "", "view layer to read (ViewLayer of ViewLayer.Normal.X); empty = the one with "
                                 "the most planes, a tie warned about"),

@@ -46,7 +46,9 @@ std::vector<std::string> layer_warnings(const std::string& path, const PassMappi
                   (overrides.empty() ? "" : ": --ch asked for it"));
     return out;
   }
-  if (!p.layer.empty() || !overrides.empty() || mapping.preset != "blender") return out;
+  auto first = mapping.matched.find(planes.front());
+  const bool from_blender = first != mapping.matched.end() && first->second.preset == "blender";
+  if (!p.layer.empty() || !overrides.empty() || !from_blender) return out;
 
   // Every other layer that carries the same planes under its own name.
   const std::string chosen = distinct.front();

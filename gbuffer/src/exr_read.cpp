@@ -162,9 +162,30 @@ Status read_impl(const std::string& path, const ReadParams& p, GBuffer& gb) {
     }
   }
 
-  Expected<PassMapping> mapped = map_passes(names, p.preset, p.overrides, p.layer);
+  // A depth read from a position pass: --ch depth=NAME names the 3-channel pass, not a channel.
+  const bool position = is_position(p.depth.convention);
+  std::map<std::string, std::string> overrides = p.overrides;
+  if (position) overrides.erase(kDepth);
+  Expected<PassMapping> mapped = map_passes(names, p.preset, overrides, p.layer);
   if (!mapped) return mapped.status().with_context(path);
   PassMapping& mapping = *mapped;
+  if (position) {
+    mapping.channels.erase(kDepth);
+    mapping.matched.erase(kDepth);
+    const auto given = p.overrides.find(kDepth);
+    std::vector<std::string> tried;
+    const std::vector<std::string> pos =
+        find_position_pass(names, p.layer, given == p.overrides.end() ? "" : given->second, &tried);
+    if (pos.empty()) {
+      std::string list;
+      for (const std::string& t : tried) list += (list.empty() ? "" : ", ") + t;
+      return Status::input_error(path + ": read.depth=" + to_string(p.depth.convention) +
+                                 ": no position pass (looked for " + list + "; --ch depth=NAME names it)");
+    }
+    mapping.channels[kDepth] = pos;
+    mapping.matched[kDepth].preset = "position";
+    mapping.matched[kDepth].pass = pos.front().substr(0, pos.front().rfind('.'));
+  }
   std::vector<std::string> wanted = p.semantics;
   if (wanted.empty()) {
     for (const std::string& s : semantic_names()) {
@@ -228,6 +249,49 @@ Status read_impl(const std::string& path, const ReadParams& p, GBuffer& gb) {
   }
 }
 
+// The depth plane as planar depth: the convention read.depth names, else the one the matched
+// pass name documents, else planar unless the values cannot be. Every convention not given
+// by the user is said; a normalised depth without its two depths is refused.
+Status read_depth_as_planar(const std::string& path, const ReadParams& p, PassMapping& mapping, PlaneF& depth,
+                            GBuffer& gb) {
+  const PlaneMatch& m = mapping.matched[kDepth];
+  std::string channels;
+  for (const std::string& c : mapping.channels[kDepth]) channels += (channels.empty() ? "" : ",") + c;
+  DepthConvention c = p.depth.convention;
+  if (is_position(c)) {
+    Expected<PlaneF> planar = depth_from_position(depth, c, p.camera ? &p.camera->view : nullptr);
+    if (!planar) return planar.status().with_context(path);
+    depth = std::move(*planar);
+    gb.notes.push_back(std::string("depth: planar depth from the ") + (c == DepthConvention::Position ? "world" : "camera") +
+                       "-space position pass " + m.pass + " (" + channels + "); (0, 0, 0) is background");
+    return {};
+  }
+  if (c == DepthConvention::Auto) {
+    std::string guess;
+    const DepthConvention named = convention_named(m.preset == "override" ? "" : m.depth);
+    c = resolve_depth_convention(depth, named, p.background.depth_cutoff, &guess);
+    if (!guess.empty()) {
+      gb.notes.push_back("warning: " + path + ": " + guess);
+    } else if (c == DepthConvention::Normalized && p.depth.at_0 == p.depth.at_1) {
+      return Status::input_error(path + ": depth (" + channels + ") is " + m.preset + "'s " + m.pass +
+                                 ", a 0-1 ramp between two depths the file does not give: --set read.depth_at_0=D0 "
+                                 "read.depth_at_1=D1 (V-Ray: zdepth max and min), or read.depth=planar to read the "
+                                 "values as they are");
+    } else if (c != DepthConvention::Planar) {
+      gb.notes.push_back("warning: " + path + ": depth (" + channels + ") read as " + to_string(c) + " depth, what " +
+                         m.preset + "'s " + m.pass + " holds; --set read.depth=planar reads the values as they are");
+    } else if (m.depth.empty()) {
+      gb.notes.push_back("depth (" + channels + "): planar camera depth assumed (the name does not say; "
+                         "--set read.depth=ray_distance or inverse if it is not)");
+    }
+  }
+  if (c == DepthConvention::Planar) return {};
+  const Intrinsics k = p.camera ? Intrinsics{p.camera->fx, p.camera->fy, p.camera->cx, p.camera->cy} : Intrinsics{};
+  INKWELL_TRY(to_planar_depth(depth, c, p.depth, k).with_context(path));
+  gb.notes.push_back(std::string("depth: ") + to_string(c) + " values converted to planar depth");
+  return {};
+}
+
 // The planes of `wanted`, decoded and scattered into gb; the checks above have passed.
 Status decode_planes(const std::string& path, const ReadParams& p, detail::OpenExr& exr, PassMapping& mapping,
                      std::map<std::string, ChannelRef>& where, const std::vector<std::string>& wanted,
@@ -238,7 +302,9 @@ Status decode_planes(const std::string& path, const ReadParams& p, detail::OpenE
   gb.height = h;
   std::map<int, std::map<int, std::vector<Target>>> targets;  // part -> channel index -> plane channel
   for (const std::string& s : wanted) {
-    PlaneF& plane = gb.planes[s] = PlaneF(w, h, semantic_channels(s), 0.0f);
+    // A depth from a position pass is decoded as the 3-vector it is, then turned into depth.
+    const int n = s == kDepth && is_position(p.depth.convention) ? 3 : semantic_channels(s);
+    PlaneF& plane = gb.planes[s] = PlaneF(w, h, n, 0.0f);
     const std::vector<std::string>& chans = mapping.channels[s];
     for (size_t k = 0; k < chans.size(); ++k) {
       const ChannelRef ref = where[chans[k]];
@@ -275,11 +341,26 @@ Status decode_planes(const std::string& path, const ReadParams& p, detail::OpenE
       gb.notes.push_back("color: no alpha channel in the file, alpha = 1 assumed");
     }
   }
-  if (gb.has(kNormal) && (mapping.preset == "blender" || mapping.preset == "arnold") &&
-      !p.overrides.count(kNormal)) {
-    gb.normal_space = NormalSpace::World;  // both renderers write world-space shading normals
+  if (PlaneF* normal = gb.has(kNormal) ? &gb.planes[kNormal] : nullptr) {
+    // The space the renderer writes under the matched name (none for --ch: the user knows).
+    const std::string& space = mapping.matched[kNormal].normal_space;
+    if (space == "world") gb.normal_space = NormalSpace::World;
+    if (space == "view" || space == "view_left_handed") gb.normal_space = NormalSpace::View;
+    if (space == "view_left_handed") {
+      // RenderMan's camera space looks down +Z; inkwell's view space looks down -Z.
+      for (size_t i = 0; i < normal->pixel_count(); ++i) normal->data[i * 3 + 2] = -normal->data[i * 3 + 2];
+      gb.notes.push_back("normal: camera space with +Z away from the viewer (RenderMan): Z negated");
+    }
   }
-  gb.notes.insert(gb.notes.begin(), "passes: preset " + mapping.preset + (p.preset.empty() ? " (auto-detected)" : ""));
+  if (PlaneF* depth = gb.has(kDepth) ? &gb.planes[kDepth] : nullptr) INKWELL_TRY(read_depth_as_planar(path, p, mapping, *depth, gb));
+  std::vector<std::string> described;
+  for (const std::string& line : describe_mapping(mapping)) {
+    const std::string semantic = line.substr(0, line.find(' '));
+    if (std::find(wanted.begin(), wanted.end(), semantic) != wanted.end()) described.push_back("passes: " + line);
+  }
+  gb.notes.insert(gb.notes.begin(), described.begin(), described.end());
+  const std::vector<std::string> guesses = mapping_warnings(path, mapping, wanted);
+  gb.notes.insert(gb.notes.end(), guesses.begin(), guesses.end());
   // A plane lines are drawn from, decoded from lossily stored channels, is approximate: say so
   // (one line per plane). Colour is left out: a beauty is what DWA is made for, and no line
   // is found in it.
@@ -321,6 +402,7 @@ Status decode_planes(const std::string& path, const ReadParams& p, detail::OpenE
 
 Expected<GBuffer> read_gbuffer(const std::string& path, const ReadParams& p) {
   INKWELL_TRY(validate(p.background));
+  INKWELL_TRY(validate(p.depth));
   INKWELL_TRY(check_semantic_names(p.semantics));
   GBuffer gb;
   Status st = detail::guard_exceptions(path, [&] { return read_impl(path, p, gb); });

@@ -10,39 +10,71 @@ namespace inkwell::gbuffer {
 namespace {
 
 using Names = std::vector<std::string>;
-// semantic -> candidate channel lists, best first.
-using Candidates = std::vector<std::pair<std::string, std::vector<Names>>>;
+
+// One pass a renderer writes: its name, and what it holds under that name. The names and
+// conventions are cited in docs/gbuffer.md ("Renderers").
+struct PassName {
+  std::string semantic;
+  std::string name;          ///< "" = a beauty's bare R,G,B(,A)
+  std::string normal_space;  ///< normals: "world", "view", "view_left_handed"
+  std::string depth;         ///< depth: "planar", "inverse", "normalized"
+};
 
 struct Preset {
   std::string name;
   bool layer_prefix;  ///< names carry a view-layer prefix ("<layer>.Normal.X"), any layer
-  Candidates candidates;
+  std::vector<PassName> passes;  ///< best first within a semantic
 };
+
+PassName pass(const char* semantic, const char* name) { return PassName{semantic, name, "", ""}; }
+PassName normal(const char* name, const char* space) { return PassName{kNormal, name, space, ""}; }
+PassName depth(const char* name, const char* convention) { return PassName{kDepth, name, "", convention}; }
 
 const std::vector<Preset>& presets() {
   static const std::vector<Preset> table = {
+      // Cycles and EEVEE write the same pass names (EEVEE has no IndexOB/IndexMA).
       {"blender", true,
-       {{kColor, {{"Combined.R", "Combined.G", "Combined.B", "Combined.A"}, {"Combined.R", "Combined.G", "Combined.B"}}},
-        {kNormal, {{"Normal.X", "Normal.Y", "Normal.Z"}}},
-        {kDepth, {{"Depth.Z"}}},
-        {kObjectId, {{"IndexOB.X"}}},
-        {kMaterialId, {{"IndexMA.X"}}}}},
+       {pass(kColor, "Combined"), normal("Normal", "world"), depth("Depth", "planar"), pass(kObjectId, "IndexOB"),
+        pass(kMaterialId, "IndexMA")}},
       {"arnold", false,
-       {{kColor, {{"R", "G", "B", "A"}, {"R", "G", "B"}}},
-        {kNormal, {{"N.R", "N.G", "N.B"}}},
-        {kDepth, {{"Z"}}},
-        {kObjectId, {{"ID"}}}}},
-      {"nuke", false,
-       {{kColor,
-         {{"rgba.red", "rgba.green", "rgba.blue", "rgba.alpha"}, {"R", "G", "B", "A"}, {"R", "G", "B"}}},
-        {kNormal, {{"N.red", "N.green", "N.blue"}, {"normals.X", "normals.Y", "normals.Z"}}},
-        {kDepth, {{"depth.Z"}}}}},
-      {"generic", false,
-       {{kColor, {{"R", "G", "B", "A"}, {"R", "G", "B"}}},
-        {kNormal, {{"N.X", "N.Y", "N.Z"}}},
-        {kDepth, {{"Z"}}}}},
+       {pass(kColor, ""), pass(kColor, "RGBA"), normal("N", "world"), depth("Z", "planar"), pass(kObjectId, "ID"),
+        pass(kMaterialId, "matID")}},
+      {"renderman", false, {pass(kColor, "Ci"), normal("Nn", "view_left_handed"), depth("z", "planar")}},
+      {"vray", false,
+       {pass(kColor, ""), normal("VRayNormals", "view"), depth("VRayZDepth", "normalized"),
+        pass(kObjectId, "VRayRenderID"), pass(kMaterialId, "VRayMtlID")}},
+      {"redshift", false,
+       {pass(kColor, ""), normal("N", "world"), depth("Z", "planar"), pass(kObjectId, "ObjectID"),
+        pass(kMaterialId, "MaterialID")}},
+      {"karma", false, {pass(kColor, ""), pass(kColor, "C"), normal("N", ""), depth("Pz", "planar")}},
+      {"nuke", false, {pass(kColor, "rgba"), normal("N", ""), normal("normals", ""), depth("depth", "inverse")}},
+      {"generic", false, {pass(kColor, ""), normal("N", ""), depth("Z", "")}},
   };
   return table;
+}
+
+// The channel lists a pass name can be written as, best first.
+std::vector<Names> spellings(const std::string& semantic, const std::string& name) {
+  static const std::vector<Names> kVector = {
+      {"X", "Y", "Z"}, {"R", "G", "B"}, {"x", "y", "z"}, {"r", "g", "b"}, {"red", "green", "blue"}};
+  static const std::vector<Names> kColors = {{"R", "G", "B", "A"}, {"r", "g", "b", "a"},
+                                             {"red", "green", "blue", "alpha"}, {"R", "G", "B"},
+                                             {"r", "g", "b"}, {"red", "green", "blue"}};
+  static const Names kScalar = {"", "Z", "X", "R", "Y", "V", "z", "x", "r"};
+  std::vector<Names> out;
+  const int n = semantic_channels(semantic);
+  if (n == 1) {
+    for (const std::string& sfx : kScalar) out.push_back({sfx.empty() ? name : name + "." + sfx});
+    return out;
+  }
+  const std::string base = name.empty() ? "" : name + ".";
+  for (const Names& sfx : n == 3 ? kVector : kColors) {
+    if (name.empty() && sfx.front() != "R") continue;  // a bare beauty is R,G,B(,A)
+    Names full;
+    for (const std::string& c : sfx) full.push_back(base + c);
+    out.push_back(std::move(full));
+  }
+  return out;
 }
 
 bool known_semantic(const std::string& s) {
@@ -57,15 +89,22 @@ std::string join(const Names& names, const char* sep) {
   return out;
 }
 
-std::map<std::string, Names> apply_preset(const Preset& preset, const std::string& prefix,
+struct Found {
+  const PassName* pass = nullptr;
+  Names channels;
+};
+
+// What `preset` finds in the file with every name prefixed by `prefix`: semantic -> pass.
+std::map<std::string, Found> apply_preset(const Preset& preset, const std::string& prefix,
                                           const std::set<std::string>& have) {
-  std::map<std::string, Names> found;
-  for (const auto& [semantic, lists] : preset.candidates) {
-    for (const Names& list : lists) {
+  std::map<std::string, Found> found;
+  for (const PassName& pass : preset.passes) {
+    if (found.count(pass.semantic)) continue;
+    for (const Names& list : spellings(pass.semantic, pass.name)) {
       Names full;
       for (const std::string& n : list) full.push_back(prefix + n);
       if (std::all_of(full.begin(), full.end(), [&](const std::string& n) { return have.count(n) != 0; })) {
-        found[semantic] = full;
+        found[pass.semantic] = Found{&pass, full};
         break;
       }
     }
@@ -73,17 +112,17 @@ std::map<std::string, Names> apply_preset(const Preset& preset, const std::strin
   return found;
 }
 
-// For prefixed presets, every "<layer>." in front of a known pass name is a
-// candidate layer; the one that yields the most semantics wins (file order on ties).
+// For prefixed presets, every "<layer>." in front of a known pass name is a candidate layer;
+// the one that yields the most semantics wins (file order on ties).
 // `forced`: the one prefix to use ("ViewLayer."), for every preset.
-std::map<std::string, Names> match_preset(const Preset& preset, const Names& file_channels,
+std::map<std::string, Found> match_preset(const Preset& preset, const Names& file_channels,
                                           const std::set<std::string>& have, const std::string& forced) {
   if (!forced.empty()) return apply_preset(preset, forced, have);
   if (!preset.layer_prefix) return apply_preset(preset, "", have);
   Names prefixes;
   for (const std::string& ch : file_channels) {
-    for (const auto& [semantic, lists] : preset.candidates) {
-      for (const Names& list : lists) {
+    for (const PassName& pass : preset.passes) {
+      for (const Names& list : spellings(pass.semantic, pass.name)) {
         const std::string& first = list.front();
         if (ch.size() < first.size() || ch.compare(ch.size() - first.size(), first.size(), first) != 0) continue;
         const std::string prefix = ch.substr(0, ch.size() - first.size());
@@ -92,12 +131,65 @@ std::map<std::string, Names> match_preset(const Preset& preset, const Names& fil
       }
     }
   }
-  std::map<std::string, Names> best;
+  std::map<std::string, Found> best;
   for (const std::string& prefix : prefixes) {
     auto found = apply_preset(preset, prefix, have);
     if (found.size() > best.size()) best = std::move(found);
   }
   return best;
+}
+
+// The value every preset sharing a name agrees on, "" when they differ.
+std::string agreed(const std::vector<const PassName*>& sharing, std::string PassName::*field) {
+  std::string value = sharing.front()->*field;
+  for (const PassName* p : sharing)
+    if (p->*field != value) return "";
+  return value;
+}
+
+// Per plane across `consulted` (table order): the first preset whose name is in the file wins;
+// later presets naming the same channels share it, naming others are recorded as `others`.
+void match_planes(const std::vector<const Preset*>& consulted, const Names& file_channels,
+                  const std::set<std::string>& have, const std::string& forced, PassMapping& mapping) {
+  std::vector<std::map<std::string, Found>> per_preset;
+  for (const Preset* p : consulted) per_preset.push_back(match_preset(*p, file_channels, have, forced));
+  std::map<int, int> explained;  // preset index -> score of the planes whose channels it names
+  for (const std::string& semantic : semantic_names()) {
+    int first = -1;
+    std::vector<const PassName*> sharing;
+    PlaneMatch m;
+    for (size_t i = 0; i < consulted.size(); ++i) {
+      auto it = per_preset[i].find(semantic);
+      if (it == per_preset[i].end()) continue;
+      const Found& f = it->second;
+      if (first < 0) {
+        first = static_cast<int>(i);
+        mapping.channels[semantic] = f.channels;
+        m.preset = consulted[i]->name;
+        m.pass = f.pass->name.empty() ? join(f.channels, ",") : f.pass->name;
+      } else if (f.channels == mapping.channels[semantic]) {
+        m.shared_with.push_back(consulted[i]->name);
+      } else {
+        m.others.push_back(consulted[i]->name + ": " + join(f.channels, ","));
+        continue;
+      }
+      sharing.push_back(f.pass);
+      explained[static_cast<int>(i)] += semantic == kNormal || semantic == kDepth ? 101 : 1;
+    }
+    if (first < 0) continue;
+    m.normal_space = semantic == kNormal ? agreed(sharing, &PassName::normal_space) : "";
+    m.depth = semantic == kDepth ? agreed(sharing, &PassName::depth) : "";
+    mapping.matched[semantic] = std::move(m);
+  }
+  // The preset that explains the most (geometry first); table order on a tie.
+  int best = -1, best_score = 0;
+  for (const auto& [i, score] : explained) {
+    if (score > best_score) {
+      best = i;
+      best_score = score;
+    }
+  }
+  mapping.preset = best < 0 ? "" : consulted[best]->name;
 }
 
 Expected<Names> resolve_override(const std::string& semantic, const std::string& spec,
@@ -199,30 +291,15 @@ Expected<PassMapping> map_passes(const std::vector<std::string>& file_channels, 
                                  (layers.empty() ? std::string("none") : join(layers, ", ")) + ")");
     }
   }
-  if (preset.empty()) {
-    // Auto-detect: a preset that finds geometry (normal or depth) beats one
-    // that does not; then more semantics win; then table order.
-    int best_score = -1;
-    for (const Preset& p : presets()) {
-      mapping.tried.push_back(p.name);
-      auto found = match_preset(p, file_channels, have, forced);
-      const bool geometry = found.count(kNormal) || found.count(kDepth);
-      const int score = (geometry ? 100 : 0) + static_cast<int>(found.size());
-      if (score > best_score) {
-        best_score = score;
-        mapping.preset = p.name;
-        mapping.channels = std::move(found);
-      }
-    }
-  } else {
-    auto it = std::find_if(presets().begin(), presets().end(), [&](const Preset& p) { return p.name == preset; });
-    if (it == presets().end()) {
-      return Status::usage_error("unknown preset \"" + preset + "\" (known: " + join(preset_names(), ", ") + ")");
-    }
-    mapping.preset = it->name;
-    mapping.tried = {it->name};
-    mapping.channels = match_preset(*it, file_channels, have, forced);
+  std::vector<const Preset*> consulted;
+  for (const Preset& p : presets()) {
+    if (preset.empty() || p.name == preset) consulted.push_back(&p);
   }
+  if (consulted.empty()) {
+    return Status::usage_error("unknown preset \"" + preset + "\" (known: " + join(preset_names(), ", ") + ")");
+  }
+  for (const Preset* p : consulted) mapping.tried.push_back(p->name);
+  match_planes(consulted, file_channels, have, forced, mapping);
 
   for (const auto& [semantic, spec] : overrides) {
     if (!known_semantic(semantic)) {
@@ -233,6 +310,10 @@ Expected<PassMapping> map_passes(const std::vector<std::string>& file_channels, 
     Expected<Names> names = resolve_override(semantic, spec, have);
     if (!names) return names.status();
     mapping.channels[semantic] = std::move(*names);
+    PlaneMatch m;
+    m.preset = "override";
+    m.pass = spec;
+    mapping.matched[semantic] = std::move(m);
   }
   if (!overrides.empty() && mapping.channels.size() == overrides.size()) mapping.preset = "override";
   mapping.layer = layer;
@@ -252,12 +333,77 @@ Status require_semantics(const std::string& file, const PassMapping& mapping,
   }
   if (missing.empty()) return {};
   std::string msg = file + ": no " + join(missing, ", ") + (missing.size() == 1 ? " pass" : " passes");
+  if (!mapping.layer.empty()) msg += " in layer " + mapping.layer;
   msg += " (found: " + (file_channels.empty() ? std::string("no channels") : join(file_channels, ","));
   if (!mapping.tried.empty()) {
     msg += std::string("; tried preset") + (mapping.tried.size() > 1 ? "s " : " ") + join(mapping.tried, ", ");
   }
   msg += ")";
   return Status::input_error(msg);
+}
+
+std::vector<std::string> find_position_pass(const std::vector<std::string>& file_channels, const std::string& layer,
+                                            const std::string& name, std::vector<std::string>* tried) {
+  const std::set<std::string> have(file_channels.begin(), file_channels.end());
+  const Names names = name.empty() ? Names{"Position", "P", "__Pworld", "Pworld", "Pcam"} : Names{name};
+  std::vector<std::string> prefixes = {layer.empty() ? "" : layer + "."};
+  // Blender's Position pass sits in a view layer: without --layer, every layer is looked in.
+  if (layer.empty() && name.empty())
+    for (const std::string& l : layer_names(file_channels)) prefixes.push_back(l + ".");
+  for (const std::string& prefix : prefixes) {
+    for (const std::string& n : names) {
+      for (const Names& list : spellings(kNormal, prefix + n)) {  // a normal's spellings: any 3-vector
+        if (std::all_of(list.begin(), list.end(), [&](const std::string& c) { return have.count(c) != 0; })) return list;
+      }
+      if (tried) tried->push_back(prefix + n);
+    }
+  }
+  return {};
+}
+
+std::vector<std::string> describe_mapping(const PassMapping& mapping) {
+  std::vector<std::string> out;
+  for (const auto& [semantic, names] : mapping.channels) {
+    std::string line = semantic + " <- " + join(names, ", ");
+    auto it = mapping.matched.find(semantic);
+    if (it != mapping.matched.end()) {
+      const PlaneMatch& m = it->second;
+      if (m.preset == "override") {
+        line += ": --ch " + semantic + "=" + m.pass;
+      } else {
+        line += ": " + m.preset + "'s " + m.pass;
+        if (!m.shared_with.empty()) {
+          line += " (also ";
+          for (size_t i = 0; i < m.shared_with.size(); ++i) line += (i ? ", " : "") + m.shared_with[i] + "'s";
+          line += ")";
+        }
+      }
+      if (semantic == kNormal && m.preset != "override") {
+        line += m.normal_space.empty() ? "; space not known from the name" : "; " + m.normal_space + " space";
+      }
+      if (semantic == kDepth && m.preset != "override") {
+        line += m.depth.empty() ? "; convention not known from the name (planar assumed)" : "; " + m.depth + " depth";
+      }
+      if (!m.others.empty()) line += "; the file also has " + join(m.others, ", ");
+    }
+    out.push_back(line);
+  }
+  return out;
+}
+
+std::vector<std::string> mapping_warnings(const std::string& file, const PassMapping& mapping,
+                                          const std::vector<std::string>& planes) {
+  std::vector<std::string> out;
+  for (const std::string& s : planes) {
+    auto it = mapping.matched.find(s);
+    if (it == mapping.matched.end() || it->second.others.empty()) continue;
+    const PlaneMatch& m = it->second;
+    const std::string other = m.others.front().substr(m.others.front().find(": ") + 2);
+    out.push_back("warning: " + file + ": " + s + " could be " + join(mapping.channels.at(s), ",") + " (" +
+                  m.preset + "'s " + m.pass + ") or " + join(m.others, "; ") + "; read the first (--ch " + s +
+                  "=" + other + " reads the other)");
+  }
+  return out;
 }
 
 }  // namespace inkwell::gbuffer

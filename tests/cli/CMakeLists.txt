@@ -1,5 +1,5 @@
 inkwell_add_gtest(cli_tests
   LABELS cli error
-  SOURCES cli_test.cpp
-  LIBS OpenImageIO::OpenImageIO)
+  SOURCES cli_test.cpp cli_renderers_test.cpp
+  LIBS inkwell::gbuffer OpenImageIO::OpenImageIO)
 add_dependencies(cli_tests inkwell)

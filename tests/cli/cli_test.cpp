@@ -271,7 +271,7 @@ TEST_F(Cli, InfoPrintsChannelsPresetMappingAndNeeds) {
   auto r = run_cli("info " + sample(), m_dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("ViewLayer.Normal.X"), std::string::npos);
-  EXPECT_NE(r.out.find("preset: blender (auto-detected)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("preset: blender (auto-detected"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("normal <- ViewLayer.Normal.X, ViewLayer.Normal.Y, ViewLayer.Normal.Z"), std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("ink (ink_lines) needs normal: found"), std::string::npos) << r.out;

@@ -51,8 +51,14 @@ Input split(const std::string& text) {
 void check_mapping(const PassMapping& m, const std::vector<std::string>& channels) {
   const std::set<std::string> have(channels.begin(), channels.end());
   const auto& presets = preset_names();
-  FUZZ_CHECK(m.preset == "override" || std::find(presets.begin(), presets.end(), m.preset) != presets.end(),
+  FUZZ_CHECK(m.preset.empty() || m.preset == "override" ||
+                 std::find(presets.begin(), presets.end(), m.preset) != presets.end(),
              "preset \"" + m.preset + "\"");
+  FUZZ_CHECK(m.preset.empty() == m.channels.empty(), "preset \"" + m.preset + "\" for " +
+                                                         std::to_string(m.channels.size()) + " planes");
+  for (const auto& [semantic, names] : m.channels) FUZZ_CHECK(m.matched.count(semantic), semantic + " without a match");
+  for (const std::string& line : describe_mapping(m)) FUZZ_CHECK(!line.empty(), "empty description");
+  (void)mapping_warnings("fuzz.exr", m, semantic_names());
   for (const auto& [semantic, names] : m.channels) {
     const int n = semantic_channels(semantic);
     const bool count_ok = static_cast<int>(names.size()) == n || (semantic == kColor && names.size() == 3);

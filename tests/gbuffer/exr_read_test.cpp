@@ -63,7 +63,8 @@ TEST(ExrRead, SinglePartGenericPreset) {
   EXPECT_EQ(gb.width, 5);
   EXPECT_EQ(gb.height, 4);
   ASSERT_TRUE(gb.has(kColor) && gb.has(kNormal) && gb.has(kDepth));
-  EXPECT_TRUE(has_note(gb, "preset generic (auto-detected)"));
+  EXPECT_TRUE(has_note(gb, "passes: normal <- N.X, N.Y, N.Z: arnold's N (also redshift's, karma's, nuke's, generic's)"));
+  EXPECT_TRUE(has_note(gb, "depth (Z): planar camera depth assumed"));
   for (int y = 0; y < 4; ++y) {
     for (int x = 0; x < 5; ++x) {
       EXPECT_EQ(gb.planes[kDepth].at(x, y), 1.0f + x + y);
@@ -507,7 +508,8 @@ TEST(ExrReadError, MissingSemanticListsChannelsAndPresets) {
   ASSERT_FALSE(gb.ok());
   // EXR stores channels sorted by name; OIIO lists R,G,B,A first, then the rest in file order.
   EXPECT_EQ(gb.status().message(),
-            f + ": no normal pass (found: R,G,B,A,Z; tried presets blender, arnold, nuke, generic)");
+            f + ": no normal pass (found: R,G,B,A,Z; tried presets blender, arnold, renderman, vray, redshift, karma, "
+                "nuke, generic)");
 }
 
 TEST(ExrReadError, UnknownOverrideSemanticAndBadOverride) {

@@ -30,7 +30,10 @@ TEST(ExrReal, BunnyBlenderPresetAndBackgroundCount) {
     INKWELL_REQUIRE_SHARED(path, scene);
     Expected<GBuffer> gb = read_gbuffer(path);
     ASSERT_TRUE(gb.ok()) << gb.status().message();
-    EXPECT_NE(gb->notes.front().find("preset blender (auto-detected)"), std::string::npos);
+    EXPECT_NE(gb->notes.front().find("passes: color <- ViewLayer.Combined.R, ViewLayer.Combined.G, "
+                                     "ViewLayer.Combined.B, ViewLayer.Combined.A: blender's Combined"),
+              std::string::npos)
+        << gb->notes.front();
     EXPECT_EQ(gb->normal_space, NormalSpace::World);
     for (const std::string& s : semantic_names()) EXPECT_TRUE(gb->has(s)) << s;
 

@@ -22,7 +22,8 @@ const Names kBlender = {"ViewLayer.Combined.A", "ViewLayer.Combined.B", "ViewLay
 }  // namespace
 
 TEST(PassPresets, NamesInDetectionOrder) {
-  EXPECT_EQ(preset_names(), (Names{"blender", "arnold", "nuke", "generic"}));
+  EXPECT_EQ(preset_names(),
+            (Names{"blender", "arnold", "renderman", "vray", "redshift", "karma", "nuke", "generic"}));
 }
 
 TEST(PassPresets, BlenderMapsEverySemantic) {
@@ -66,10 +67,15 @@ TEST(PassPresets, NukeDepthAndRgba) {
   EXPECT_EQ(m.channels[kColor], (Names{"rgba.red", "rgba.green", "rgba.blue", "rgba.alpha"}));
 }
 
-TEST(PassPresets, GenericNormals) {
+TEST(PassPresets, SharedNamesAreSaidAndTheirSpaceIsNotGuessed) {
   PassMapping m = map_ok({"A", "B", "G", "N.X", "N.Y", "N.Z", "R", "Z"});
-  EXPECT_EQ(m.preset, "generic");  // 3 semantics beat arnold's 2 (color, depth)
+  EXPECT_EQ(m.preset, "arnold");  // the first preset that names all three
   EXPECT_EQ(m.channels[kNormal], (Names{"N.X", "N.Y", "N.Z"}));
+  const PlaneMatch& n = m.matched[kNormal];
+  EXPECT_EQ(n.preset, "arnold");
+  EXPECT_EQ(n.shared_with, (Names{"redshift", "karma", "nuke", "generic"}));
+  EXPECT_EQ(n.normal_space, "");  // Arnold and Redshift write world space, the others do not say
+  EXPECT_EQ(m.matched[kDepth].depth, "");  // generic's Z says nothing: planar is assumed, and said
 }
 
 TEST(PassPresets, AutoDetectTieGoesToTheEarlierPreset) {
@@ -92,10 +98,11 @@ TEST(PassPresets, ColorWithoutAlphaListsThreeChannels) {
 }
 
 TEST(PassPresets, ExplicitPresetIgnoresOthers) {
-  PassMapping m = map_ok({"A", "B", "G", "N.X", "N.Y", "N.Z", "R", "Z"}, "arnold");
-  EXPECT_EQ(m.preset, "arnold");
-  EXPECT_FALSE(m.channels.count(kNormal));
-  EXPECT_EQ(m.tried, (Names{"arnold"}));
+  PassMapping m = map_ok({"A", "B", "G", "N.X", "N.Y", "N.Z", "R", "Z"}, "vray");
+  EXPECT_EQ(m.preset, "vray");
+  EXPECT_FALSE(m.channels.count(kNormal));  // V-Ray's normals are VRayNormals
+  EXPECT_FALSE(m.channels.count(kDepth));
+  EXPECT_EQ(m.tried, (Names{"vray"}));
 }
 
 TEST(PassPresetsError, UnknownPresetIsUsageError) {
@@ -177,7 +184,9 @@ TEST(RequireSemanticsError, MessageNamesFileChannelsAndPresets) {
   Status st = require_semantics("shot.exr", m, chans, {kDepth, kNormal});
   ASSERT_FALSE(st.ok());
   EXPECT_EQ(st.kind(), ErrorKind::Input);
-  EXPECT_EQ(st.message(), "shot.exr: no normal pass (found: R,G,B,A,Z; tried presets blender, arnold, nuke, generic)");
+  EXPECT_EQ(st.message(),
+            "shot.exr: no normal pass (found: R,G,B,A,Z; tried presets blender, arnold, renderman, vray, redshift, "
+            "karma, nuke, generic)");
   EXPECT_TRUE(require_semantics("shot.exr", m, chans, {kDepth, kColor}).ok());
 }
 
@@ -186,4 +195,90 @@ TEST(RequireSemanticsError, ForcedPresetIsNamedAlone) {
   PassMapping m = map_ok(chans, "nuke");
   Status st = require_semantics("a.exr", m, chans, {kDepth, kNormal});
   EXPECT_EQ(st.message(), "a.exr: no depth, normal passes (found: Z; tried preset nuke)");
+}
+
+// Each plane is matched on its own, across presets: the issue's file (generic normals beside
+// Nuke's depth) reads both, and says where each came from.
+TEST(PassPresetsPerPlane, MixedNamingReadsEveryPlane) {
+  PassMapping m = map_ok({"N.X", "N.Y", "N.Z", "depth.Z", "rgba.red", "rgba.green", "rgba.blue", "rgba.alpha"});
+  EXPECT_EQ(m.channels[kNormal], (Names{"N.X", "N.Y", "N.Z"}));
+  EXPECT_EQ(m.channels[kDepth], (Names{"depth.Z"}));
+  EXPECT_EQ(m.matched[kDepth].preset, "nuke");
+  EXPECT_EQ(m.matched[kDepth].depth, "inverse");
+  EXPECT_EQ(m.matched[kColor].preset, "nuke");
+  EXPECT_EQ(m.preset, "nuke");  // explains all three planes
+  const Names lines = describe_mapping(m);
+  EXPECT_NE(std::find(lines.begin(), lines.end(), "depth <- depth.Z: nuke's depth; inverse depth"), lines.end())
+      << ::testing::PrintToString(lines);
+}
+
+TEST(PassPresetsPerPlane, ArnoldMaterialIdAndRgbaProduct) {
+  PassMapping m = map_ok({"RGBA.R", "RGBA.G", "RGBA.B", "RGBA.A", "N.R", "N.G", "N.B", "Z", "ID", "matID"});
+  EXPECT_EQ(m.preset, "arnold");
+  EXPECT_EQ(m.channels[kMaterialId], (Names{"matID"}));
+  EXPECT_EQ(m.channels[kObjectId], (Names{"ID"}));
+  EXPECT_EQ(m.channels[kColor], (Names{"RGBA.R", "RGBA.G", "RGBA.B", "RGBA.A"}));
+}
+
+TEST(PassPresetsPerPlane, ExplicitArnoldSaysWorldSpace) {
+  PassMapping m = map_ok({"N.X", "N.Y", "N.Z", "Z"}, "arnold");
+  EXPECT_EQ(m.matched[kNormal].normal_space, "world");
+  EXPECT_EQ(m.matched[kDepth].depth, "planar");
+}
+
+TEST(PassPresetsPerPlane, VRayRenderElements) {
+  PassMapping m = map_ok({"R", "G", "B", "A", "VRayNormals.R", "VRayNormals.G", "VRayNormals.B", "VRayZDepth.R",
+                          "VRayZDepth.G", "VRayZDepth.B", "VRayRenderID", "VRayMtlID"});
+  EXPECT_EQ(m.preset, "vray");
+  EXPECT_EQ(m.channels[kNormal], (Names{"VRayNormals.R", "VRayNormals.G", "VRayNormals.B"}));
+  EXPECT_EQ(m.channels[kDepth], (Names{"VRayZDepth.R"}));
+  EXPECT_EQ(m.channels[kObjectId], (Names{"VRayRenderID"}));
+  EXPECT_EQ(m.channels[kMaterialId], (Names{"VRayMtlID"}));
+  EXPECT_EQ(m.matched[kNormal].normal_space, "view");
+  EXPECT_EQ(m.matched[kDepth].depth, "normalized");
+}
+
+TEST(PassPresetsPerPlane, RenderManCameraSpace) {
+  PassMapping m = map_ok({"Ci.r", "Ci.g", "Ci.b", "Nn.x", "Nn.y", "Nn.z", "z"});
+  EXPECT_EQ(m.preset, "renderman");
+  EXPECT_EQ(m.channels[kColor], (Names{"Ci.r", "Ci.g", "Ci.b"}));
+  EXPECT_EQ(m.matched[kNormal].normal_space, "view_left_handed");
+  EXPECT_EQ(m.channels[kDepth], (Names{"z"}));
+}
+
+TEST(PassPresetsPerPlane, RedshiftIdsAndKarmaDepth) {
+  PassMapping r = map_ok({"R", "G", "B", "N.X", "N.Y", "N.Z", "Z", "ObjectID", "MaterialID"});
+  EXPECT_EQ(r.preset, "redshift");  // the one preset that names all five
+  EXPECT_EQ(r.channels[kObjectId], (Names{"ObjectID"}));
+  PassMapping k = map_ok({"C.R", "C.G", "C.B", "C.A", "N.X", "N.Y", "N.Z", "Pz"});
+  EXPECT_EQ(k.preset, "karma");
+  EXPECT_EQ(k.channels[kDepth], (Names{"Pz"}));
+  EXPECT_EQ(k.matched[kNormal].normal_space, "");
+}
+
+TEST(PassPresetsPerPlane, TwoNamesForOnePlaneAreAWarningNamingTheOther) {
+  PassMapping m = map_ok({"R", "G", "B", "Z", "depth.Z"});
+  EXPECT_EQ(m.channels[kDepth], (Names{"Z"}));
+  ASSERT_EQ(m.matched[kDepth].others, (Names{"nuke: depth.Z"}));
+  const Names w = mapping_warnings("shot.exr", m, {kDepth, kColor});
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0], "warning: shot.exr: depth could be Z (arnold's Z) or nuke: depth.Z; read the first "
+                  "(--ch depth=depth.Z reads the other)");
+  EXPECT_TRUE(mapping_warnings("shot.exr", m, {kColor}).empty());  // only planes that are read
+}
+
+TEST(PassPresetsPerPlane, BlenderLayerBeatsBareNamesAndSaysSo) {
+  Names chans = kBlender;
+  chans.push_back("Z");
+  PassMapping m = map_ok(chans);
+  EXPECT_EQ(m.channels[kDepth], (Names{"ViewLayer.Depth.Z"}));
+  EXPECT_EQ(m.matched[kDepth].others, (Names{"arnold: Z", "redshift: Z", "generic: Z"}));
+}
+
+TEST(RequireSemanticsError, ChosenLayerIsNamed) {
+  const Names chans = {"A.Depth.Z", "B.Depth.Z", "B.Normal.X", "B.Normal.Y", "B.Normal.Z"};
+  Expected<PassMapping> m = map_passes(chans, "", {}, "A");
+  ASSERT_TRUE(m.ok()) << m.status().message();
+  Status st = require_semantics("l.exr", *m, chans, {kNormal});
+  EXPECT_NE(st.message().find("l.exr: no normal pass in layer A (found: "), std::string::npos) << st.message();
 }

@@ -20,10 +20,12 @@
 #pragma once
 
 #include <inkwell/gbuffer/camera.h>
+#include <inkwell/gbuffer/depth_convention.h>
 #include <inkwell/gbuffer/gbuffer.h>
 #include <inkwell/gbuffer/pass_presets.h>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -68,6 +70,8 @@ struct ReadParams {
   std::vector<std::string> semantics;           ///< planes to decode; empty = every mapped one
   std::vector<std::string> optional_semantics;  ///< decoded when the file has them, skipped silently otherwise
   BackgroundParams background;
+  DepthParams depth;     ///< what the depth values are; converted to planar depth while reading
+  std::optional<Camera> camera;  ///< when known: ray_distance needs its intrinsics, position its view
   ReadLimits limits;
 };
 
