@@ -5,7 +5,7 @@ if(TARGET inkwell_gl)
   inkwell_add_gtest(inkwell_gl_unit_tests LABELS gl unit
     SOURCES context_test.cpp blend_gl_test.cpp
     LIBS inkwell::gl inkwell::filters)
-  inkwell_add_gtest(inkwell_gl_parity_tests LABELS gl parity WHOLE_SCENE "^Scenes/"
+  inkwell_add_gtest(inkwell_gl_parity_tests LABELS gl parity WHOLE_SCENE "Scenes/*" ALONE "GlParity.RendererMatchesGalliumDriver"
     SOURCES parity_test.cpp scene_parity_test.cpp
     LIBS inkwell::gl inkwell::filters OpenImageIO::OpenImageIO)
   # softpipe is ~15x slower than llvmpipe: the random-plane sweeps run every third case there

@@ -2,7 +2,7 @@
 # every public scene x format x kernel, the hard cases, and the in-renderer texture path on a
 # context the test creates itself (as a host would). Tolerances: README.md in this folder.
 if(TARGET inkwell_gl)
-  inkwell_add_gtest(inkwell_gl_ink_parity_tests LABELS gl parity WHOLE_SCENE "^Scenes/"
+  inkwell_add_gtest(inkwell_gl_ink_parity_tests LABELS gl parity WHOLE_SCENE "Scenes/*"
     SOURCES scene_parity_test.cpp hard_cases_parity_test.cpp
     LIBS inkwell::gl inkwell::filters inkwell::gbuffer OpenImageIO::OpenImageIO)
   # The host-texture tests drive GL themselves (OSMesa + glcorearb, like a renderer would).

@@ -3,7 +3,7 @@
 # split quad, hard cases, and the
 # golden F1 of every public scene against Blender Freestyle.
 if(TARGET inkwell_gl)
-  inkwell_add_gtest(inkwell_silhouette_gl_tests LABELS gl toon unit WHOLE_SCENE "^SilhouetteGolden[.]PublicScenesVsFreestyle$"
+  inkwell_add_gtest(inkwell_silhouette_gl_tests SHARDS 2 LABELS gl toon unit WHOLE_SCENE "SilhouetteGolden.PublicScenesVsFreestyle"
     SOURCES silhouette_pass_test.cpp silhouette_pass_stability_test.cpp silhouette_material_test.cpp
             silhouette_intersection_test.cpp
             silhouette_golden_test.cpp

@@ -14,3 +14,8 @@ target_compile_definitions(inkwell_test_support INTERFACE
   INKWELL_SHARED_DATA_DEFAULT="${INKWELL_SHARED_DATA}"
   INKWELL_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}"
   INKWELL_CLI_DEFAULT="$<TARGET_FILE:inkwell>")
+
+# main() of every inkwell_add_gtest executable (src/test_main.cpp): GoogleTest's, and a run
+# with a skipped case exits with $INKWELL_TEST_SKIP_CODE.
+add_library(inkwell_test_main STATIC src/test_main.cpp)
+target_link_libraries(inkwell_test_main PUBLIC GTest::gtest)
