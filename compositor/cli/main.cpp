@@ -127,6 +127,13 @@ int real_main(int argc, char** argv) {
   comp->add_option("--backend", req.backend, "ink backend of every ink_lines node: cpu (default) or gl (GLSL on an "
                                              "offscreen OpenGL context, same lines)")
       ->check(CLI::IsMember({"cpu", "gl"}));
+  comp->add_option("--ocio", req.color.config, "OpenColorIO config for --display/--view/--colorspace (default: $OCIO)");
+  comp->add_option("--display", req.color.display, "PNG/TIFF: the config's display to show the image on (with --view)");
+  comp->add_option("--view", req.color.view, "PNG/TIFF: the display's view (default: the display's default view)");
+  comp->add_option("--colorspace", req.color.colorspace, "PNG/TIFF: encode into this colour space of the config "
+                                                         "instead (default without either: sRGB)");
+  comp->add_option("--working", req.color.working, "colour space the beauty is in (default: the config's "
+                                                   "scene_linear role)");
   comp->add_flag("--trace", trace, "print each node that ran, its time and memory (stderr)");
 
   std::string info_path, info_preset, info_camera, info_layer;

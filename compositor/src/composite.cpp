@@ -113,6 +113,13 @@ Status composite_file(const CompositeRequest& r, Trace* trace) {
   gbuffer::WriteParams wp;
   const std::string ext = fs::path(r.output).extension().string();
   const bool exr = ext == ".exr" || ext == ".EXR";
+  // The output transform is checked before any pixel is read (the config, every name in it).
+  if (exr && r.color.active()) {
+    return Status::usage_error(r.output + ": an EXR output stays scene-linear; --display, --view and --colorspace "
+                               "apply to PNG and TIFF outputs");
+  }
+  INKWELL_TRY(gbuffer::check_color_output(r.color));
+  wp.color = r.color;
   if (outputs.size() > 1 && !exr) {
     return Status::usage_error("--output " + r.output_name + ": several outputs need an .exr file (one layer each), not " +
                                r.output);

@@ -183,6 +183,15 @@ std::vector<T> encode_integer(const PlaneF& img) {
   return out;
 }
 
+// Integer samples of straight RGBA floats already encoded for display (an OCIO transform's).
+template <class T>
+std::vector<T> quantize(const std::vector<float>& encoded) {
+  const double max = static_cast<double>(std::numeric_limits<T>::max());
+  std::vector<T> out(encoded.size());
+  for (size_t i = 0; i < encoded.size(); ++i) out[i] = static_cast<T>(std::lround(clamp01(encoded[i]) * max));
+  return out;
+}
+
 // Samples as a half EXR can hold them: beyond ±65504 (the largest half) a value would be written
 // as Inf (a beauty pass with Blender's 1e10 background in it), so it saturates there. The
 // samples come back unchanged when all fit, or in `scratch`, saturated.
@@ -209,6 +218,10 @@ Status write_image(const std::string& path, const PlaneF& image, const WritePara
   INKWELL_TRY(check_plane(path, "image", image));
 
   const int nch = image.channels;
+  if (target->format == Format::Exr && p.color.active()) {
+    return Status::usage_error(path + ": an EXR output stays scene-linear; --display, --view and --colorspace apply "
+                               "to PNG and TIFF outputs");
+  }
   if (target->format == Format::Exr) {
     OIIO::ImageSpec spec(image.width, image.height, nch,
                          *type == SampleType::Float ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF);
@@ -230,6 +243,18 @@ Status write_image(const std::string& path, const PlaneF& image, const WritePara
     spec.attribute("oiio:UnassociatedAlpha", 1);
   }
   try {
+    if (nch == 4 && p.color.active()) {
+      Expected<std::vector<float>> encoded = apply_color_output(image, p.color);
+      if (!encoded) return encoded.status().with_context(path);
+      spec.attribute("oiio:ColorSpace", p.color.colorspace.empty() ? p.color.display + "/" + p.color.view
+                                                                   : p.color.colorspace);
+      if (u16) {
+        const std::vector<std::uint16_t> data = quantize<std::uint16_t>(*encoded);
+        return write_file(path, *target, spec, OIIO::TypeDesc::UINT16, data.data());
+      }
+      const std::vector<std::uint8_t> data = quantize<std::uint8_t>(*encoded);
+      return write_file(path, *target, spec, OIIO::TypeDesc::UINT8, data.data());
+    }
     if (u16) {
       const std::vector<std::uint16_t> data = encode_integer<std::uint16_t>(image);
       return write_file(path, *target, spec, OIIO::TypeDesc::UINT16, data.data());
@@ -246,6 +271,10 @@ Status write_exr_layers(const std::string& path, const std::vector<std::pair<std
   Expected<Target> target = target_for(path);
   if (!target) return target.status();
   if (target->format != Format::Exr) return Status::usage_error(path + ": write_exr_layers writes EXR only (.exr)");
+  if (p.color.active()) {
+    return Status::usage_error(path + ": an EXR output stays scene-linear; --display, --view and --colorspace apply "
+                               "to PNG and TIFF outputs");
+  }
   Expected<SampleType> type = resolve_type(path, target->format, p.type);
   if (!type) return type.status();
   if (layers.empty()) return Status::usage_error(path + ": no layers to write");

@@ -3,6 +3,8 @@
 // The CLI is a thin skin over composite_file() and info_text().
 #pragma once
 
+#include <inkwell/gbuffer/color_output.h>
+
 #include <inkwell/compositor/evaluate.h>
 
 #include <string>
@@ -22,6 +24,7 @@ struct CompositeRequest {
   std::vector<std::string> sets;          ///< --set "node.key=value", applied last
   std::string backend;                    ///< "cpu" | "gl": backend of every ink_lines node (empty = the graph's)
   int bit_depth = 0;                      ///< PNG/TIFF 8 or 16, EXR 16 (half) or 32 (float); 0 = default
+  gbuffer::ColorOutput color;             ///< PNG/TIFF: OCIO display/view or colour space (default: sRGB)
 };
 
 /// Build the graph a request describes (default or file, with inputs, camera, presets and

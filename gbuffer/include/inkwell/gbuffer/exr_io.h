@@ -20,6 +20,7 @@
 #pragma once
 
 #include <inkwell/gbuffer/camera.h>
+#include <inkwell/gbuffer/color_output.h>
 #include <inkwell/gbuffer/depth_convention.h>
 #include <inkwell/gbuffer/gbuffer.h>
 #include <inkwell/gbuffer/pass_presets.h>
@@ -112,11 +113,14 @@ struct WriteParams {
   /// EXR only: string attributes for the header (name, value), e.g. {"inkwell/depth",
   /// "planar view depth ..."}; ignored by PNG/TIFF. Names must not be empty.
   std::vector<std::pair<std::string, std::string>> attributes;
+  /// PNG/TIFF RGBA: an OpenColorIO output transform instead of the sRGB encoding
+  /// (color_output.h); an EXR with an active one is a Usage error (EXR stays scene-linear).
+  ColorOutput color;
 };
 
 /// Write a 1-channel (grey) or 4-channel (RGBA, premultiplied, linear) image.
 /// PNG/TIFF RGBA: un-premultiplied (alpha 0 -> colour 0), clamped to [0,1], exact sRGB
-/// OETF, alpha linear. PNG/TIFF grey is a coverage/mask value: written linearly (1 -> 255
+/// OETF (or p.color's OCIO transform), alpha linear. PNG/TIFF grey is a coverage/mask value: written linearly (1 -> 255
 /// or 65535), no sRGB. EXR: linear as is, channels R,G,B,A or Y.
 /// Format from the extension (.exr .png .tif .tiff, any case; else a Usage error).
 /// Writes an anonymous file in PATH's folder (else PATH.tmp-<pid>-<n>), fsyncs it, then links
