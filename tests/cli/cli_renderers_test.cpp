@@ -182,7 +182,8 @@ TEST_F(CliRenderers, InverseDepthUnderAPlanarNameIsGuessedAndSaid) {
   for (const auto& [name, plane] : m_exr.ch) {
     if (name.find("Index") != std::string::npos) continue;
     if (name == "ViewLayer.Depth.Z") {
-      c.emplace_back(name, map([&](size_t i) { return background(i) ? 0.0f : 1.0f / plane[i]; }));
+      const Plane& z = plane;  // a structured binding cannot be captured in C++17
+      c.emplace_back(name, map([&](size_t i) { return background(i) ? 0.0f : 1.0f / z[i]; }));
     } else {
       c.emplace_back(name, plane);
     }
