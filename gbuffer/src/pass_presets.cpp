@@ -18,6 +18,7 @@ struct PassName {
   std::string name;          ///< "" = a beauty's bare R,G,B(,A)
   std::string normal_space;  ///< normals: "world", "view", "view_left_handed"
   std::string depth;         ///< depth: "planar", "inverse", "normalized"
+  std::vector<std::vector<std::string>> spelled = {};  ///< spellings(semantic, name), filled once
 };
 
 struct Preset {
@@ -25,33 +26,6 @@ struct Preset {
   bool layer_prefix;  ///< names carry a view-layer prefix ("<layer>.Normal.X"), any layer
   std::vector<PassName> passes;  ///< best first within a semantic
 };
-
-PassName pass(const char* semantic, const char* name) { return PassName{semantic, name, "", ""}; }
-PassName normal(const char* name, const char* space) { return PassName{kNormal, name, space, ""}; }
-PassName depth(const char* name, const char* convention) { return PassName{kDepth, name, "", convention}; }
-
-const std::vector<Preset>& presets() {
-  static const std::vector<Preset> table = {
-      // Cycles and EEVEE write the same pass names (EEVEE has no IndexOB/IndexMA).
-      {"blender", true,
-       {pass(kColor, "Combined"), normal("Normal", "world"), depth("Depth", "planar"), pass(kObjectId, "IndexOB"),
-        pass(kMaterialId, "IndexMA")}},
-      {"arnold", false,
-       {pass(kColor, ""), pass(kColor, "RGBA"), normal("N", "world"), depth("Z", "planar"), pass(kObjectId, "ID"),
-        pass(kMaterialId, "matID")}},
-      {"renderman", false, {pass(kColor, "Ci"), normal("Nn", "view_left_handed"), depth("z", "planar")}},
-      {"vray", false,
-       {pass(kColor, ""), normal("VRayNormals", "view"), depth("VRayZDepth", "normalized"),
-        pass(kObjectId, "VRayRenderID"), pass(kMaterialId, "VRayMtlID")}},
-      {"redshift", false,
-       {pass(kColor, ""), normal("N", "world"), depth("Z", "planar"), pass(kObjectId, "ObjectID"),
-        pass(kMaterialId, "MaterialID")}},
-      {"karma", false, {pass(kColor, ""), pass(kColor, "C"), normal("N", ""), depth("Pz", "planar")}},
-      {"nuke", false, {pass(kColor, "rgba"), normal("N", ""), normal("normals", ""), depth("depth", "inverse")}},
-      {"generic", false, {pass(kColor, ""), normal("N", ""), depth("Z", "")}},
-  };
-  return table;
-}
 
 // The channel lists a pass name can be written as, best first.
 std::vector<Names> spellings(const std::string& semantic, const std::string& name) {
@@ -77,6 +51,39 @@ std::vector<Names> spellings(const std::string& semantic, const std::string& nam
   return out;
 }
 
+PassName pass(const char* semantic, const char* name) { return PassName{semantic, name, "", ""}; }
+PassName normal(const char* name, const char* space) { return PassName{kNormal, name, space, ""}; }
+PassName depth(const char* name, const char* convention) { return PassName{kDepth, name, "", convention}; }
+
+const std::vector<Preset>& presets() {
+  static std::vector<Preset> table = {
+      // Cycles and EEVEE write the same pass names (EEVEE has no IndexOB/IndexMA).
+      {"blender", true,
+       {pass(kColor, "Combined"), normal("Normal", "world"), depth("Depth", "planar"), pass(kObjectId, "IndexOB"),
+        pass(kMaterialId, "IndexMA")}},
+      {"arnold", false,
+       {pass(kColor, ""), pass(kColor, "RGBA"), normal("N", "world"), depth("Z", "planar"), pass(kObjectId, "ID"),
+        pass(kMaterialId, "matID")}},
+      {"renderman", false, {pass(kColor, "Ci"), normal("Nn", "view_left_handed"), depth("z", "planar")}},
+      {"vray", false,
+       {pass(kColor, ""), normal("VRayNormals", "view"), depth("VRayZDepth", "normalized"),
+        pass(kObjectId, "VRayRenderID"), pass(kMaterialId, "VRayMtlID")}},
+      {"redshift", false,
+       {pass(kColor, ""), normal("N", "world"), depth("Z", "planar"), pass(kObjectId, "ObjectID"),
+        pass(kMaterialId, "MaterialID")}},
+      {"karma", false, {pass(kColor, ""), pass(kColor, "C"), normal("N", ""), depth("Pz", "planar")}},
+      {"nuke", false, {pass(kColor, "rgba"), normal("N", ""), normal("normals", ""), depth("depth", "inverse")}},
+      {"generic", false, {pass(kColor, ""), normal("N", ""), depth("Z", "")}},
+  };
+  static const bool spelled = [] {
+    for (Preset& p : table)
+      for (PassName& n : p.passes) n.spelled = spellings(n.semantic, n.name);
+    return true;
+  }();
+  (void)spelled;
+  return table;
+}
+
 bool known_semantic(const std::string& s) {
   const auto& names = semantic_names();
   if (std::find(names.begin(), names.end(), s) != names.end()) return true;
@@ -100,7 +107,7 @@ std::map<std::string, Found> apply_preset(const Preset& preset, const std::strin
   std::map<std::string, Found> found;
   for (const PassName& pass : preset.passes) {
     if (found.count(pass.semantic)) continue;
-    for (const Names& list : spellings(pass.semantic, pass.name)) {
+    for (const Names& list : pass.spelled) {
       Names full;
       for (const std::string& n : list) full.push_back(prefix + n);
       if (std::all_of(full.begin(), full.end(), [&](const std::string& n) { return have.count(n) != 0; })) {
@@ -122,7 +129,7 @@ std::map<std::string, Found> match_preset(const Preset& preset, const Names& fil
   Names prefixes;
   for (const std::string& ch : file_channels) {
     for (const PassName& pass : preset.passes) {
-      for (const Names& list : spellings(pass.semantic, pass.name)) {
+      for (const Names& list : pass.spelled) {
         const std::string& first = list.front();
         if (ch.size() < first.size() || ch.compare(ch.size() - first.size(), first.size(), first) != 0) continue;
         const std::string prefix = ch.substr(0, ch.size() - first.size());
