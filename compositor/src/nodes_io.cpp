@@ -43,7 +43,6 @@ const gbuffer::FieldTable<gbuffer::ReadParams>& read_node_fields() {
     return t;
   }();
   return with_depth;
-  return table;
 }
 
 Status run_read_exr(NodeContext& ctx) {
@@ -75,11 +74,7 @@ Status run_read_exr(NodeContext& ctx) {
   const bool wants_normal = gb->has(gbuffer::kNormal);
   if (camera && wants_normal && gb->normal_space == gbuffer::NormalSpace::View) {
     // Already in view space (V-Ray's, RenderMan's): only the intrinsics are taken.
-    if (camera->width > 0 && (camera->width != gb->width || camera->height != gb->height)) {
-      return Status::input_error(p.text("camera") + ": camera resolution " + std::to_string(camera->width) + "x" +
-                                 std::to_string(camera->height) + " differs from the G-buffer's " +
-                                 std::to_string(gb->width) + "x" + std::to_string(gb->height));
-    }
+    INKWELL_TRY(gbuffer::check_camera_fits(*gb, *camera));
     const gbuffer::Intrinsics k{camera->fx, camera->fy, camera->cx, camera->cy};
     if (k.known()) gb->intrinsics = k;
     ctx.notes.push_back("normals are in view space already; " + p.text("camera") + " gives the intrinsics");

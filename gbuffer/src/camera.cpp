@@ -146,6 +146,14 @@ Camera resized(const Camera& c, int width, int height) {
   return r;
 }
 
+Status check_camera_fits(const GBuffer& gb, const Camera& camera) {
+  if (camera.width == 0 || (camera.width == gb.width && camera.height == gb.height)) return {};
+  const std::string where = camera.source.empty() ? std::string("camera") : camera.source;
+  return Status::input_error(where + ": camera resolution " + std::to_string(camera.width) + "x" +
+                             std::to_string(camera.height) + " differs from the G-buffer's " +
+                             std::to_string(gb.width) + "x" + std::to_string(gb.height));
+}
+
 Status normals_to_view(GBuffer& gb, const Camera& camera) {
   const std::string where = camera.source.empty() ? std::string("camera") : camera.source;
   PlaneF* normal = gb.has(kNormal) ? &gb.planes[kNormal] : nullptr;
@@ -153,11 +161,7 @@ Status normals_to_view(GBuffer& gb, const Camera& camera) {
   if (gb.normal_space == NormalSpace::View) {
     return Status::input_error(where + ": normals are already in view space; converting twice would be wrong");
   }
-  if (camera.width > 0 && (camera.width != gb.width || camera.height != gb.height)) {
-    return Status::input_error(where + ": camera resolution " + std::to_string(camera.width) + "x" +
-                               std::to_string(camera.height) + " differs from the G-buffer's " +
-                               std::to_string(gb.width) + "x" + std::to_string(gb.height));
-  }
+  INKWELL_TRY(check_camera_fits(gb, camera));
   if (normal->channels != 3 || !normal->same_size(gb.width, gb.height)) {
     return Status::usage_error(where + ": normal plane is not " + std::to_string(gb.width) + "x" +
                                std::to_string(gb.height) + "x3");

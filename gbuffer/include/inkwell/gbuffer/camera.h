@@ -54,6 +54,9 @@ enum class CameraUse {
 /// and the key (`cam.json: key "intrinsics_px.fx": missing`).
 Expected<Camera> load_camera_json(const std::string& path, CameraUse use);
 
+/// Input error naming the camera unless its resolution is unknown (0) or gb's size. O(1).
+Status check_camera_fits(const GBuffer& gb, const Camera& camera);
+
 /// Rotate gb's world-space normals into view space (renormalised; zero normals stay zero) and
 /// set its intrinsics when the camera knows them. Error if the G-buffer's size differs from
 /// the camera's resolution. Sets normal_space = View. Cost: one pass over the normal plane.
