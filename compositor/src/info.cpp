@@ -1,6 +1,7 @@
 // info_text(): what a file holds and what the default graph can do with it.
 #include <inkwell/compositor/composite.h>
 #include <inkwell/gbuffer/camera.h>
+#include <inkwell/gbuffer/cryptomatte.h>
 #include <inkwell/gbuffer/exr_io.h>
 
 #include <algorithm>
@@ -16,8 +17,13 @@ Expected<std::string> info_text(const std::string& path, const std::string& pres
   auto overrides = gbuffer::parse_channel_overrides(channels);
   if (!overrides) return overrides.status();
   const std::vector<std::string> names = info->channel_names();
-  auto mapping = gbuffer::map_passes(names, preset, *overrides, layer);
+  const auto chosen_crypto = gbuffer::take_cryptomatte_overrides(*overrides, info->cryptomattes);
+  const std::string read_layer =
+      layer.empty() ? gbuffer::layer_counting_cryptomatte(names, preset, info->cryptomattes) : layer;
+  auto mapping = gbuffer::map_passes(names, preset, *overrides, read_layer);
   if (!mapping) return mapping.status().with_context(path);
+  const std::vector<std::string> crypto_notes =
+      gbuffer::map_cryptomattes(*mapping, info->cryptomattes, chosen_crypto, path, gbuffer::semantic_names());
   const std::vector<std::string> layers = gbuffer::layer_names(names);
 
   std::ostringstream os;
@@ -37,6 +43,7 @@ Expected<std::string> info_text(const std::string& path, const std::string& pres
       auto in_layer = gbuffer::map_passes(names, preset, {}, l);
       os << "  " << l << ":";
       if (in_layer) {
+        gbuffer::map_cryptomattes(*in_layer, info->cryptomattes, {}, path, gbuffer::semantic_names());
         for (const auto& [sem, chans] : in_layer->channels) os << " " << sem;
         if (in_layer->channels.empty()) os << " (no plane the preset knows)";
       }
@@ -44,7 +51,7 @@ Expected<std::string> info_text(const std::string& path, const std::string& pres
     }
     if (layers.size() > 1 && layer.empty()) {
       os << "layer: " << (mapping->layer.empty() ? std::string("none") : mapping->layer)
-         << " (the one with the most planes, the first in the file on a tie; --layer NAME reads another)\n";
+         << " (the one with the most planes, Cryptomatte ids counted, the first in the file on a tie; --layer NAME reads another)\n";
     }
   }
   os << "preset: " << (mapping->preset.empty() ? std::string("none matched") : mapping->preset)
@@ -56,6 +63,30 @@ Expected<std::string> info_text(const std::string& path, const std::string& pres
     if (!mapping->channels.count(sem)) os << "  " << sem << " <- (missing)\n";
   }
   for (const std::string& w : gbuffer::mapping_warnings(path, *mapping, gbuffer::semantic_names())) os << w << "\n";
+  for (const std::string& n : crypto_notes) os << n << "\n";
+  if (!info->cryptomattes.empty()) {
+    // What each Cryptomatte holds, by name: the manifest is the only place the names are.
+    os << "cryptomatte (" << info->cryptomattes.size() << "):\n";
+    for (const gbuffer::CryptomatteLayer& c : info->cryptomattes) {
+      const std::string kind = gbuffer::cryptomatte_kind(c.name);
+      os << "  " << c.name << " (" << (kind.empty() ? "kind not known from the name" : kind) << "; " << c.ranks()
+         << " ranks";
+      for (const auto& [sem, m] : mapping->matched) {
+        if (m.preset == "cryptomatte" && m.pass == c.name) os << "; read as " << sem;
+      }
+      os << "): ";
+      if (c.manifest.empty()) {
+        os << (c.manifest_source.empty() ? "no manifest" : "empty manifest");
+      } else {
+        os << c.manifest.size() << " names from " << (c.manifest_source == "header" ? "the header" : c.manifest_source)
+           << ":";
+        for (size_t i = 0; i < c.manifest.size() && i < 40; ++i) os << (i ? ", " : " ") << c.manifest[i].first;
+        if (c.manifest.size() > 40) os << ", ... (" << c.manifest.size() - 40 << " more)";
+      }
+      os << "\n";
+      for (const std::string& problem : c.problems) os << "    problem: " << problem << "\n";
+    }
+  }
   if (mapping->channels.count(gbuffer::kDepth)) {
     // What the depth values are read as needs the values: decode the depth plane alone.
     gbuffer::ReadParams rp;

@@ -63,6 +63,26 @@ std::string one_line(std::string message) {
   return out.empty() ? std::string("unknown error") : out;
 }
 
+std::string type_name(OIIO::TypeDesc t) {
+  if (t == OIIO::TypeDesc::HALF) return "half";
+  if (t == OIIO::TypeDesc::FLOAT) return "float";
+  if (t == OIIO::TypeDesc::UINT) return "uint";
+  return t.c_str();
+}
+
+std::vector<CryptomatteLayer> cryptomattes_of(const OpenExr& exr, const std::string& path) {
+  std::map<std::string, std::string> attributes, types;
+  for (const Part& part : exr.parts) {
+    for (const OIIO::ParamValue& a : part.spec.extra_attribs) {
+      if (a.type() == OIIO::TypeDesc::STRING) attributes.emplace(a.name().string(), a.get_string());
+    }
+    for (int c = 0; c < part.spec.nchannels; ++c) {
+      types.emplace(part.spec.channel_name(c), type_name(part.spec.channelformat(c)));
+    }
+  }
+  return find_cryptomattes(attributes, types, path);
+}
+
 std::string window_text(int width, int height, int x, int y) {
   std::ostringstream s;
   s << width << "x" << height << (x < 0 ? "" : "+") << x << (y < 0 ? "" : "+") << y;

@@ -60,6 +60,13 @@ std::vector<std::string> layer_warnings(const std::string& path, const PassMappi
                                         const std::vector<std::string>& wanted, const std::set<std::string>& have,
                                         const ReadParams& p);
 
+/// "half", "float", "uint" (EXR's channel types), else OIIO's name of the type.
+std::string type_name(OIIO::TypeDesc t);
+
+/// The Cryptomatte layers of every part of `exr` (cryptomatte.h: find_cryptomattes on the string
+/// header attributes and the channel types of all parts).
+std::vector<CryptomatteLayer> cryptomattes_of(const OpenExr& exr, const std::string& path);
+
 /// "WxH" of a window, for messages.
 std::string window_text(int width, int height, int x, int y);
 

@@ -64,7 +64,7 @@ std::vector<std::string> layer_warnings(const std::string& path, const PassMappi
   }
   if (others.empty()) return out;
   out.push_back("warning: " + path + ": layers " + chosen + ", " + join(others) + " each carry " + join(planes) +
-                "; read from " + chosen + " (the first in the file); --layer " + others.front() + " reads the other");
+                "; read from " + chosen + " (the one with the most planes, the first in the file on a tie); --layer " + others.front() + " reads the other");
   return out;
 }
 

@@ -7,13 +7,6 @@ namespace inkwell::gbuffer {
 
 namespace {
 
-std::string type_name(OIIO::TypeDesc t) {
-  if (t == OIIO::TypeDesc::HALF) return "half";
-  if (t == OIIO::TypeDesc::FLOAT) return "float";
-  if (t == OIIO::TypeDesc::UINT) return "uint";
-  return t.c_str();
-}
-
 // Decodes one part in bands of rows so that memory stays bounded by the band,
 // not by what a (possibly damaged) header declares. The pixels are read in the
 // file's own channel types (TypeUnknown): OIIO then hands our buffer straight to
@@ -79,9 +72,10 @@ Expected<ExrInfo> probe_exr(const std::string& path, const ReadLimits& limits) {
       const OIIO::ImageSpec& spec = exr->parts[p].spec;
       info.tiled = info.tiled || spec.tile_width > 0;
       for (int c = 0; c < spec.nchannels; ++c) {
-        info.channels.push_back({std::string(spec.channel_name(c)), type_name(spec.channelformat(c)), static_cast<int>(p)});
+        info.channels.push_back({std::string(spec.channel_name(c)), detail::type_name(spec.channelformat(c)), static_cast<int>(p)});
       }
     }
+    info.cryptomattes = detail::cryptomattes_of(*exr, path);
     return {};
   });
   if (!st.ok()) return st;

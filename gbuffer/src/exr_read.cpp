@@ -143,7 +143,8 @@ Status read_channels(const std::string& path, OIIO::ImageInput& in, int part, co
 
 Status decode_planes(const std::string& path, const ReadParams& p, detail::OpenExr& exr, PassMapping& mapping,
                      std::map<std::string, ChannelRef>& where, const std::vector<std::string>& wanted,
-                     const std::set<int>& used_parts, int frame_part, GBuffer& gb);
+                     const std::set<int>& used_parts, int frame_part, const std::vector<CryptomatteLayer>& cryptos,
+                     GBuffer& gb);
 
 Status read_impl(const std::string& path, const ReadParams& p, GBuffer& gb) {
   Expected<detail::OpenExr> opened = detail::open_exr(path, p.limits);
@@ -166,7 +167,11 @@ Status read_impl(const std::string& path, const ReadParams& p, GBuffer& gb) {
   const bool position = is_position(p.depth.convention);
   std::map<std::string, std::string> overrides = p.overrides;
   if (position) overrides.erase(kDepth);
-  Expected<PassMapping> mapped = map_passes(names, p.preset, overrides, p.layer);
+  const std::vector<CryptomatteLayer> cryptos = detail::cryptomattes_of(exr, path);
+  const std::map<std::string, std::string> chosen_crypto = take_cryptomatte_overrides(overrides, cryptos);
+  // No layer chosen: the one with the most planes, Cryptomatte ids counted (said below, as any guess).
+  const std::string layer = p.layer.empty() ? layer_counting_cryptomatte(names, p.preset, cryptos) : p.layer;
+  Expected<PassMapping> mapped = map_passes(names, p.preset, overrides, layer);
   if (!mapped) return mapped.status().with_context(path);
   PassMapping& mapping = *mapped;
   if (position) {
@@ -175,7 +180,7 @@ Status read_impl(const std::string& path, const ReadParams& p, GBuffer& gb) {
     const auto given = p.overrides.find(kDepth);
     std::vector<std::string> tried;
     const std::vector<std::string> pos =
-        find_position_pass(names, p.layer, given == p.overrides.end() ? "" : given->second, &tried);
+        find_position_pass(names, layer, given == p.overrides.end() ? "" : given->second, &tried);
     if (pos.empty()) {
       std::string list;
       for (const std::string& t : tried) list += (list.empty() ? "" : ", ") + t;
@@ -186,6 +191,10 @@ Status read_impl(const std::string& path, const ReadParams& p, GBuffer& gb) {
     mapping.matched[kDepth].preset = "position";
     mapping.matched[kDepth].pass = pos.front().substr(0, pos.front().rfind('.'));
   }
+  std::vector<std::string> considered = p.semantics.empty() ? semantic_names() : p.semantics;
+  considered.insert(considered.end(), p.optional_semantics.begin(), p.optional_semantics.end());
+  const std::vector<std::string> crypto_notes = map_cryptomattes(mapping, cryptos, chosen_crypto, path, considered);
+  gb.notes.insert(gb.notes.end(), crypto_notes.begin(), crypto_notes.end());
   std::vector<std::string> wanted = p.semantics;
   if (wanted.empty()) {
     for (const std::string& s : semantic_names()) {
@@ -227,7 +236,10 @@ Status read_impl(const std::string& path, const ReadParams& p, GBuffer& gb) {
 
   // Bytes before allocating: the planes plus the largest single read buffer.
   std::uint64_t bytes = static_cast<std::uint64_t>(w) * h;  // valid mask
-  for (const std::string& s : wanted) bytes += static_cast<std::uint64_t>(w) * h * semantic_channels(s) * 4;
+  for (const std::string& s : wanted) {
+    const bool crypto = mapping.matched[s].preset == "cryptomatte";
+    bytes += static_cast<std::uint64_t>(w) * h * (crypto ? mapping.channels[s].size() : semantic_channels(s)) * 4;
+  }
   std::uint64_t largest_read = 0;
   for (int part : used_parts) {
     const OIIO::ImageSpec& s = exr.parts[part].spec;
@@ -240,7 +252,7 @@ Status read_impl(const std::string& path, const ReadParams& p, GBuffer& gb) {
   }
 
   try {
-    return decode_planes(path, p, exr, mapping, where, wanted, used_parts, frame_part, gb);
+    return decode_planes(path, p, exr, mapping, where, wanted, used_parts, frame_part, cryptos, gb);
   } catch (const std::bad_alloc&) {
     // Within ReadLimits but more than this process may allocate (ulimit -v, a small container).
     return Status::input_error(path + ": out of memory for a " + std::to_string(w) + "x" + std::to_string(h) +
@@ -295,7 +307,8 @@ Status read_depth_as_planar(const std::string& path, const ReadParams& p, PassMa
 // The planes of `wanted`, decoded and scattered into gb; the checks above have passed.
 Status decode_planes(const std::string& path, const ReadParams& p, detail::OpenExr& exr, PassMapping& mapping,
                      std::map<std::string, ChannelRef>& where, const std::vector<std::string>& wanted,
-                     const std::set<int>& used_parts, int frame_part, GBuffer& gb) {
+                     const std::set<int>& used_parts, int frame_part, const std::vector<CryptomatteLayer>& cryptos,
+                     GBuffer& gb) {
   const OIIO::ImageSpec& frame = exr.parts[frame_part].spec;
   const int w = frame.full_width, h = frame.full_height, ox = frame.full_x, oy = frame.full_y;
   gb.width = w;
@@ -303,7 +316,11 @@ Status decode_planes(const std::string& path, const ReadParams& p, detail::OpenE
   std::map<int, std::map<int, std::vector<Target>>> targets;  // part -> channel index -> plane channel
   for (const std::string& s : wanted) {
     // A depth from a position pass is decoded as the 3-vector it is, then turned into depth.
-    const int n = s == kDepth && is_position(p.depth.convention) ? 3 : semantic_channels(s);
+    // So is a Cryptomatte id plane, as its (id, coverage) pairs.
+    const bool crypto = mapping.matched[s].preset == "cryptomatte";
+    const int n = s == kDepth && is_position(p.depth.convention) ? 3
+                  : crypto                                       ? static_cast<int>(mapping.channels[s].size())
+                                                                 : semantic_channels(s);
     PlaneF& plane = gb.planes[s] = PlaneF(w, h, n, 0.0f);
     const std::vector<std::string>& chans = mapping.channels[s];
     for (size_t k = 0; k < chans.size(); ++k) {
@@ -318,6 +335,14 @@ Status decode_planes(const std::string& path, const ReadParams& p, detail::OpenE
     if (s.width == 0 || s.height == 0) continue;
     INKWELL_TRY(read_channels(path, *exr.input, part, s, chans.begin()->first, chans.rbegin()->first + 1, chans,
                               Window{ox, oy, w, h}));
+  }
+
+  for (const char* s : {kObjectId, kMaterialId}) {
+    if (!gb.has(s) || mapping.matched[s].preset != "cryptomatte") continue;
+    // The id covering most of each pixel, as labels 1, 2, ... before anything treats the plane as ids.
+    const CryptomatteLayer& layer = *find_cryptomatte(cryptos, mapping.matched[s].pass);
+    PlaneF& ids = gb.planes[s] = cryptomatte_top_ids(gb.planes[s]);
+    gb.notes.push_back(std::string(s) + ": " + describe_labels(layer, cryptomatte_ids_to_labels(ids, layer)));
   }
 
   // Coverage of the part that decides validity (depth, else normal, else color, else all parts read).

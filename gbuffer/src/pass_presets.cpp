@@ -371,12 +371,18 @@ std::vector<std::string> find_position_pass(const std::vector<std::string>& file
 std::vector<std::string> describe_mapping(const PassMapping& mapping) {
   std::vector<std::string> out;
   for (const auto& [semantic, names] : mapping.channels) {
-    std::string line = semantic + " <- " + join(names, ", ");
     auto it = mapping.matched.find(semantic);
+    const bool crypto = it != mapping.matched.end() && it->second.preset == "cryptomatte";
+    std::string line = semantic + " <- " +
+                       (crypto ? names.front() + " ... " + names.back() + " (" + std::to_string(names.size() / 2) +
+                                     " id/coverage pairs)"
+                               : join(names, ", "));
     if (it != mapping.matched.end()) {
       const PlaneMatch& m = it->second;
       if (m.preset == "override") {
         line += ": --ch " + semantic + "=" + m.pass;
+      } else if (m.preset == "cryptomatte") {
+        line += ": Cryptomatte " + m.pass + ", the id covering most of each pixel, as integer labels";
       } else {
         line += ": " + m.preset + "'s " + m.pass;
         if (!m.shared_with.empty()) {

@@ -29,6 +29,7 @@ struct TestPart {
   OIIO::TypeDesc type = OIIO::TypeDesc::FLOAT;  ///< HALF, FLOAT or UINT for all channels
   int tile = 0;                                 ///< tile size, 0 = scanline
   std::string compression = "zip";              ///< OIIO's name: "zip", "dwaa", "b44", "pxr24", ...
+  std::vector<std::pair<std::string, std::string>> attributes;  ///< string header attributes
   std::function<float(int c, int x, int y)> value = [](int c, int x, int y) {
     return static_cast<float>(c + 10 * x + 100 * y);
   };
@@ -57,6 +58,7 @@ inline std::string write_exr(const std::string& path, const std::vector<TestPart
     s.attribute("oiio:subimagename", p.name);
     s.attribute("name", p.name);
     s.attribute("compression", p.compression);
+    for (const auto& [name, value] : p.attributes) s.attribute(name, value);
     specs.push_back(s);
   }
   auto out = OIIO::ImageOutput::create("openexr");

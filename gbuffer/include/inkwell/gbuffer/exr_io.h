@@ -21,6 +21,7 @@
 
 #include <inkwell/gbuffer/camera.h>
 #include <inkwell/gbuffer/color_output.h>
+#include <inkwell/gbuffer/cryptomatte.h>
 #include <inkwell/gbuffer/depth_convention.h>
 #include <inkwell/gbuffer/gbuffer.h>
 #include <inkwell/gbuffer/pass_presets.h>
@@ -52,6 +53,7 @@ struct ExrInfo {
   int parts = 1;
   bool tiled = false;
   std::vector<ChannelInfo> channels;   ///< all parts, in file order
+  std::vector<CryptomatteLayer> cryptomattes;  ///< described in the headers (cryptomatte.h)
   std::vector<std::string> channel_names() const;
 };
 

@@ -18,7 +18,7 @@ namespace inkwell::gbuffer {
 /// How one semantic plane was found: which preset's pass name matched, and what that renderer
 /// writes under it (docs/gbuffer.md has the table, with the renderers' documentation cited).
 struct PlaneMatch {
-  std::string preset;  ///< the first preset (table order) whose name matched; "override" for --ch
+  std::string preset;  ///< the first preset (table order) whose name matched; "override" for --ch; "cryptomatte" (cryptomatte.h)
   std::string pass;    ///< the pass name as the preset lists it ("N", "VRayNormals", "Depth")
   std::vector<std::string> shared_with;  ///< later presets that list the same name ("redshift")
   /// normal: "world", "view" (+Z towards the viewer, +Y up), "view_left_handed" (RenderMan's
