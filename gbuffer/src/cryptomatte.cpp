@@ -105,7 +105,9 @@ std::vector<CryptomatteLayer> find_cryptomattes(const std::map<std::string, std:
     keys[attr.substr(12, slash - 12)][attr.substr(slash + 1)] = value;
   }
   std::vector<CryptomatteLayer> out;
-  for (const auto& [key, fields] : keys) {
+  for (const auto& entry : keys) {
+    const std::string& key = entry.first;
+    const std::map<std::string, std::string>& fields = entry.second;  // named: a lambda captures it (C++17)
     auto field = [&](const char* f) {
       auto it = fields.find(f);
       return it == fields.end() ? std::string() : it->second;
