@@ -316,6 +316,8 @@ class Report:
         t_oiio = timed(["oiiotool", exr, "--ch", ",".join(beauty), "-o", png], 5)
         ours = os.path.join(self.tmp, "ours.png")
         t_ours = timed([self.cli, "composite", exr, "--camera", cam, "-o", ours], 5)
+        # The same at oiiotool's PNG level (6): what the default zlib level 1 buys.
+        t_ours6 = timed([self.cli, "composite", exr, "--camera", cam, "-o", ours, "--png-compression", "6"], 5)
         # GLSL vs CPU: in-memory ink of the same frame by the two backends (sweep, one read).
         metrics = os.path.join(self.tmp, "backend_1080p.csv")
         # Alternating, three each; the first run of each backend is its warm-up (the GL one makes
@@ -360,8 +362,9 @@ class Report:
         self.targets = [
             ("ink pass in memory vs memory floor", "≤ 3×", "%.1f ms / %.1f ms = %.1f×" % (ink_ms, floor_ms, ink_ms / floor_ms),
              "no" if ink_ms / floor_ms > 3 else "yes"),
-            ("`inkwell composite` whole process vs oiiotool I/O floor", "≤ 1.0×",
-             "%.0f ms / %.0f ms = %.2f×" % (t_ours, t_oiio, t_ours / t_oiio), "no" if t_ours / t_oiio > 1 else "yes"),
+            ("`inkwell composite` whole process vs oiiotool I/O floor", "≤ 0.8×",
+             "%.0f ms / %.0f ms = %.2f× (PNG at zlib level 1; at oiiotool's level 6: %.0f ms = %.2f×)"
+             % (t_ours, t_oiio, t_ours / t_oiio, t_ours6, t_ours6 / t_oiio), "no" if t_ours / t_oiio > 0.8 else "yes"),
             ("GLSL ink (llvmpipe) vs CPU ink, in memory", "≤ 2×",
              "%.0f ms / %.0f ms = %.2f×" % (statistics.median(ms["gl"]), statistics.median(ms["cpu"]), gl_ratio),
              "no" if gl_ratio > 2 else "yes"),

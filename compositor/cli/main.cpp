@@ -124,6 +124,8 @@ int real_main(int argc, char** argv) {
   comp->add_option("--set", req.sets, "node.param=value (repeatable), e.g. ink.crease_deg=45");
   comp->add_option("--frames", frames, "frame list for a pattern input: 1-100, 1,5,9-12");
   comp->add_option("--bits", req.bit_depth, "8 or 16 (PNG/TIFF), 16 or 32 (EXR); default 8 / 16");
+  comp->add_option("--png-compression", req.png_compression,
+                   "PNG: zlib level 0..9; default 1, the fastest (6, OIIO's default, is ~10 % smaller and slower)");
   comp->add_option("--backend", req.backend, "ink backend of every ink_lines node: cpu (default) or gl (GLSL on an "
                                              "offscreen OpenGL context, same lines)")
       ->check(CLI::IsMember({"cpu", "gl"}));

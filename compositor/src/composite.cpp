@@ -120,6 +120,10 @@ Status composite_file(const CompositeRequest& r, Trace* trace) {
   }
   INKWELL_TRY(gbuffer::check_color_output(r.color));
   wp.color = r.color;
+  wp.png_compression = r.png_compression;
+  if (r.png_compression < 0 || r.png_compression > 9) {
+    return Status::usage_error("--png-compression " + std::to_string(r.png_compression) + ": expects 0..9 (zlib's levels)");
+  }
   if (outputs.size() > 1 && !exr) {
     return Status::usage_error("--output " + r.output_name + ": several outputs need an .exr file (one layer each), not " +
                                r.output);

@@ -3,6 +3,7 @@
 // at the target on success. A failure, or a kill mid-write, leaves whatever was
 // at the target untouched and no temporary file behind.
 #include "output_file.h"
+#include "srgb8.h"
 
 #include <inkwell/gbuffer/exr_io.h>
 
@@ -20,6 +21,7 @@
 #include <limits>
 #include <new>
 #include <set>
+#include <type_traits>
 
 namespace inkwell::gbuffer {
 
@@ -156,9 +158,6 @@ Status check_plane(const std::string& path, const std::string& what, const Plane
 
 float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }  // NaN -> 0
 
-// Exact piecewise sRGB OETF (IEC 61966-2-1), on [0, 1].
-double srgb_encode(double v) { return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055; }
-
 // Integer samples for PNG/TIFF. RGBA: straight alpha, sRGB colour, linear alpha
 // (alpha 0 -> colour 0). Grey: a coverage/mask value, written linearly (1 -> max).
 template <class T>
@@ -176,7 +175,11 @@ std::vector<T> encode_integer(const PlaneF& img) {
     const float a = px[3];
     for (int c = 0; c < 3; ++c) {
       const float straight = (a > 0.0f && std::isfinite(a)) ? px[c] / a : 0.0f;
-      out[i * 4 + c] = q(srgb_encode(clamp01(straight)));
+      if constexpr (std::is_same_v<T, std::uint8_t>) {
+        out[i * 4 + c] = detail::srgb8(clamp01(straight));  // the same values, without pow
+      } else {
+        out[i * 4 + c] = q(detail::srgb_encode(clamp01(straight)));
+      }
     }
     out[i * 4 + 3] = q(clamp01(a));
   }
@@ -233,8 +236,13 @@ Status write_image(const std::string& path, const PlaneF& image, const WritePara
     std::vector<float> fitted;
     return write_file(path, *target, spec, OIIO::TypeDesc::FLOAT, fitted_to(*type, image.data, fitted));
   }
+  if (p.png_compression < 0 || p.png_compression > 9) {
+    return Status::usage_error(path + ": PNG compression " + std::to_string(p.png_compression) +
+                               " is outside 0..9 (zlib's levels)");
+  }
   const bool u16 = *type == SampleType::U16;
   OIIO::ImageSpec spec(image.width, image.height, nch, u16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
+  if (target->format == Format::Png) spec.attribute("png:compressionLevel", p.png_compression);
   if (nch == 4) {
     spec.alpha_channel = 3;
     spec.attribute("oiio:ColorSpace", "sRGB");

@@ -91,6 +91,35 @@ TEST_F(Cli, InkOutputIsAGreyCoverageImage) {
   EXPECT_EQ(thin.partial, 0u);
 }
 
+// --png-compression trades size for time and nothing else: the same pixels at every level, a
+// level outside zlib's 0..9 refused before any work.
+TEST_F(Cli, PngCompressionLevelChangesOnlyTheSize) {
+  std::uintmax_t size[10] = {};
+  for (int level : {0, 1, 9}) {
+    const std::string out = "c" + std::to_string(level) + ".png";
+    auto r = run_cli("composite " + sample() + " -o " + out + " --png-compression " + std::to_string(level), m_dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    size[level] = fs::file_size(m_dir / out);
+  }
+  EXPECT_GT(size[0], size[1]);
+  EXPECT_GT(size[1], size[9]);
+  // Decoded, both are the default output's pixels.
+  auto pixels = [](const fs::path& p) {
+    auto in = OIIO::ImageInput::open(p.string());
+    std::vector<unsigned char> v;
+    if (!in) return v;
+    v.resize(in->spec().image_bytes());
+    in->read_image(0, 0, 0, in->spec().nchannels, OIIO::TypeDesc::UINT8, v.data());
+    return v;
+  };
+  EXPECT_EQ(pixels(m_dir / "c0.png"), pixels(m_dir / "c1.png"));
+  EXPECT_FALSE(pixels(m_dir / "c1.png").empty());
+  EXPECT_EQ(pixels(m_dir / "c9.png"), pixels(m_dir / "c1.png"));
+  auto r = run_cli("composite " + sample() + " -o bad.png --png-compression 10", m_dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--png-compression 10: expects 0..9"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(m_dir / "bad.png"));
+}
 TEST_F(Cli, AllOutputsGoToOneExrAsLayers) {
   auto r = run_cli("composite " + sample() + " -o layers.exr --output all", m_dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;

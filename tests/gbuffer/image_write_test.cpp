@@ -5,8 +5,11 @@
 #include <Imath/half.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
+#include <limits>
 
 #include "exr_fixture.h"
 
@@ -79,6 +82,43 @@ TEST(ImageWrite, Png8UnpremultipliesAndEncodesSrgb) {
     EXPECT_EQ(px[x * 4 + 3], std::lround(a * 255));
   }
   EXPECT_EQ(px[3 * 4 + 0], 0u);  // alpha 0 -> colour 0
+}
+
+// The 8-bit encode is the exact formula for every value, including the floats on either side of
+// each step of the 8-bit output (where a faster encode would round the other way) and values
+// outside [0, 1]. The steps are found here by the test's own search over float bit patterns.
+TEST(ImageWrite, Png8SrgbIsExactAtEveryStep) {
+  auto encode = [](float v) -> unsigned {
+    return unsigned(std::lround(srgb(std::clamp(std::isnan(v) ? 0.0 : double(v), 0.0, 1.0)) * 255));
+  };
+  auto bits = [](float f) { std::uint32_t b; std::memcpy(&b, &f, 4); return b; };
+  auto from = [](std::uint32_t b) { float f; std::memcpy(&f, &b, 4); return f; };
+  std::vector<float> values = {0.0f, -0.0f, -1.0f, 1.0f, 2.0f, std::nanf(""), std::numeric_limits<float>::infinity(),
+                               std::numeric_limits<float>::denorm_min(), 0.0031308f};
+  for (unsigned k = 1; k < 256; ++k) {
+    std::uint32_t lo = 0, hi = bits(1.0f);
+    while (hi - lo > 1) {
+      const std::uint32_t mid = lo + (hi - lo) / 2;
+      (encode(from(mid)) >= k ? hi : lo) = mid;
+    }
+    for (int d = -64; d <= 64; ++d) values.push_back(from(hi + d));
+  }
+  for (std::uint32_t b = 0; b <= bits(1.0f); b += 4099) values.push_back(from(b));  // every 4099th float of [0, 1]
+  const int w = 1024, h = int((values.size() + w - 1) / w);
+  PlaneF img(w, h, 4, 1.0f);  // alpha 1: colour is written as it is
+  for (size_t i = 0; i < values.size(); ++i) img.data[i * 4] = values[i];
+  ScratchDir dir;
+  const std::string f = dir.file("steps.png");
+  ASSERT_TRUE(write_image(f, img).ok());
+  int nch = 0;
+  const std::vector<unsigned> px = read_raw(f, OIIO::TypeDesc::UINT8, nch);
+  ASSERT_EQ(px.size(), img.data.size());
+  size_t wrong = 0;
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (px[i * 4] == encode(values[i])) continue;
+    if (++wrong <= 5) ADD_FAILURE() << "value " << values[i] << " (bits " << bits(values[i]) << "): " << px[i * 4] << " vs " << encode(values[i]);
+  }
+  EXPECT_EQ(wrong, 0u) << "of " << values.size();
 }
 
 TEST(ImageWrite, Png16AndTiff16RoundTrip) {

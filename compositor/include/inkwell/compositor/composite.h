@@ -25,6 +25,7 @@ struct CompositeRequest {
   std::string backend;                    ///< "cpu" | "gl": backend of every ink_lines node (empty = the graph's)
   int bit_depth = 0;                      ///< PNG/TIFF 8 or 16, EXR 16 (half) or 32 (float); 0 = default
   gbuffer::ColorOutput color;             ///< PNG/TIFF: OCIO display/view or colour space (default: sRGB)
+  int png_compression = 1;                ///< PNG: zlib level 0..9 (gbuffer::WriteParams::png_compression)
 };
 
 /// Build the graph a request describes (default or file, with inputs, camera, presets and

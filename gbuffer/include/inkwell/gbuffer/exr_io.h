@@ -118,6 +118,9 @@ struct WriteParams {
   /// PNG/TIFF RGBA: an OpenColorIO output transform instead of the sRGB encoding
   /// (color_output.h); an EXR with an active one is a Usage error (EXR stays scene-linear).
   ColorOutput color;
+  /// PNG only: zlib's compression level, 0 (none) to 9 (smallest, slowest). 1 (zlib's fastest)
+  /// by default: see docs/performance.md for its time and size against 6 (OIIO's default).
+  int png_compression = 1;
 };
 
 /// Write a 1-channel (grey) or 4-channel (RGBA, premultiplied, linear) image.
