@@ -39,6 +39,7 @@ const gbuffer::FieldTable<toon::ToonPassParams>& toon_node_fields() {
       renamed(nested_field(&P::gooch, pick_field(toon::gooch_fields(), "highlight")), "gooch_highlight",
               "gooch: add the white Phong highlight (at GoochParams' default shininess)"),
       pick_field(pass, "surface_angle"),
+      pick_field(pass, "per_vertex_light"),
   };
   return table;
 }

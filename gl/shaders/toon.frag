@@ -5,12 +5,14 @@
 // Targets 1-3 are the G-buffer pass's float32 + ids targets, computed as gbuffer.frag does.
 in vec3 v_position;  // view space, perspective-correct interpolation
 in vec3 v_normal;    // world space
-in float v_n_dot_l;
+in float v_n_dot_l;  // u_per_vertex_light only
 flat in uvec2 v_ids;
 
 uniform mat3 u_out_to_view;  // world -> view rotation
 uniform float u_near;        // near clip, scene units: depth buffer = near / z
 uniform vec3 u_light_view;   // unit, toward the light, view space
+uniform vec3 u_light_world;  // unit, toward the light, world space (the vertex stage's too)
+uniform int u_per_vertex_light;  // 1: the interpolated corner N.L; 0: N.L of this fragment's normal
 
 uniform sampler1D u_materials;  // RGBA32F, texel i = base colour of material id i
 uniform int u_material_count;   // texels in u_materials
@@ -51,7 +53,8 @@ void main() {
     nv = -nv;
     facing = -1.0;
   }
-  float n_dot_l = facing * v_n_dot_l;
+  // n is the unit interpolated normal turned toward the viewer (0 for a zero normal: N.L 0).
+  float n_dot_l = u_per_vertex_light != 0 ? facing * v_n_dot_l : dot(n, u_light_world);
   vec3 view_dir = -normalize(v_position);  // toward the eye
 
   int id = int(v_ids.y);

@@ -111,6 +111,7 @@ void set_uniforms(const GlApi& gl, GLuint program, const detail::ToonPassCache& 
   gl.Uniform1i(loc("u_gooch_highlight"), p.gooch.highlight ? 1 : 0);
   gl.Uniform1f(loc("u_shininess"), p.gooch.shininess);
   gl.Uniform1f(loc("u_surface_angle"), p.surface_angle);
+  gl.Uniform1i(loc("u_per_vertex_light"), p.per_vertex_light ? 1 : 0);
   rgb("u_silhouette", p.silhouette_color);
   detail::bind_textures(gl, {{GL_TEXTURE_1D, cache.ramp}, {GL_TEXTURE_1D, cache.materials}});
 }

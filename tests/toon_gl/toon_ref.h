@@ -17,7 +17,8 @@ namespace inkwell::test {
 struct ToonRef {
   bool hit = false;
   double margin = 1;      ///< smallest barycentric (distance to an edge, relative)
-  double n_dot_l = 0;     ///< interpolated corner N.L, times the facing sign
+  double n_dot_l = 0;     ///< interpolated corner N.L, times the facing sign (per_vertex_light)
+  double n_dot_l_fragment = 0;  ///< unit interpolated normal, turned toward the viewer, . L (the default)
   double n_dot_h = 0;     ///< unit interpolated normal (turned) . H, H = unit(L + V)
   double v_dot_n = 0;     ///< V . unit interpolated normal (turned), >= 0
   double facing_dot = 0;  ///< dot(view normal, view ray) before the flip (|.| small: ambiguous)
@@ -71,6 +72,7 @@ inline ToonRef toon_ray_cast(const scene::Scene& s, const gbuffer::Camera& cam, 
     best.hit = true;
     best.margin = std::min({hit.b[0], hit.b[1], hit.b[2]});
     best.n_dot_l = sign * ndl;
+    best.n_dot_l_fragment = sign * dot(n, light);
     best.n_dot_h = dot(nv, hv);
     best.v_dot_n = dot(v, nv);
     best.material = m.material_id.empty() ? 1 : m.material_id[t];

@@ -23,6 +23,8 @@ const gbuffer::FieldTable<ToonPassParams>& toon_pass_fields() {
                    "cel (N.L bands) or gooch (warm-to-cool ramp)"),
       number_field("surface_angle", &P::surface_angle, closed_open(0, 1), "",
                    "|V.N| below this is painted as silhouette (0 = off)"),
+      bool_field("per_vertex_light", &P::per_vertex_light,
+                 "N.L per vertex, interpolated (band edges follow the triangles) instead of per fragment"),
       color_field("silhouette_color", &P::silhouette_color, kColorRange, "surface_angle silhouettes, scene-linear RGB"),
       color_field("default_base_color", &P::default_base_color, kColorRange,
                   "k_d of material ids the scene does not list"),

@@ -9,14 +9,15 @@
 //    conventions (gbuffer_pass.h): planar depth from the interpolated view z, unit normals
 //    turned toward the viewer, object_id / material_id, valid; so render_toon's planes equal
 //    render_gbuffer's for the same scene and camera (tested).
-// Lighting: one directional light, N.L from the CORNER normals computed per vertex and
-// interpolated (Gouraud-style N.L: a band edge follows the mesh's interpolation, as in a
-// real-time cel shader); the band (cel) or the ramp lookup (Gooch) is decided per fragment.
-// The facing flip is applied per fragment, to the interpolated N.L: flipping is a sign, and a
-// sign commutes with interpolation, so this equals interpolating the N.L of normals turned
-// toward the viewer, except on triangles whose corners face different ways (silhouette
-// triangles), where a per-vertex flip would mix the two sides and disagree with the
-// G-buffer's normal. The Gooch highlight N.H uses the per-fragment normal and view vector.
+// Lighting: one directional light. By default N.L is computed per fragment from the
+// interpolated normal, renormalised and turned toward the viewer (the G-buffer's normal), so a
+// band edge is the light's iso-line of the smooth normal field. With per_vertex_light, N.L of
+// the CORNER normals is computed per vertex and interpolated (Gouraud-style, the lecture's
+// real-time cel shader: band edges follow the mesh's triangles); the facing flip is then applied
+// per fragment to the interpolated N.L (a sign commutes with interpolation, and a per-vertex
+// flip would mix the two sides of a silhouette triangle). Either way the band (cel) or the ramp
+// lookup (Gooch) is decided per fragment, and the Gooch highlight N.H uses the per-fragment
+// normal and view vector.
 // Invariants: no NaN/Inf in any output (zero normals give N.L = 0 and no highlight); the size
 // must fit ctx.max_size(). Programs, targets and the lookup textures stay on the context.
 #pragma once

@@ -29,6 +29,11 @@ struct ToonPassParams {
   // Silhouette by surface angle (lecture class 1). Marks the rim of curved surfaces, and also
   // whole flat faces seen at a grazing angle (the method's known flaw); width varies with curvature.
   float surface_angle = 0;
+  // Where N.L is computed. false (default): per fragment, from the interpolated and renormalised
+  // normal, so a band edge follows the light's iso-line across the mesh. true: per vertex and
+  // interpolated (the lecture's Gouraud-style cel), so band edges follow the triangles and look
+  // ragged on a coarse mesh; docs/toon.md has the measured difference.
+  bool per_vertex_light = false;
   std::array<float, 3> silhouette_color{0.f, 0.f, 0.f};
   std::array<float, 3> default_base_color{0.8f, 0.8f, 0.8f};
   float background_depth = 1e10f;
