@@ -3,7 +3,8 @@
 // of 128 shells with fins. Per row: image error of the colour composited over white (RMSE and
 // SSIM of luminance, 11x11 Gaussian window, sigma 1.5, over the reference's bounding box),
 // coverage error (mean |alpha - alpha_ref| over pixels either covers), and time (median of 3
-// after a warm-up; draws only, then with texture generation). RMSE_same: against 128 shells
+// after a warm-up; draws only, then the whole call, whose textures the warm-up made: reused, as in
+// every frame of a sequence after the first; the texture time of the warm-up is its own column). RMSE_same: against 128 shells
 // with the row's own fins setting (how far the shell count alone is from converged). In the same run: the fill-rate
 // floor (blend_fill_floor: shells full-screen blended layers of a constant colour) and the
 // ratio of the shell loop's draw time to it. --csv FILE also writes the rows for the plot
@@ -100,11 +101,11 @@ int main(int argc, char** argv) {
   const scene::Scene& s = sample.scene;
   gl::Context& ctx = *sample.ctx;
   FILE* csv = csv_path ? std::fopen(csv_path, "w") : nullptr;
-  if (csv) std::fprintf(csv, "width,height,shells,fins,rmse,ssim,coverage_error,rmse_same_fins,draw_ms,total_ms,floor_ms\n");
+  if (csv) std::fprintf(csv, "width,height,shells,fins,rmse,ssim,coverage_error,rmse_same_fins,draw_ms,total_ms,floor_ms,textures_ms\n");
   std::printf("renderer: %s | %s; scene %s (%zu triangles); reference: 128 shells + fins\n",
               ctx.renderer().c_str(), ctx.version().c_str(), sample.file.c_str(), s.triangle_count());
-  std::printf("%-10s %6s %4s %8s %7s %9s %10s %9s %9s %9s %8s\n", "size", "shells", "fins", "RMSE", "SSIM",
-              "cov_err", "RMSE_same", "draw_ms", "total_ms", "floor_ms", "draw/fl");
+  std::printf("%-10s %6s %4s %8s %7s %9s %10s %9s %9s %9s %8s %8s\n", "size", "shells", "fins", "RMSE", "SSIM",
+              "cov_err", "RMSE_same", "draw_ms", "total_ms", "floor_ms", "draw/fl", "tex_ms");
   const int sizes[2][2] = {{960, 540}, {1920, 1080}};
   for (const auto& wh : sizes) {
     const gbuffer::Camera cam = gbuffer::resized(*s.camera, wh[0], wh[1]);
@@ -131,23 +132,27 @@ int main(int argc, char** argv) {
         p.fins = fins;
         gl::FurResult r;
         std::vector<double> draw, total;
+        double textures_ms = 0;  // the warm-up's: the row before had other shells or fins
         for (int k = 0; k < 4; ++k) {
           gl::FurTimings t;
           const auto t0 = inkwell::bench::Clock::now();
           if (!gl::render_fur(ctx, s, cam, p, r, &t).ok()) return 1;
           const double all = inkwell::bench::ms_since(t0);
-          if (k == 0) continue;
+          if (k == 0) {
+            textures_ms = t.textures_ms;
+            continue;
+          }
           draw.push_back(t.draw_ms);
           total.push_back(all);
         }
         const Errors e = compare(r.color, ref.color);
         const Errors same = compare(r.color, fins ? ref.color : ref_no_fins.color);
-        std::printf("%4dx%-5d %6d %4s %8.4f %7.4f %9.4f %10.4f %9.1f %9.1f %9.1f %8.1f\n", wh[0], wh[1], shells,
-                    fins ? "on" : "off", e.rmse, e.ssim, e.coverage, same.rmse, median(draw), median(total),
-                    floor_ms, median(draw) / floor_ms);
+        std::printf("%4dx%-5d %6d %4s %8.4f %7.4f %9.4f %10.4f %9.1f %9.1f %9.1f %8.1f %8.1f\n", wh[0], wh[1],
+                    shells, fins ? "on" : "off", e.rmse, e.ssim, e.coverage, same.rmse, median(draw), median(total),
+                    floor_ms, median(draw) / floor_ms, textures_ms);
         if (csv) {
-          std::fprintf(csv, "%d,%d,%d,%d,%.6f,%.6f,%.6f,%.6f,%.3f,%.3f,%.3f\n", wh[0], wh[1], shells, fins ? 1 : 0,
-                       e.rmse, e.ssim, e.coverage, same.rmse, median(draw), median(total), floor_ms);
+          std::fprintf(csv, "%d,%d,%d,%d,%.6f,%.6f,%.6f,%.6f,%.3f,%.3f,%.3f,%.3f\n", wh[0], wh[1], shells, fins ? 1 : 0,
+                       e.rmse, e.ssim, e.coverage, same.rmse, median(draw), median(total), floor_ms, textures_ms);
         }
       }
     }

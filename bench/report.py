@@ -232,7 +232,7 @@ class Report:
         run(["/usr/bin/python3", os.path.join(ROOT, "bench", "plot_fur.py"), csv_path, plot])
         table = [("%sx%s" % (r["width"], r["height"]), r["shells"], "on" if r["fins"] == "1" else "off",
                   "%.4f" % float(r["rmse"]), "%.4f" % float(r["ssim"]), "%.4f" % float(r["coverage_error"]),
-                  "%.1f" % float(r["total_ms"]), "%.1f" % float(r["floor_ms"]),
+                  "%.1f" % float(r["total_ms"]), "%.1f" % float(r["textures_ms"]), "%.1f" % float(r["floor_ms"]),
                   "%.1f" % (float(r["draw_ms"]) / float(r["floor_ms"]))) for r in rows]
         for r in rows:
             if r["width"] == "960":
@@ -242,9 +242,11 @@ class Report:
         self.fur_rows = rows
         self.section("Fur: shells and fins",
                      "The sample bunny, against 128 shells with fins. Error of the colour over white; time "
-                     "of the whole call; floor = one full-screen blended layer per shell, same run.")
-        self.md.append(md_table(["size", "shells", "fins", "RMSE", "SSIM", "coverage error", "total ms", "floor ms",
-                                 "draws / floor"], table))
+                     "of the whole call with the shell and fin textures reused (every frame of a sequence "
+                     "after the first), and the time the first call spends making and uploading them; "
+                     "floor = one full-screen blended layer per shell, same run.")
+        self.md.append(md_table(["size", "shells", "fins", "RMSE", "SSIM", "coverage error", "total ms",
+                                 "first call's textures ms", "floor ms", "draws / floor"], table))
         self.md.append("\n![fur error against time](fur_error_time.png)\n")
         return fins
 

@@ -40,6 +40,7 @@ const gbuffer::FieldTable<fur::FurPassParams>& fur_node_fields() {
   static const FieldTable<P> table = {
       pick_field(pass, "shells"),
       pick_field(pass, "fins"),
+      pick_field(pass, "cull_fins"),
       pick_field(pass, "length"),
       pick_field(pass, "texture_scale"),
       nested_field(&P::strands, pick_field(strand, "seed")),

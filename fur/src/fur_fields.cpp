@@ -42,6 +42,7 @@ const gbuffer::FieldTable<FurPassParams>& fur_pass_fields() {
   static const FieldTable<P> table = {
       number_field("shells", &P::shells, closed(1, 512), "", "shell count (cost ~ shells x fur area)"),
       bool_field("fins", &P::fins, "draw the fins (hair seen side-on at the silhouette)"),
+      bool_field("cull_fins", &P::cull_fins, "draw only the fins near the silhouette (false: every edge's fin)"),
       number_field("length", &P::length, open_closed(0, 1e6), "scene units", "fur length"),
       number_field("texture_scale", &P::texture_scale, open_closed(0, 1e6), "", "shell texture tiles per scene unit"),
       number_field("fin_texture_height", &P::fin_texture_height, closed(2, 4096), "texels", "fin texture rows"),

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <chrono>
 #include <climits>
+#include <filesystem>
 #include <cmath>
 #include <cstddef>
 #include <new>
@@ -62,6 +63,28 @@ Status make_textures(const FurPassParams& p, Textures& t) {
   }
   if (p.fins) INKWELL_TRY(fur::fin_texture(strands, p.fin_texture_height, t.fin));
   return {};
+}
+
+// Everything the textures depend on; shell image files by path, size and modification time (a
+// file rewritten between two calls is read again). Bits, not text, for the floats.
+std::string texture_key(const FurPassParams& p) {
+  std::string key;
+  auto add = [&key](const void* v, size_t n) { key.append(static_cast<const char*>(v), n); };
+  const fur::StrandParams& s = p.strands;
+  add(&s.seed, sizeof s.seed);
+  add(&s.texture_size, sizeof s.texture_size);
+  for (float v : {s.density, s.thickness_texels, s.length_variation, s.color_variation, p.skin_tint}) add(&v, sizeof v);
+  for (int v : {p.shells, p.fins ? 1 : 0, p.fin_texture_height}) add(&v, sizeof v);
+  for (const std::string& f : p.shell_images) {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(f, ec);
+    const auto time = std::filesystem::last_write_time(f, ec).time_since_epoch().count();
+    key += f;
+    key.push_back('\0');
+    add(&size, sizeof size);
+    add(&time, sizeof time);
+  }
+  return key;
 }
 
 struct Programs {
@@ -228,13 +251,22 @@ Status render_fur(Context& ctx, const scene::Scene& scene, const gbuffer::Camera
   FurTimings t;
   try {
     auto t0 = Clock::now();
+    detail::FurPassCache& cache = ctx.cache().fur;
+    const std::string key = texture_key(p);
+    const bool cached = cache.shells != 0 && cache.texture_key == key;  // on the GPU already
     Textures tex;
-    INKWELL_TRY(make_textures(p, tex).with_context(kName));
-    const int shells = static_cast<int>(tex.shells.size()) - 1;
+    if (cached) {
+      tex.notes = cache.texture_notes;
+      tex.notes.push_back(std::string(kName) + ": shell and fin textures reused (same strands, shells and fins as the last call)");
+    } else {
+      INKWELL_TRY(make_textures(p, tex).with_context(kName));
+    }
+    const int shells = cached ? cache.texture_levels - 1 : static_cast<int>(tex.shells.size()) - 1;
     const double tex_ms = ms_since(t0);
     t0 = Clock::now();
     detail::FurGeometry g;
-    INKWELL_TRY(detail::build_fur_geometry(scene, camera, p.fins, p.texture_scale, g).with_context(kName));
+    const detail::FinCull fins{p.fins, p.cull_fins, p.length};
+    INKWELL_TRY(detail::build_fur_geometry(scene, camera, fins, p.texture_scale, g).with_context(kName));
     if (g.base.size() > static_cast<size_t>(INT_MAX) || g.fins.size() > static_cast<size_t>(INT_MAX))
       return Status::input_error(std::string(kName) + ": " + std::to_string(g.base.size() / 3) + " triangles exceed one draw");
     std::string light_note;
@@ -253,11 +285,16 @@ Status render_fur(Context& ctx, const scene::Scene& scene, const gbuffer::Camera
 
     INKWELL_TRY(ctx.make_current());
     detail::MeshPass pass(ctx, kName);
-    detail::FurPassCache& cache = ctx.cache().fur;
     Programs programs;
     INKWELL_TRY(setup(pass, cache, p.gbuffer, programs));
     t0 = Clock::now();
-    INKWELL_TRY(upload_textures(pass, cache, tex));
+    if (!cached) {
+      cache.texture_key.clear();  // until the upload has succeeded
+      INKWELL_TRY(upload_textures(pass, cache, tex));
+      cache.texture_key = key;
+      cache.texture_levels = static_cast<int>(tex.shells.size());
+      cache.texture_notes = tex.notes;
+    }
     t.textures_ms = tex_ms + ms_since(t0);
     t0 = Clock::now();
     INKWELL_TRY(pass.upload({{cache.base_vbo, g.base.data(), g.base.size() * sizeof(g.base[0])},
@@ -301,9 +338,12 @@ Status render_fur(Context& ctx, const scene::Scene& scene, const gbuffer::Camera
     res.notes = std::move(tex.notes);
     for (auto& n : g.notes) res.notes.push_back(std::move(n));
     res.notes.push_back(std::string(kName) + ": " + std::to_string(shells) + " shells, " +
-                        (p.fins ? std::to_string(g.fin_edges) + " fins" : std::string("fins off")) + ", length " +
+                        (p.fins ? std::to_string(g.fin_edges) + " fins" +
+                                      (p.cull_fins ? " (" + std::to_string(g.culled_fins) + " edges seen face-on: no fin)" : "")
+                                : std::string("fins off")) +
+                        ", length " +
                         std::to_string(p.length) + "; " + light_note);
-    if (p.fins && g.fin_edges == 0) res.notes.push_back(std::string(kName) + ": the scene has no edges: no fins");
+    if (p.fins && g.fin_edges + g.culled_fins == 0) res.notes.push_back(std::string(kName) + ": the scene has no edges: no fins");
     if (p.gbuffer) res.gbuffer.notes = res.notes;
     t.triangles = g.base.size() / 3;
     out = std::move(res);

@@ -39,7 +39,24 @@ FurVertex vertex(const Vec3& p, const Vec3& n, double u, double v, std::uint32_t
   return fv;
 }
 
-Status flatten(const scene::MeshInstance& inst, size_t index, const gbuffer::Camera& cam, bool fins,
+// FinCull: the fin from p0, p1 along n0, n1 (view space) is seen face-on at every corner.
+bool face_on(const Vec3& p0, const Vec3& p1, const Vec3& n0, const Vec3& n1, double length) {
+  constexpr double kFaceOnCos = 0.9;  // 25.8 deg; the fade starts at cos 30 deg = 0.866
+  if (dot(n0, n0) == 0 || dot(n1, n1) == 0) return false;
+  const Vec3 corners[4][2] = {{p0, n0}, {p1, n1}, {add(p0, scale(n0, length)), n0}, {add(p1, scale(n1, length)), n1}};
+  int sign = 0;
+  for (const auto& c : corners) {
+    const Vec3 v = unit_or_zero(scale(c[0], -1.0));  // toward the eye
+    const double cosine = dot(v, c[1]);
+    if (std::abs(cosine) < kFaceOnCos) return false;
+    const int s = cosine > 0 ? 1 : -1;
+    if (sign != 0 && s != sign) return false;
+    sign = s;
+  }
+  return true;
+}
+
+Status flatten(const scene::MeshInstance& inst, size_t index, const gbuffer::Camera& cam, const FinCull& fins,
                double scale, FurGeometry& out) {
   const scene::TriangleMesh& mesh = inst.mesh;
   ViewMesh vm;
@@ -64,7 +81,7 @@ Status flatten(const scene::MeshInstance& inst, size_t index, const gbuffer::Cam
       out.min_depth = std::min(out.min_depth, -vm.view[tri[k]][2]);
     }
   }
-  if (!fins || nt == 0) return {};
+  if (!fins.fins || nt == 0) return {};
   toon::MeshEdges me;
   INKWELL_TRY(toon::classify_edges(mesh, me).with_context(vm.where));
   // Mean normal per welded vertex of the census: every face at a vertex has two edges there,
@@ -83,6 +100,10 @@ Status flatten(const scene::MeshInstance& inst, size_t index, const gbuffer::Cam
     const Vec3 p1 = transform_point(vm.model_view, &me.positions[e.v1 * 3]);
     if (!usable(p0) || !usable(p1)) continue;
     const Vec3 n0 = unit_or_zero(mean[e.v0]), n1 = unit_or_zero(mean[e.v1]);
+    if (fins.cull && face_on(p0, p1, n0, n1, fins.length)) {
+      ++out.culled_fins;
+      continue;
+    }
     const Vec3 w0 = transform_point(inst.model, &me.positions[e.v0 * 3]);
     const Vec3 w1 = transform_point(inst.model, &me.positions[e.v1 * 3]);
     const double u1 = std::sqrt(dot(sub(w1, w0), sub(w1, w0))) * scale;
@@ -98,7 +119,7 @@ Status flatten(const scene::MeshInstance& inst, size_t index, const gbuffer::Cam
 
 }  // namespace
 
-Status build_fur_geometry(const scene::Scene& s, const gbuffer::Camera& cam, bool fins, double texture_scale,
+Status build_fur_geometry(const scene::Scene& s, const gbuffer::Camera& cam, const FinCull& fins, double texture_scale,
                           FurGeometry& out) {
   out = FurGeometry{};
   INKWELL_TRY(scene::check_scene_size(s, "scene"));

@@ -6,6 +6,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 namespace inkwell::gl::detail {
 
@@ -60,6 +61,12 @@ struct SilhouettePassCache {
 struct FurPassCache {
   GLuint base_vao = 0, base_vbo = 0, fin_vao = 0, fin_vbo = 0;
   GLuint shells = 0, fin_texture = 0;
+  /// What `shells` and `fin_texture` hold (fur_pass.cpp: texture_key), "" for nothing yet: a
+  /// call with the same key (a frame sequence, a sweep of other knobs) reuses them instead of
+  /// making and uploading the textures again. With them, their level count and notes.
+  std::string texture_key;
+  int texture_levels = 0;
+  std::vector<std::string> texture_notes;
   MeshTargets color, gbuffer;
 };
 

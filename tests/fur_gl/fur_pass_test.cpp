@@ -188,3 +188,70 @@ TEST(FurPass, BadParamsNameTheField) {
   p.strands.density = 0;
   EXPECT_NE(gl::validate(p).message().find("density"), std::string::npos) << gl::validate(p).message();
 }
+
+// The textures of a call with the same strands, shells and fins are the ones already on the
+// GPU: not made or uploaded again, the same pixels; another seed makes new ones, and going
+// back makes the first again. Printed: the texture time of a fresh and of a reused call.
+TEST(FurPass, SameTexturesAreReusedAndOthersRemade) {
+  gl::Context* ctx = test_context();
+  ASSERT_NE(ctx, nullptr);
+  const scene::Scene s = sphere();
+  const gbuffer::Camera cam = camera();
+  auto run = [&](std::uint64_t seed, gl::FurTimings& t) {
+    gl::FurPassParams p = params(16, true);
+    p.strands.texture_size = 256;
+    p.strands.seed = seed;
+    gl::FurResult r;
+    const inkwell::Status st = gl::render_fur(*ctx, s, cam, p, r, &t);
+    EXPECT_TRUE(st.ok()) << st.message();
+    return r;
+  };
+  auto reused = [](const gl::FurResult& r) {
+    for (const std::string& n : r.notes)
+      if (n.find("textures reused") != std::string::npos) return true;
+    return false;
+  };
+  gl::FurTimings fresh, again, other, back;
+  const gl::FurResult a = run(7, fresh);  // seed 7 has not been drawn on this context before
+  const gl::FurResult a2 = run(7, again);
+  const gl::FurResult b = run(8, other);
+  const gl::FurResult a3 = run(7, back);
+  std::printf("fur textures: %.1f ms made, %.2f ms reused (256^2, 16 shells + fins)\n", fresh.textures_ms,
+              again.textures_ms);
+  EXPECT_FALSE(reused(a));
+  EXPECT_TRUE(reused(a2));
+  EXPECT_FALSE(reused(b));
+  EXPECT_FALSE(reused(a3));
+  EXPECT_EQ(a2.color.data, a.color.data);
+  EXPECT_NE(b.color.data, a.color.data);
+  EXPECT_EQ(a3.color.data, a.color.data);
+  EXPECT_LT(again.textures_ms, fresh.textures_ms);
+}
+
+// Fins only near the silhouette: the edges seen face-on get none, and the image is the one with
+// every edge's fin (a fin there has zero alpha everywhere). Printed: fins drawn and the largest
+// difference, colour and G-buffer.
+TEST(FurPass, FinsSeenFaceOnAreLeftOutWithoutChangingThePicture) {
+  const scene::Scene s = sphere();
+  const gbuffer::Camera cam = camera();
+  gl::FurPassParams p = params(16, true);
+  p.cull_fins = false;
+  const gl::FurResult all = fur(s, cam, p);
+  p.cull_fins = true;
+  const gl::FurResult near = fur(s, cam, p);
+  ASSERT_EQ(all.color.data.size(), near.color.data.size());
+  double color_diff = 0, depth_diff = 0;
+  for (size_t i = 0; i < all.color.data.size(); ++i)
+    color_diff = std::max(color_diff, double(std::abs(all.color.data[i] - near.color.data[i])));
+  const auto& da = all.gbuffer.planes.at("depth").data;
+  const auto& dn = near.gbuffer.planes.at("depth").data;
+  for (size_t i = 0; i < da.size(); ++i) depth_diff = std::max(depth_diff, double(std::abs(da[i] - dn[i])));
+  std::printf("fins: %zu of %zu edges near the silhouette; max |colour difference| %.3g, max |depth difference| %.3g\n",
+              near.fin_edges, all.fin_edges, color_diff, depth_diff);
+  // The fade is zero only within 30 deg of face-on: on a sphere, two caps of about a tenth of its
+  // surface (front and back) lose their fins.
+  EXPECT_LT(near.fin_edges, all.fin_edges);
+  EXPECT_GT(near.fin_edges, all.fin_edges / 2);
+  EXPECT_EQ(color_diff, 0.0);
+  EXPECT_EQ(depth_diff, 0.0);
+}

@@ -20,6 +20,10 @@ namespace inkwell::fur {
 struct FurPassParams {
   int shells = 16;  // Cost ~ shells x fur area (fill rate)
   bool fins = true;
+  // Draw only the fins whose fade can be above zero somewhere on them (the surface within 26 deg
+  // of edge-on at a corner, or turning across it); false draws every edge's fin. docs/fur.md has
+  // the measured time and the difference (none).
+  bool cull_fins = true;
   float length = 0.05f;
   float texture_scale = 2.f;
   StrandParams strands;                   // the procedural texture (ignored when shell_images is set)

@@ -55,7 +55,7 @@ struct FurResult {
   PlaneF coverage;                   ///< 1 channel: colour's alpha
   gbuffer::GBuffer gbuffer;          ///< when FurPassParams::gbuffer (else empty planes)
   std::vector<FurDrawRecord> draws;  ///< in order
-  size_t fin_edges = 0;              ///< edges that got a fin
+  size_t fin_edges = 0;              ///< edges that got a fin (cull_fins: those near the silhouette)
   std::vector<std::string> notes;
 };
 
