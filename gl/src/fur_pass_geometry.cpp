@@ -1,7 +1,8 @@
 // build_fur_geometry (fur_pass_internal.h). Normals are the welded area-weighted means of the
 // view-space face normals (view_mesh.h), for the shells and the fins alike, so a fin leaves
-// the skin exactly where the shells do. Texture coordinates: the world position projected
-// along the face's dominant world axis (meshes carry no UVs).
+// the skin exactly where the shells do. Texture coordinates: the object-space position
+// projected along the face's dominant object axis (meshes carry no UVs), so they move with the
+// object.
 #include "fur_pass_internal.h"
 #include "view_mesh.h"
 
@@ -56,8 +57,19 @@ bool face_on(const Vec3& p0, const Vec3& p1, const Vec3& n0, const Vec3& n1, dou
   return true;
 }
 
+// The model's size factor: the cube root of its 3x3 determinant (the scale of a similarity), 1
+// when it is degenerate. Object coordinates times it are in scene units at the object's size, so
+// texture_scale keeps meaning tiles per scene unit while the coordinates move with the object.
+double size_factor(const scene::Mat4& m) {
+  const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                     m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  const double s = std::cbrt(std::abs(det));
+  return std::isfinite(s) && s > 0 ? s : 1.0;
+}
+
 Status flatten(const scene::MeshInstance& inst, size_t index, const gbuffer::Camera& cam, const FinCull& fins,
-               double scale, FurGeometry& out) {
+               double texture_scale, FurGeometry& out) {
+  const double scale = texture_scale * size_factor(inst.model);  // tiles per object unit
   const scene::TriangleMesh& mesh = inst.mesh;
   ViewMesh vm;
   INKWELL_TRY(make_view_mesh(inst, index, cam, vm));
@@ -71,12 +83,16 @@ Status flatten(const scene::MeshInstance& inst, size_t index, const gbuffer::Cam
       ++out.dropped_triangles;
       continue;
     }
-    Vec3 world[3];
-    for (int k = 0; k < 3; ++k) world[k] = transform_point(inst.model, &mesh.positions[tri[k] * 3]);
-    int a = 0, b = 1;
-    planar_axes(cross(sub(world[1], world[0]), sub(world[2], world[0])), a, b);
+    // Object space, so that the fur moves with the object (fixed to its surface).
+    Vec3 object[3];
     for (int k = 0; k < 3; ++k) {
-      out.base.push_back(vertex(vm.view[tri[k]], normal[slot[tri[k]]], world[k][a] * scale, world[k][b] * scale,
+      const float* q = &mesh.positions[tri[k] * 3];
+      object[k] = {q[0], q[1], q[2]};
+    }
+    int a = 0, b = 1;
+    planar_axes(cross(sub(object[1], object[0]), sub(object[2], object[0])), a, b);
+    for (int k = 0; k < 3; ++k) {
+      out.base.push_back(vertex(vm.view[tri[k]], normal[slot[tri[k]]], object[k][a] * scale, object[k][b] * scale,
                                 id_of(mesh.object_id, t), id_of(mesh.material_id, t)));
       out.min_depth = std::min(out.min_depth, -vm.view[tri[k]][2]);
     }
@@ -104,9 +120,9 @@ Status flatten(const scene::MeshInstance& inst, size_t index, const gbuffer::Cam
       ++out.culled_fins;
       continue;
     }
-    const Vec3 w0 = transform_point(inst.model, &me.positions[e.v0 * 3]);
-    const Vec3 w1 = transform_point(inst.model, &me.positions[e.v1 * 3]);
-    const double u1 = std::sqrt(dot(sub(w1, w0), sub(w1, w0))) * scale;
+    const float *q0 = &me.positions[e.v0 * 3], *q1 = &me.positions[e.v1 * 3];
+    const Vec3 o0{q0[0], q0[1], q0[2]}, o1{q1[0], q1[1], q1[2]};
+    const double u1 = std::sqrt(dot(sub(o1, o0), sub(o1, o0))) * scale;  // object units, as the shells
     const size_t f = static_cast<size_t>(e.face0);
     const std::uint32_t obj = id_of(mesh.object_id, f), mat = id_of(mesh.material_id, f);
     const FurVertex a = vertex(p0, n0, 0, 0, obj, mat), b = vertex(p1, n1, u1, 0, obj, mat);

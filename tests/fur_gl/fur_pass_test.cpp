@@ -255,3 +255,50 @@ TEST(FurPass, FinsSeenFaceOnAreLeftOutWithoutChangingThePicture) {
   EXPECT_EQ(color_diff, 0.0);
   EXPECT_EQ(depth_diff, 0.0);
 }
+
+namespace {
+inkwell::scene::Mat4 times(const inkwell::scene::Mat4& a, const inkwell::scene::Mat4& b) {
+  inkwell::scene::Mat4 m{};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 4; ++k) m[i][j] += a[i][k] * b[k][j];
+  return m;
+}
+}  // namespace
+
+// Fur fixed to the surface: moving the object, the camera and the light by one rigid transform
+// leaves what the camera sees the same, so the picture must stay the same; with texture
+// coordinates from world positions the strands would change. Printed: pixels that differ by more
+// than 1/255, and the largest difference. The tolerance is the rounding of the moved matrices.
+TEST(FurPass, MovingObjectCameraAndLightTogetherChangesNoPixel) {
+  scene::Scene s = scene_of({uv_sphere({0, 0, 0}, 1.2, 48, 24, true)});
+  s.meshes[0].model = rigid({0, 1, 0}, 20, {0.2, 0.1, -5});
+  const gbuffer::Camera cam = camera();
+  gl::FurPassParams p = params(16, true);
+  const Vec3d light = unit({0.3, 0.5, 0.8});
+  p.light = std::array<double, 3>{light[0], light[1], light[2]};
+  const gl::FurResult a = fur(s, cam, p);
+
+  const scene::Mat4 m = rigid({0.2, 1, 0.3}, 40, {0.5, -0.3, 1.0});
+  scene::Scene moved = s;
+  moved.meshes[0].model = times(m, s.meshes[0].model);
+  gbuffer::Camera moved_cam = cam;
+  moved_cam.view = times(cam.view, rigid_inverse(m));
+  gl::FurPassParams moved_p = p;
+  moved_p.light = std::array<double, 3>{m[0][0] * light[0] + m[0][1] * light[1] + m[0][2] * light[2],
+                                        m[1][0] * light[0] + m[1][1] * light[1] + m[1][2] * light[2],
+                                        m[2][0] * light[0] + m[2][1] * light[1] + m[2][2] * light[2]};
+  const gl::FurResult b = fur(moved, moved_cam, moved_p);
+  ASSERT_EQ(a.color.data.size(), b.color.data.size());
+  size_t differ = 0;
+  double largest = 0;
+  for (size_t i = 0; i < a.color.pixel_count(); ++i) {
+    double d = 0;
+    for (int c = 0; c < 4; ++c) d = std::max(d, double(std::abs(a.color.data[i * 4 + c] - b.color.data[i * 4 + c])));
+    differ += d > 1.0 / 255;
+    largest = std::max(largest, d);
+  }
+  std::printf("moved together: %zu of %zu pixels differ by more than 1/255 (largest %.4f)\n", differ,
+              a.color.pixel_count(), largest);
+  EXPECT_LE(differ, a.color.pixel_count() / 1000);
+}

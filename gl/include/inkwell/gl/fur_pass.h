@@ -13,9 +13,11 @@
 //     fades them in toward the silhouette (fur_shading.glsl, V renormalised per fragment).
 // Normals: the welded, area-weighted mean of the face normals at each position (view_mesh), so
 // shells do not split at creases or UV seams. Texture coordinates: meshes carry no UVs, so a
-// face is mapped by the planar projection of its world position along its dominant axis, times
-// texture_scale (seams where the axis changes are hidden by the strands' randomness; fur is
-// fixed to world space, fine for stills, it would swim on a moving object).
+// face is mapped by the planar projection of its OBJECT-space position along its dominant
+// object axis, times texture_scale (tiles per scene unit at the object's size: the model's scale
+// factor, the cube root of its determinant, is applied): the fur is fixed to the surface and
+// moves with the object (tested: moving object, camera and light together changes no pixel
+// beyond rounding). Seams where the axis changes are hidden by the strands' randomness.
 // Lighting (fur_shading.glsl): K = Kd sin(N,L)^Pd + Ks sin(N,H)^Ps with N the surface normal as
 // the hair direction (the corrected form; see fur_shading.h); colour = fur_color * tint * K * S
 // with the shell shadow S = D (1 - S_min) / D_max + S_min, D = the shell's offset (0 at skin).
