@@ -9,6 +9,37 @@
 
 namespace inkwell::compositor {
 
+namespace {
+
+// What each Cryptomatte holds, by name (the manifest is the only place the names are), and which
+// plane reads it.
+void describe_cryptomattes(const std::vector<gbuffer::CryptomatteLayer>& layers, const gbuffer::PassMapping& mapping,
+                           std::ostream& os) {
+  if (layers.empty()) return;
+  os << "cryptomatte (" << layers.size() << "):\n";
+  for (const gbuffer::CryptomatteLayer& c : layers) {
+    const std::string kind = gbuffer::cryptomatte_kind(c.name);
+    os << "  " << c.name << " (" << (kind.empty() ? "kind not known from the name" : kind) << "; " << c.ranks()
+       << " ranks";
+    for (const auto& [sem, m] : mapping.matched) {
+      if (m.preset == "cryptomatte" && m.pass == c.name) os << "; read as " << sem;
+    }
+    os << "): ";
+    if (c.manifest.empty()) {
+      os << (c.manifest_source.empty() ? "no manifest" : "empty manifest");
+    } else {
+      os << c.manifest.size() << " names from " << (c.manifest_source == "header" ? "the header" : c.manifest_source)
+         << ":";
+      for (size_t i = 0; i < c.manifest.size() && i < 40; ++i) os << (i ? ", " : " ") << c.manifest[i].first;
+      if (c.manifest.size() > 40) os << ", ... (" << c.manifest.size() - 40 << " more)";
+    }
+    os << "\n";
+    for (const std::string& problem : c.problems) os << "    problem: " << problem << "\n";
+  }
+}
+
+}  // namespace
+
 Expected<std::string> info_text(const std::string& path, const std::string& preset,
                                 const std::vector<std::string>& channels, const std::string& camera,
                                 const std::string& layer) {
@@ -64,29 +95,7 @@ Expected<std::string> info_text(const std::string& path, const std::string& pres
   }
   for (const std::string& w : gbuffer::mapping_warnings(path, *mapping, gbuffer::semantic_names())) os << w << "\n";
   for (const std::string& n : crypto_notes) os << n << "\n";
-  if (!info->cryptomattes.empty()) {
-    // What each Cryptomatte holds, by name: the manifest is the only place the names are.
-    os << "cryptomatte (" << info->cryptomattes.size() << "):\n";
-    for (const gbuffer::CryptomatteLayer& c : info->cryptomattes) {
-      const std::string kind = gbuffer::cryptomatte_kind(c.name);
-      os << "  " << c.name << " (" << (kind.empty() ? "kind not known from the name" : kind) << "; " << c.ranks()
-         << " ranks";
-      for (const auto& [sem, m] : mapping->matched) {
-        if (m.preset == "cryptomatte" && m.pass == c.name) os << "; read as " << sem;
-      }
-      os << "): ";
-      if (c.manifest.empty()) {
-        os << (c.manifest_source.empty() ? "no manifest" : "empty manifest");
-      } else {
-        os << c.manifest.size() << " names from " << (c.manifest_source == "header" ? "the header" : c.manifest_source)
-           << ":";
-        for (size_t i = 0; i < c.manifest.size() && i < 40; ++i) os << (i ? ", " : " ") << c.manifest[i].first;
-        if (c.manifest.size() > 40) os << ", ... (" << c.manifest.size() - 40 << " more)";
-      }
-      os << "\n";
-      for (const std::string& problem : c.problems) os << "    problem: " << problem << "\n";
-    }
-  }
+  describe_cryptomattes(info->cryptomattes, *mapping, os);
   if (mapping->channels.count(gbuffer::kDepth)) {
     // What the depth values are read as needs the values: decode the depth plane alone.
     gbuffer::ReadParams rp;

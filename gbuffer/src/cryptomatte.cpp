@@ -46,6 +46,28 @@ std::vector<std::string> set_channels(const std::string& name, int nn, const std
   return {};
 }
 
+// The layer's manifest from the header (`manifest`), else from the sidecar file `manif_file` names
+// (relative to the EXR's folder); a broken or missing one is a problem of the layer, not an error.
+void read_manifest(const std::map<std::string, std::string>& fields, const std::string& what,
+                   const std::string& exr_path, CryptomatteLayer& l) {
+  if (auto it = fields.find("manifest"); it != fields.end()) {
+    auto m = parse_cryptomatte_manifest(it->second, what + "/manifest");
+    if (!m) return l.problems.push_back(m.status().message());
+    l.manifest = std::move(*m);
+    l.manifest_source = "header";
+    return;
+  }
+  auto it = fields.find("manif_file");
+  if (it == fields.end()) return;
+  const std::filesystem::path sidecar = std::filesystem::path(exr_path).parent_path() / it->second;
+  auto text = read_json_file_text(sidecar.string());
+  if (!text) return l.problems.push_back(what + "/manif_file: " + text.status().message());
+  auto m = parse_cryptomatte_manifest(*text, sidecar.string());
+  if (!m) return l.problems.push_back(what + "/manif_file: " + m.status().message());
+  l.manifest = std::move(*m);
+  l.manifest_source = sidecar.string();
+}
+
 bool is_nothing(float id) {
   std::uint32_t b;
   std::memcpy(&b, &id, sizeof b);
@@ -124,27 +146,7 @@ std::vector<CryptomatteLayer> find_cryptomattes(const std::map<std::string, std:
                            "\" (the specification has MurmurHash3_32 and uint32_to_float32 only): the manifest's "
                            "names may not match the ids");
     }
-    if (fields.count("manifest")) {
-      auto m = parse_cryptomatte_manifest(field("manifest"), what + "/manifest");
-      if (m) {
-        l.manifest = std::move(*m);
-        l.manifest_source = "header";
-      } else {
-        l.problems.push_back(m.status().message());
-      }
-    } else if (fields.count("manif_file")) {
-      // Relative to the EXR's folder (the specification's "sidecar" file).
-      const std::filesystem::path sidecar = std::filesystem::path(exr_path).parent_path() / field("manif_file");
-      auto text = read_json_file_text(sidecar.string());
-      auto m = text ? parse_cryptomatte_manifest(*text, sidecar.string())
-                    : Expected<std::vector<std::pair<std::string, std::uint32_t>>>(text.status());
-      if (m) {
-        l.manifest = std::move(*m);
-        l.manifest_source = sidecar.string();
-      } else {
-        l.problems.push_back(what + "/manif_file: " + m.status().message());
-      }
-    }
+    read_manifest(fields, what, exr_path, l);
     for (int nn = 0; nn < 100; ++nn) {  // two digits, as the specification numbers them
       const std::vector<std::string> set = set_channels(l.name, nn, channel_types);
       l.channels.insert(l.channels.end(), set.begin(), set.end());

@@ -3,6 +3,7 @@
 // own transforms, so it must give inkwell's default output; its "half" view halves the linear
 // values, which the linear EXR output predicts; every name a user can get wrong is listed back.
 #include <inkwell/test/cli_run.h>
+#include <inkwell/test/scratch_dir.h>
 
 #include <OpenImageIO/imageio.h>
 
@@ -45,24 +46,18 @@ int max_step(const fs::path& a, const fs::path& b) {
 class CliColor : public ::testing::Test {
  protected:
   void SetUp() override {
-    m_dir = fs::temp_directory_path() / ("inkwell_cli_color_" + std::to_string(::getpid()) + "_" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(m_dir);
-    fs::create_directories(m_dir);
     m_sample = "'" + (fs::path(inkwell::test::source_dir()) / "samples/gbuffers/suzanne_trio_480x270.exr").string() + "'";
     m_config = "'" + (fs::path(inkwell::test::source_dir()) / "tests/data/ocio/config.ocio").string() + "'";
     ::unsetenv("OCIO");
   }
-  void TearDown() override {
-    ::unsetenv("OCIO");
-    fs::remove_all(m_dir);
-  }
+  void TearDown() override { ::unsetenv("OCIO"); }
   int composite(const std::string& args) const {
     auto r = run_cli("composite " + m_sample + " " + args, m_dir);
     EXPECT_EQ(r.exit_code, 0) << args << ": " << r.err;
     return r.exit_code;
   }
-  fs::path m_dir;
+  inkwell::test::ScratchDir m_scratch;
+  const fs::path m_dir = m_scratch.path();
   std::string m_sample, m_config;
 };
 

@@ -6,12 +6,13 @@
 // - the view layer read is the one with every plane, said, and --layer reads the other.
 #include <inkwell/filters/line_score.h>
 #include <inkwell/test/cli_run.h>
+#include <inkwell/test/exr_test_read.h>
+#include <inkwell/test/scratch_dir.h>
 
 #include <OpenImageIO/imageio.h>
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -21,15 +22,11 @@ using inkwell::test::run_cli;
 
 namespace {
 
-// Channel `name` of an EXR as a 1-channel plane (empty if missing).
+// Channel `name` of an EXR as a 1-channel plane (empty if missing: the test then fails on it).
 inkwell::PlaneF read_channel(const fs::path& path, const std::string& name) {
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) return {};
-  const OIIO::ImageSpec& s = in->spec();
-  const int c = s.channelindex(name);
-  if (c < 0) return {};
-  inkwell::PlaneF p(s.width, s.height, 1, 0.0f);
-  if (!in->read_image(0, 0, c, c + 1, OIIO::TypeDesc::FLOAT, p.data.data())) return {};
+  std::string error;
+  inkwell::PlaneF p = inkwell::test::read_exr_channels(path.string(), {name}, error);
+  EXPECT_TRUE(error.empty()) << error;
   return p;
 }
 
@@ -42,17 +39,11 @@ size_t ink_pixels(const inkwell::PlaneF& p) {
 class CliProduction : public ::testing::Test {
  protected:
   void SetUp() override {
-    m_dir = fs::temp_directory_path() / ("inkwell_cli_production_" + std::to_string(::getpid()) + "_" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(m_dir);
-    fs::create_directories(m_dir);
     const fs::path data = fs::path(inkwell::test::source_dir()) / "tests/data/production";
     m_exr = data / "gbuffer.exr";
     m_camera = data / "camera.json";
     ASSERT_TRUE(fs::exists(m_exr)) << m_exr;
   }
-  void TearDown() override { fs::remove_all(m_dir); }
-
   /// The render without IndexOB / IndexMA, every header attribute (the manifests) kept: what a
   /// delivery with Cryptomatte as its only ids looks like.
   fs::path cryptomatte_only() const {
@@ -101,7 +92,9 @@ class CliProduction : public ::testing::Test {
     return s.f1;
   }
 
-  fs::path m_dir, m_exr, m_camera;
+  inkwell::test::ScratchDir m_scratch;
+  const fs::path m_dir = m_scratch.path();
+  fs::path m_exr, m_camera;
 };
 
 const char* const kIdLinesOnly = "--set ink.silhouette=false --set ink.crease=false --set ink.border=false";

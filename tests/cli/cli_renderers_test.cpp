@@ -4,12 +4,12 @@
 // convention it took from a name or guessed, and inks them as it inks the Blender file.
 #include <inkwell/gbuffer/camera.h>
 #include <inkwell/test/cli_run.h>
+#include <inkwell/test/scratch_dir.h>
 
 #include <OpenImageIO/imageio.h>
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -83,10 +83,6 @@ double differing_fraction(const fs::path& a, const fs::path& b) {
 class CliRenderers : public ::testing::Test {
  protected:
   void SetUp() override {
-    m_dir = fs::temp_directory_path() / ("inkwell_cli_renderers_" + std::to_string(::getpid()) + "_" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(m_dir);
-    fs::create_directories(m_dir);
     const fs::path samples = fs::path(inkwell::test::source_dir()) / "samples/gbuffers";
     m_sample = samples / "suzanne_trio_480x270.exr";
     m_camera = samples / "suzanne_trio_480x270.camera.json";
@@ -96,7 +92,6 @@ class CliRenderers : public ::testing::Test {
     ASSERT_TRUE(cam.ok()) << cam.status().message();
     m_cam = *cam;
   }
-  void TearDown() override { fs::remove_all(m_dir); }
 
   const Plane& ch(const std::string& pass) const { return m_exr.ch.at("ViewLayer." + pass); }
   bool background(size_t i) const { return ch("Depth.Z")[i] >= 1e9f; }
@@ -134,7 +129,9 @@ class CliRenderers : public ::testing::Test {
     return r.err;
   }
 
-  fs::path m_dir, m_sample, m_camera;
+  inkwell::test::ScratchDir m_scratch;
+  const fs::path m_dir = m_scratch.path();
+  fs::path m_sample, m_camera;
   Exr m_exr;
   inkwell::gbuffer::Camera m_cam;
 };

@@ -256,16 +256,6 @@ TEST(FurPass, FinsSeenFaceOnAreLeftOutWithoutChangingThePicture) {
   EXPECT_EQ(depth_diff, 0.0);
 }
 
-namespace {
-inkwell::scene::Mat4 times(const inkwell::scene::Mat4& a, const inkwell::scene::Mat4& b) {
-  inkwell::scene::Mat4 m{};
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j)
-      for (int k = 0; k < 4; ++k) m[i][j] += a[i][k] * b[k][j];
-  return m;
-}
-}  // namespace
-
 // Fur fixed to the surface: moving the object, the camera and the light by one rigid transform
 // leaves what the camera sees the same, so the picture must stay the same; with texture
 // coordinates from world positions the strands would change. Printed: pixels that differ by more
@@ -281,9 +271,9 @@ TEST(FurPass, MovingObjectCameraAndLightTogetherChangesNoPixel) {
 
   const scene::Mat4 m = rigid({0.2, 1, 0.3}, 40, {0.5, -0.3, 1.0});
   scene::Scene moved = s;
-  moved.meshes[0].model = times(m, s.meshes[0].model);
+  moved.meshes[0].model = multiply(m, s.meshes[0].model);
   gbuffer::Camera moved_cam = cam;
-  moved_cam.view = times(cam.view, rigid_inverse(m));
+  moved_cam.view = multiply(cam.view, rigid_inverse(m));
   gl::FurPassParams moved_p = p;
   moved_p.light = std::array<double, 3>{m[0][0] * light[0] + m[0][1] * light[1] + m[0][2] * light[2],
                                         m[1][0] * light[0] + m[1][1] * light[1] + m[1][2] * light[2],

@@ -121,6 +121,15 @@ inline Vec3d unit(Vec3d v) {
   return {v[0] / l, v[1] / l, v[2] / l};
 }
 
+/// a * b, 4x4, in double.
+inline scene::Mat4 multiply(const scene::Mat4& a, const scene::Mat4& b) {
+  scene::Mat4 m{};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 4; ++k) m[i][j] += a[i][k] * b[k][j];
+  return m;
+}
+
 /// Inverse of a rigid 4x4 (rotation + translation), in double.
 inline scene::Mat4 rigid_inverse(const scene::Mat4& m) {
   scene::Mat4 r = scene::identity();
