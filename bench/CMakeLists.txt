@@ -39,3 +39,5 @@ if(TARGET inkwell_gl)
 endif()
 # The ink pass in memory vs the memory floor (memcpy of the bytes it reads and writes), one EXR.
 inkwell_add_bench(ink_floor ink_floor_bench.cpp LIBS inkwell::compositor inkwell::filters inkwell::gbuffer)
+# Ink from rgba16 / rgba8 planes (decode + ink) against float32, the encode apart, one EXR.
+inkwell_add_bench(packed_ink packed_ink_bench.cpp LIBS inkwell::compositor inkwell::filters inkwell::gbuffer)

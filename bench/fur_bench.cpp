@@ -1,19 +1,25 @@
 // gl::render_fur accuracy against time: the sample bunny (samples/scenes/bunny.json, in the
-// repository) at 960x540 and 1920x1080, shells 4..64 with fins off and on, against a reference
-// of 128 shells with fins. Per row: image error of the colour composited over white (RMSE and
-// SSIM of luminance, 11x11 Gaussian window, sigma 1.5, over the reference's bounding box),
-// coverage error (mean |alpha - alpha_ref| over pixels either covers), and time (median of 3
-// after a warm-up; draws only, then the whole call, whose textures the warm-up made: reused, as in
-// every frame of a sequence after the first; the texture time of the warm-up is its own column). RMSE_same: against 128 shells
-// with the row's own fins setting (how far the shell count alone is from converged). In the same run: the fill-rate
-// floor (blend_fill_floor: shells full-screen blended layers of a constant colour) and the
-// ratio of the shell loop's draw time to it. --csv FILE also writes the rows for the plot
-// (bench/plot_fur.py). Prints figures only; nothing is asserted (STYLE.md §7).
+// repository) at 960x540 and 1920x1080, shells 4..64 with fins off and on, against the strands
+// the shell and fin textures are slices of, drawn as geometry (gl::render_fur_reference, 4x4
+// samples per pixel). Per row: image error of the colour composited over white (RMSE and SSIM
+// of luminance, 11x11 Gaussian window, sigma 1.5, over the reference's bounding box), coverage
+// error (mean |alpha - alpha_ref| over pixels either covers), RMSE in the silhouette band (pixels
+// within 2 px of one whose reference coverage is partial, 0.02..0.98: where the fur meets the
+// background), and time (median of 3 after a warm-up; draws only, then the whole call, whose
+// textures the warm-up made: reused, as in every frame of a sequence after the first; the
+// texture time of the warm-up is its own column). RMSE_128: against 128 shells with fins (how
+// far the shell count alone is from converged). In the same run: the fill-rate floor
+// (blend_fill_floor: shells full-screen blended layers of a constant colour) and the ratio of the
+// shell loop's draw time to it, and the reference's own time. --csv FILE also writes the rows for
+// the plot (bench/plot_fur.py); --picture FILE.png the default pass (16 shells + fins) beside the
+// strand reference at 960x540, over white, sRGB. Prints figures only; nothing is asserted (STYLE.md §7).
 #include <inkwell/gl/fur_pass.h>
+#include <inkwell/gl/fur_reference.h>
 
 #include "bench_sample.h"
 #include "bench_util.h"
 
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -62,16 +68,24 @@ double ssim(const cv::Mat& a, const cv::Mat& b, const cv::Rect& roi) {
 }
 
 struct Errors {
-  double rmse = 0, ssim = 0, coverage = 0;
+  double rmse = 0, ssim = 0, coverage = 0, silhouette_rmse = 0;
 };
+
+// Pixels within 2 px of one whose reference coverage is partial (the fuzzy outline).
+cv::Mat silhouette_band(const cv::Mat& alpha_ref) {
+  cv::Mat partial = (alpha_ref > 0.02) & (alpha_ref < 0.98), band;
+  cv::dilate(partial, band, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
+  return band;
+}
 
 Errors compare(const inkwell::PlaneF& test, const inkwell::PlaneF& ref) {
   cv::Mat lt, at, lr, ar;
   composite(test, lt, at);
   composite(ref, lr, ar);
   int x0 = ref.width, y0 = ref.height, x1 = -1, y1 = -1;
-  double se = 0, ce = 0;
-  size_t n = 0;
+  const cv::Mat band = silhouette_band(ar);
+  double se = 0, ce = 0, se_band = 0;
+  size_t n = 0, n_band = 0;
   for (int y = 0; y < ref.height; ++y)
     for (int x = 0; x < ref.width; ++x) {
       const double a = ar.at<double>(y, x), b = at.at<double>(y, x);
@@ -81,31 +95,57 @@ Errors compare(const inkwell::PlaneF& test, const inkwell::PlaneF& ref) {
       se += d * d;
       ce += std::abs(a - b);
       ++n;
+      if (band.at<unsigned char>(y, x)) {
+        se_band += d * d;
+        ++n_band;
+      }
     }
   Errors e;
   if (n == 0 || x1 < 0) return e;
   e.rmse = std::sqrt(se / n);
   e.coverage = ce / n;
+  e.silhouette_rmse = n_band ? std::sqrt(se_band / n_band) : 0;
   e.ssim = ssim(lt, lr, cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1));
   return e;
+}
+
+// Premultiplied linear RGBA over white as 8-bit sRGB BGR (OpenCV's order).
+cv::Mat srgb_over_white(const inkwell::PlaneF& c) {
+  cv::Mat out(c.height, c.width, CV_8UC3);
+  for (int y = 0; y < c.height; ++y)
+    for (int x = 0; x < c.width; ++x) {
+      const float* p = &c.data[(static_cast<size_t>(y) * c.width + x) * 4];
+      for (int k = 0; k < 3; ++k) {
+        const double v = std::clamp(p[k] + (1.0 - p[3]), 0.0, 1.0);
+        const double s = v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055;
+        out.at<cv::Vec3b>(y, x)[2 - k] = static_cast<unsigned char>(std::lround(s * 255));
+      }
+    }
+  return out;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const char* csv_path = nullptr;
-  for (int i = 1; i + 1 < argc; ++i)
+  const char* picture = nullptr;
+  for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--csv") == 0) csv_path = argv[i + 1];
+    if (std::strcmp(argv[i], "--picture") == 0) picture = argv[i + 1];
+  }
   inkwell::bench::Sample sample;
   if (!inkwell::bench::load_sample("bunny.json", sample)) return 1;
   const scene::Scene& s = sample.scene;
   gl::Context& ctx = *sample.ctx;
   FILE* csv = csv_path ? std::fopen(csv_path, "w") : nullptr;
-  if (csv) std::fprintf(csv, "width,height,shells,fins,rmse,ssim,coverage_error,rmse_same_fins,draw_ms,total_ms,floor_ms,textures_ms\n");
-  std::printf("renderer: %s | %s; scene %s (%zu triangles); reference: 128 shells + fins\n",
+  if (csv) {
+    std::fprintf(csv, "width,height,shells,fins,rmse,ssim,coverage_error,rmse_silhouette,rmse_128,draw_ms,total_ms,"
+                      "floor_ms,textures_ms\n");
+  }
+  std::printf("renderer: %s | %s; scene %s (%zu triangles); reference: the strands as geometry, 4x4 samples\n",
               ctx.renderer().c_str(), ctx.version().c_str(), sample.file.c_str(), s.triangle_count());
-  std::printf("%-10s %6s %4s %8s %7s %9s %10s %9s %9s %9s %8s %8s\n", "size", "shells", "fins", "RMSE", "SSIM",
-              "cov_err", "RMSE_same", "draw_ms", "total_ms", "floor_ms", "draw/fl", "tex_ms");
+  std::printf("%-10s %6s %4s %8s %7s %9s %9s %9s %9s %9s %9s %8s %8s\n", "size", "shells", "fins", "RMSE", "SSIM",
+              "cov_err", "sil_RMSE", "RMSE_128", "draw_ms", "total_ms", "floor_ms", "draw/fl", "tex_ms");
   const int sizes[2][2] = {{960, 540}, {1920, 1080}};
   for (const auto& wh : sizes) {
     const gbuffer::Camera cam = gbuffer::resized(*s.camera, wh[0], wh[1]);
@@ -114,10 +154,30 @@ int main(int argc, char** argv) {
     gl::FurPassParams refp = base;
     refp.shells = 128;
     refp.fins = true;
-    gl::FurResult ref, ref_no_fins;
-    if (!gl::render_fur(ctx, s, cam, refp, ref).ok()) return 1;
-    refp.fins = false;
-    if (!gl::render_fur(ctx, s, cam, refp, ref_no_fins).ok()) return 1;
+    gl::FurResult ref128;
+    if (!gl::render_fur(ctx, s, cam, refp, ref128).ok()) return 1;
+    gl::FurReference strands;
+    gl::FurReferenceTimings rt;
+    const inkwell::Status st = gl::render_fur_reference(ctx, s, cam, base, {}, strands, &rt);
+    if (!st.ok()) {
+      std::fprintf(stderr, "%s\n", st.message().c_str());
+      return 1;
+    }
+    std::printf("reference %dx%d: %zu strands, %zu triangles, prepare %.0f ms, draw %.0f ms, readback %.0f ms\n", wh[0],
+                wh[1], strands.strands, rt.triangles, rt.prepare_ms, rt.draw_ms, rt.readback_ms);
+    if (picture && wh[0] == 960) {
+      gl::FurResult defaults;
+      if (!gl::render_fur(ctx, s, cam, base, defaults).ok()) return 1;
+      cv::Mat side;
+      cv::hconcat(srgb_over_white(defaults.color), srgb_over_white(strands.color), side);
+      if (!cv::imwrite(picture, side)) {
+        std::fprintf(stderr, "cannot write %s\n", picture);
+        return 1;
+      }
+    }
+    const Errors e128 = compare(ref128.color, strands.color);
+    std::printf("%4dx%-5d %6d %4s %8.4f %7.4f %9.4f %9.4f %9s (128 shells + fins against the strands)\n", wh[0], wh[1],
+                128, "on", e128.rmse, e128.ssim, e128.coverage, e128.silhouette_rmse, "-");
     for (int shells : {4, 8, 16, 32, 64}) {
       double floor_ms = 0;
       std::vector<double> floors;
@@ -145,14 +205,15 @@ int main(int argc, char** argv) {
           draw.push_back(t.draw_ms);
           total.push_back(all);
         }
-        const Errors e = compare(r.color, ref.color);
-        const Errors same = compare(r.color, fins ? ref.color : ref_no_fins.color);
-        std::printf("%4dx%-5d %6d %4s %8.4f %7.4f %9.4f %10.4f %9.1f %9.1f %9.1f %8.1f %8.1f\n", wh[0], wh[1],
-                    shells, fins ? "on" : "off", e.rmse, e.ssim, e.coverage, same.rmse, median(draw), median(total),
-                    floor_ms, median(draw) / floor_ms, textures_ms);
+        const Errors e = compare(r.color, strands.color);
+        const Errors conv = compare(r.color, ref128.color);
+        std::printf("%4dx%-5d %6d %4s %8.4f %7.4f %9.4f %9.4f %9.4f %9.1f %9.1f %9.1f %8.1f %8.1f\n", wh[0], wh[1],
+                    shells, fins ? "on" : "off", e.rmse, e.ssim, e.coverage, e.silhouette_rmse, conv.rmse,
+                    median(draw), median(total), floor_ms, median(draw) / floor_ms, textures_ms);
         if (csv) {
-          std::fprintf(csv, "%d,%d,%d,%d,%.6f,%.6f,%.6f,%.6f,%.3f,%.3f,%.3f,%.3f\n", wh[0], wh[1], shells, fins ? 1 : 0,
-                       e.rmse, e.ssim, e.coverage, same.rmse, median(draw), median(total), floor_ms, textures_ms);
+          std::fprintf(csv, "%d,%d,%d,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.3f,%.3f,%.3f\n", wh[0], wh[1], shells,
+                       fins ? 1 : 0, e.rmse, e.ssim, e.coverage, e.silhouette_rmse, conv.rmse, median(draw),
+                       median(total), floor_ms, textures_ms);
         }
       }
     }

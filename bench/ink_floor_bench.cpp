@@ -16,6 +16,7 @@
 #include <inkwell/gbuffer/camera.h>
 #include <inkwell/gbuffer/exr_io.h>
 
+#include "bench_gbuffer.h"
 #include "bench_util.h"
 
 #include <algorithm>
@@ -40,22 +41,8 @@ int main(int argc, char** argv) {
   const bool default_allocator = argc > 3 && std::strcmp(argv[3], "--default-allocator") == 0;
   const bool heap = !default_allocator && inkwell::compositor::keep_large_buffers_in_heap();
   const filters::InkParams ip;
-  gb::ReadParams rp;
-  rp.semantics = filters::ink_semantics(ip, {gb::kDepth, gb::kNormal});
-  rp.semantics.push_back(gb::kColor);
-  rp.optional_semantics = {gb::kObjectId, gb::kMaterialId};
-  auto g = gb::read_gbuffer(argv[1], rp);
-  if (!g) {
-    std::fprintf(stderr, "%s\n", g.status().message().c_str());
-    return 3;
-  }
-  if (argc > 2) {
-    auto cam = gb::load_camera_json(argv[2], gb::CameraUse::Normals);
-    if (!cam || !gb::normals_to_view(*g, *cam).ok()) {
-      std::fprintf(stderr, "%s: cannot bring normals to view space\n", argv[2]);
-      return 3;
-    }
-  }
+  auto g = inkwell::bench::read_ink_gbuffer(argv[1], argc > 2 ? argv[2] : nullptr, true);
+  if (!g) return 3;
   size_t read_bytes = 0;
   for (const auto& [name, plane] : g->planes)
     if (name != gb::kColor) read_bytes += plane.data.size() * sizeof(float);

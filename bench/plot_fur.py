@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Plot inkwell_bench_fur's CSV: image error (RMSE of luminance over white) against time, one
+"""Plot inkwell_bench_fur's CSV: image error (RMSE of luminance over white, against the strand
+reference) against time, one
 line per size and fins setting, each point labelled with its shell count (a Pareto view of the
 shell-count knob). Usage: /usr/bin/python3 bench/plot_fur.py fur.csv fur.png
 Needs Debian's python3-matplotlib."""
@@ -37,7 +38,7 @@ def main():
                              label=f"{size[0]}x{size[1]}: fill-rate floor")
     ax_err.set_xscale("log")
     ax_err.set_xlabel("time per frame, ms (llvmpipe)")
-    ax_err.set_ylabel("RMSE vs 128 shells + fins")
+    ax_err.set_ylabel("RMSE vs the strands drawn as geometry")
     ax_err.set_title("fur: error against time (labels: shells)")
     ax_err.grid(True, which="both", alpha=0.3)
     ax_err.legend(fontsize=8)

@@ -138,6 +138,30 @@ class Report:
         self.md.append("\nCPU vs GLSL ink coverage on the same inputs (32-bit EXR):\n")
         self.md.append(md_table(["scene", "max abs difference", "pixels differing by > 0.5"], rows))
 
+    # --- G-buffer format: ink from packed planes, the encode apart -------------------------
+    def packed_ink_time(self):
+        rows, ratios = [], {}
+        for name, d in self.scenes():
+            _, out = run([os.path.join(self.bench, "inkwell_bench_packed_ink"), os.path.join(d, "gbuffer.exr"),
+                          os.path.join(d, "camera.json")])
+            for line in out.splitlines():
+                if not line.startswith("packed_ink "):
+                    continue
+                kv = dict(t.split("=", 1) for t in line.split()[2:])
+                ratios.setdefault(kv["format"], []).append(float(kv["ratio"]))
+                rows.append((name, kv["format"], kv["encode_ms"], kv["decode_ms"], kv["ink_ms"], kv["ratio"],
+                             "%s / %s" % (kv["target_bytes_px"], kv["memory_bytes_px"]), kv["depth_step_rel"]))
+        summary = [(f, "%.3f" % statistics.mean(v), "%.3f" % max(v)) for f, v in ratios.items()]
+        self.md.append("\nInk from the packed planes, in memory (`inkwell_bench_packed_ink`, 960×540, medians of 6 "
+                       "alternated rounds): ink ms = decode (`unpack_gbuffer`) + `detect_ink` on what it "
+                       "decodes; float32 = `detect_ink` on the float planes. The encode is the simulation of "
+                       "a renderer writing the target, apart. Bytes per pixel of normal + depth: the target's / "
+                       "as held in memory (PackedGBuffer keeps rgba8 codes in 16-bit words). Target: ratio <= 1.0.\n")
+        self.md.append(md_table(["ink.format", "mean ratio to float32", "worst scene"], summary))
+        self.md.append("\n<details><summary>per scene</summary>\n\n" +
+                       md_table(["scene", "format", "encode ms", "decode ms", "ink ms", "ratio", "bytes/px",
+                                 "depth step (rel.)"], rows) + "\n\n</details>\n")
+
     # --- G-buffer format: depth error and render time of our own G-buffer pass ---------------
     def format_depth_error(self):
         rows = []
@@ -203,12 +227,13 @@ class Report:
     def silhouettes(self):
         _, out = run([os.path.join(self.bench, "inkwell_bench_silhouette"), self.a.data])
         table = "\n".join(l for l in out.splitlines() if l.startswith("|"))
-        cols = {}
+        cols, per_scene = {}, {}
         for line in out.splitlines():
             p = line.split()
             if len(p) >= 11 and p[1] in ("surface_angle", "backface_bias", "shell", "edge_expansion",
                                          "image_space", "explicit_edges"):
                 cols.setdefault(p[1], []).append((float(p[3]), float(p[6])))
+                per_scene.setdefault(p[0], {})[p[1]] = float(p[6])
         for m, v in cols.items():
             self.pareto.setdefault("silhouette method", []).append(
                 (m, statistics.mean(x[1] for x in v), 1 - statistics.mean(x[0] for x in v)))
@@ -216,6 +241,13 @@ class Report:
                      "`gl::render_silhouettes` per method on each public scene's scene.json at 960×540: "
                      "F1 against Freestyle / time of the whole call (`inkwell_bench_silhouette`).")
         self.md.append(table + "\n")
+        ratios = [(sc, t["surface_angle"] / t["backface_bias"]) for sc, t in sorted(per_scene.items())
+                  if "surface_angle" in t and "backface_bias" in t]
+        if ratios:
+            worst = max(r for _, r in ratios)
+            self.md.append("Target: surface_angle <= 2× the time of backface_bias on every scene. Measured: " +
+                           ", ".join("%s %.2f×" % (sc, r) for sc, r in ratios) +
+                           "; met: %s.\n" % ("yes" if worst <= 2 else "no"))
         # "<scene> intersections <n> segments, <p> triangle pairs tested, <ms> ms"
         rows = [l.split() for l in out.splitlines() if len(l.split()) >= 10 and l.split()[1] == "intersections"]
         if rows:
@@ -226,14 +258,17 @@ class Report:
 
     def fur(self):
         csv_path = os.path.join(self.tmp, "fur.csv")
-        _, out = run([os.path.join(self.bench, "inkwell_bench_fur"), "--csv", csv_path])
+        _, out = run([os.path.join(self.bench, "inkwell_bench_fur"), "--csv", csv_path, "--picture",
+                      os.path.join(self.a.out, "fur_vs_strands.png")])
         rows = read_csv(csv_path)
         plot = os.path.join(self.a.out, "fur_error_time.png")
         run(["/usr/bin/python3", os.path.join(ROOT, "bench", "plot_fur.py"), csv_path, plot])
         table = [("%sx%s" % (r["width"], r["height"]), r["shells"], "on" if r["fins"] == "1" else "off",
                   "%.4f" % float(r["rmse"]), "%.4f" % float(r["ssim"]), "%.4f" % float(r["coverage_error"]),
+                  "%.4f" % float(r["rmse_silhouette"]), "%.4f" % float(r["rmse_128"]),
                   "%.1f" % float(r["total_ms"]), "%.1f" % float(r["textures_ms"]), "%.1f" % float(r["floor_ms"]),
                   "%.1f" % (float(r["draw_ms"]) / float(r["floor_ms"]))) for r in rows]
+        refs = [l for l in out.splitlines() if l.startswith("reference ")]
         for r in rows:
             if r["width"] == "960":
                 self.pareto.setdefault("fur shells", []).append(
@@ -241,13 +276,21 @@ class Report:
         fins = [r for r in rows if r["fins"] == "1"]
         self.fur_rows = rows
         self.section("Fur: shells and fins",
-                     "The sample bunny, against 128 shells with fins. Error of the colour over white; time "
+                     "The sample bunny, against the strands the shell and fin textures are slices of, drawn as "
+                     "geometry with the same lighting (`gl::render_fur_reference`, 4×4 samples per pixel; "
+                     "gl/include/inkwell/gl/fur_reference.h). Error of the colour over white (RMSE, SSIM of "
+                     "luminance), coverage error, RMSE in the silhouette band (within 2 px of partial reference "
+                     "coverage), and RMSE against 128 shells + fins (convergence of the shell count alone); time "
                      "of the whole call with the shell and fin textures reused (every frame of a sequence "
                      "after the first), and the time the first call spends making and uploading them; "
                      "floor = one full-screen blended layer per shell, same run.")
-        self.md.append(md_table(["size", "shells", "fins", "RMSE", "SSIM", "coverage error", "total ms",
-                                 "first call's textures ms", "floor ms", "draws / floor"], table))
+        self.md.append("".join("- %s\n" % l for l in refs))
+        self.md.append(md_table(["size", "shells", "fins", "RMSE", "SSIM", "coverage error", "silhouette RMSE",
+                                 "RMSE vs 128 shells", "total ms", "first call's textures ms", "floor ms",
+                                 "draws / floor"], table))
         self.md.append("\n![fur error against time](fur_error_time.png)\n")
+        self.md.append("\nThe default pass (16 shells + fins, left) beside the strands it stands for (right), "
+                       "960×540:\n\n![fur against strands](fur_vs_strands.png)\n")
         return fins
 
     def gpu_chain(self):
@@ -370,18 +413,18 @@ class Report:
             ("GLSL ink (llvmpipe) vs CPU ink, in memory", "≤ 2×",
              "%.0f ms / %.0f ms = %.2f×" % (statistics.median(ms["gl"]), statistics.median(ms["cpu"]), gl_ratio),
              "no" if gl_ratio > 2 else "yes"),
-            ("%d-frame sequence, 2 cores vs 1 (throughput)" % self.a.frames, "≥ 1.8×",
-             "%.1f s / %.1f s = %.2f×" % (t1, t2, t1 / t2), "no" if t1 / t2 < 1.8 else "yes"),
+            ("%d-frame sequence, 2 cores vs 1 (throughput)" % self.a.frames, "≥ 1.9×",
+             "%.1f s / %.1f s = %.2f×" % (t1, t2, t1 / t2), "no" if t1 / t2 < 1.9 else "yes"),
             # Two readings: the whole process, and above the RSS of `inkwell nodes` (the same binary with
             # its ~270 shared libraries loaded: OIIO and its plugins, OpenCV; LLVM comes only with a GL context), which no
             # image size changes. The "bytes of the channels it reads" is about data, so the
             # second is the one that scales; both are reported.
-            ("peak RSS of the 1080p composite vs bytes of the channels read", "≤ 4×",
+            ("peak RSS of the 1080p composite vs bytes of the channels read", "≤ 3×",
              "%.0f MiB / %.0f MiB = %.2f× whole process; %.0f MiB above the process baseline (%.0f MiB) = %.2f×"
              % (rss_kb / 1024, read_bytes / 2**20, rss_kb * 1024 / read_bytes, (rss_kb - base_kb) / 1024,
                 base_kb / 1024, (rss_kb - base_kb) * 1024 / read_bytes),
-             "%s whole; %s above baseline" % ("no" if rss_kb * 1024 / read_bytes > 4 else "yes",
-                                              "no" if (rss_kb - base_kb) * 1024 / read_bytes > 4 else "yes")),
+             "%s whole; %s above baseline" % ("no" if rss_kb * 1024 / read_bytes > 3 else "yes",
+                                              "no" if (rss_kb - base_kb) * 1024 / read_bytes > 3 else "yes")),
         ]
         self.section("Targets (1080p scene suzanne_trio_1080p)",
                      "Each ratio from runs made back to back in this report's run. The memory floor streams "
@@ -517,8 +560,9 @@ def main():
     steps = [
         ("G-buffer format", lambda: (r.sweep_knob("ink.format", ["float32", "rgba16", "rgba8"], "G-buffer format",
                                                    "The ink on the EXR G-buffer as the filter would see the "
-                                                   "lecture's packed targets (quantize_through)."),
-                                      r.format_depth_error())),
+                                                   "lecture's packed targets (quantize_through: the sweep's "
+                                                   "ink time includes the encode and decode)."),
+                                      r.packed_ink_time(), r.format_depth_error())),
         ("kernel", lambda: r.sweep_knob("ink.kernel", ["sobel3", "sobel5", "scharr3", "prewitt3"], "Edge kernel", "")),
         ("backend", lambda: (r.sweep_knob("ink.backend", ["cpu", "gl"], "Backend: CPU vs GLSL (llvmpipe)", "", warm_each=True),
                              r.backend_difference())),

@@ -161,7 +161,7 @@ Status find_centre_lines_of(const gbuffer::GBuffer& gb, const InkParams& p, Cent
   if (plan.depth_jumps) {
     Mask& sil = lines[idx(EdgeType::Silhouette)];
     sil = detail::background_boundary(valid, box1);
-    INKWELL_TRY(detail::depth_jumps(*depth, valid, footprint_of(k.radius()), k, p.depth_rel, sil).with_context("ink"));
+    INKWELL_TRY(detail::depth_jumps(*depth, valid, footprint_of(k.radius()), k, plan.depth_rel, sil).with_context("ink"));
     if (plan.run(EdgeType::Crease)) jumps = sil;
     if (plan.run(EdgeType::Border))
       lines[idx(EdgeType::Border)] = detail::split_borders(sil, *normal, *object, *depth, valid, gb.intrinsics,

@@ -5,8 +5,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <string>
 
 namespace inkwell::filters {
+
+namespace {
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << std::setprecision(3) << v;
+  return s.str();
+}
+
+}  // namespace
 
 bool reads_object_id(const InkParams& p) { return p.ids && (p.object || p.border || p.crease || p.material); }
 bool reads_material_id(const InkParams& p) { return p.ids && p.material; }
@@ -29,6 +42,15 @@ InkPlan plan_ink(const InkParams& p, const InkInputs& in) {
     plan.notes.push_back("border: off (needs view-space normals, camera intrinsics and object ids: pass a camera)");
   if (reads_material_id(p) && !in.material) plan.notes.push_back("material: off (no material id plane)");
   if (p.ids && p.object && !object) plan.notes.push_back("object: off (no object id plane)");
+
+  plan.depth_rel = p.depth_rel;
+  const float step_floor = kDepthStepMargin * in.depth_step_rel;
+  if (plan.depth_jumps && in.depth && step_floor > p.depth_rel) {
+    plan.depth_rel = step_floor;
+    plan.notes.push_back("depth_rel: " + number_text(step_floor) + " used for " + number_text(p.depth_rel) +
+                         " (the depth is quantized in relative steps of " + number_text(in.depth_step_rel) +
+                         "; a jump must exceed " + number_text(kDepthStepMargin) + " steps)");
+  }
 
   // A stroke of width w covers pixels nearer than ink_reach(w) to its line: that far, at most.
   plan.scaled_width = p.width_ref_depth > 0 && in.depth;
@@ -57,6 +79,7 @@ InkInputs ink_inputs_of(const gbuffer::GBuffer& gb, const InkPlanes& planes) {
   in.material = planes.material != nullptr;
   in.intrinsics = gb.intrinsics.known();
   in.view_normals = gb.normal_space == gbuffer::NormalSpace::View;
+  in.depth_step_rel = gb.depth_step_rel;
   return in;
 }
 

@@ -139,6 +139,12 @@ int gbuffer_format_bits(GBufferFormat f) {
   return 0;
 }
 
+double depth_step_rel(GBufferFormat f, const DepthRange& r) {
+  const std::uint32_t N = detail::max_code(f);
+  if (N == 0 || !(r.near_depth > 0) || !(r.far_depth > r.near_depth)) return 0;
+  return std::log(static_cast<double>(r.far_depth) / r.near_depth) / N;
+}
+
 Status validate(const DepthRange& r) {
   if (r.near_depth == 0 && r.far_depth == 0) return {};  // from the data
   const std::string text = "depth range near=" + value_text(r.near_depth) + " far=" + value_text(r.far_depth);

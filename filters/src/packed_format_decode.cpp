@@ -1,12 +1,15 @@
 // unpack_gbuffer and quantize_through (packed_format.h).
 #include <inkwell/filters/packed_format.h>
 
+#include "band_filter.h"
 #include "packed_format_internal.h"
 
+#include <algorithm>
 #include <cmath>
 #include <new>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace inkwell::filters {
 
@@ -69,32 +72,44 @@ void unpack_float32(const PackedGBuffer& p, gbuffer::GBuffer& out) {
   }
 }
 
-// Raw decode, then renormalise unless the vector is within quantization of zero
+// Raw decode 2 code / N - 1, then renormalise unless the vector is within quantization of zero
 // (length <= sqrt(3) / N: a zero normal decodes to (1, 1, 1) / N and stays that).
-void decode_normal(const std::uint16_t* texel, std::uint32_t N, bool renormalize, float* n) {
-  double v[3];
-  for (int c = 0; c < 3; ++c) v[c] = 2.0 * texel[c] / N - 1.0;
+void decode_normal(const std::uint16_t* texel, double two_over_n, double zero_radius2, bool renormalize,
+                   float* n) {
+  const double v[3] = {texel[0] * two_over_n - 1.0, texel[1] * two_over_n - 1.0, texel[2] * two_over_n - 1.0};
   const double len2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-  const double zero_radius2 = 3.0 / (static_cast<double>(N) * N) * (1 + 1e-6);
   const double scale = renormalize && len2 > zero_radius2 ? 1.0 / std::sqrt(len2) : 1.0;
   for (int c = 0; c < 3; ++c) n[c] = static_cast<float>(v[c] * scale);
 }
 
+// Every depth code's value, computed once: N + 1 entries (256 or 65,536), fewer than the pixels
+// of any frame worth packing, and each pixel is then a lookup instead of an exp.
 void unpack_rgba(const PackedGBuffer& p, const UnpackParams& u, gbuffer::GBuffer& out) {
-  const size_t n = static_cast<size_t>(p.width) * p.height;
   const std::uint32_t N = detail::max_code(p.format);
   const bool all_valid = p.valid.empty();
   PlaneF normal(p.has_normal ? p.width : 0, p.has_normal ? p.height : 0, 3);
   PlaneF depth(p.has_depth ? p.width : 0, p.has_depth ? p.height : 0, 1);
-  const detail::DepthCodec codec(p.range, N);
-  for (size_t i = 0; i < n; ++i) {
-    if (!all_valid && p.valid.data[i] == 0) continue;  // background decodes to 0
-    const std::uint16_t* texel = &p.texels[i * 4];
-    if (p.has_normal) decode_normal(texel, N, u.renormalize, &normal.data[i * 3]);
-    if (p.has_depth) depth.data[i] = codec.decode(texel[3]);
+  const double two_over_n = 2.0 / N, zero_radius2 = 3.0 / (static_cast<double>(N) * N) * (1 + 1e-6);
+  std::vector<float> depth_of;
+  if (p.has_depth) {
+    const detail::DepthCodec codec(p.range, N);
+    depth_of.resize(N + 1);
+    for (std::uint32_t c = 0; c <= N; ++c) depth_of[c] = codec.decode(static_cast<std::uint16_t>(c));
   }
+  const size_t w = static_cast<size_t>(p.width);
+  detail::for_each_band(p.height, detail::kBandRows, [&](int, int y0, int y1) {
+    for (size_t i = static_cast<size_t>(y0) * w; i < static_cast<size_t>(y1) * w; ++i) {
+      if (!all_valid && p.valid.data[i] == 0) continue;  // background decodes to 0
+      const std::uint16_t* texel = &p.texels[i * 4];
+      if (p.has_normal) decode_normal(texel, two_over_n, zero_radius2, u.renormalize, &normal.data[i * 3]);
+      if (p.has_depth) depth.data[i] = depth_of[texel[3]];
+    }
+  });
   if (p.has_normal) out.planes[gbuffer::kNormal] = std::move(normal);
-  if (p.has_depth) out.planes[gbuffer::kDepth] = std::move(depth);
+  if (p.has_depth) {
+    out.planes[gbuffer::kDepth] = std::move(depth);
+    out.depth_step_rel = static_cast<float>(depth_step_rel(p.format, p.range));
+  }
 }
 
 }  // namespace
@@ -135,6 +150,7 @@ Status quantize_through(const gbuffer::GBuffer& gb, GBufferFormat f, gbuffer::GB
     decoded.normal_space = gb.normal_space;
     decoded.intrinsics = gb.intrinsics;  // the camera is not packed, but view-dependent types need it
     decoded.notes = gb.notes;
+    decoded.depth_step_rel = std::max(decoded.depth_step_rel, gb.depth_step_rel);  // a quantized source stays so
     out = std::move(decoded);
     return {};
   } catch (const std::bad_alloc&) {

@@ -27,28 +27,30 @@ inline float decode_normal(std::uint16_t code, std::uint32_t N) {
   return static_cast<float>(2.0 * code / N - 1.0);
 }
 
-/// 1/near and 1/far in double; near == far gives inv_near == inv_far. Only used with a
-/// validated, non-zero range.
+/// The logarithmic depth code over [near, far] (double): d = ln(far / z) / ln(far / near),
+/// near -> 1, far -> 0. near == far gives one code (N). Only used with a validated, non-zero range.
 struct DepthCodec {
-  double near_depth = 1, far_depth = 1, inv_near = 1, inv_far = 1;
+  double near_depth = 1, far_depth = 1, log_far = 0, log_ratio = 0;
   std::uint32_t N = 1;
 
   DepthCodec(const DepthRange& r, std::uint32_t n)
       : near_depth(r.near_depth), far_depth(r.far_depth),
-        inv_near(r.near_depth > 0 ? 1.0 / r.near_depth : 0.0),
-        inv_far(r.far_depth > 0 ? 1.0 / r.far_depth : 0.0), N(n) {}
+        log_far(r.far_depth > 0 ? std::log(static_cast<double>(r.far_depth)) : 0.0),
+        log_ratio(r.near_depth > 0 && r.far_depth > r.near_depth
+                      ? std::log(static_cast<double>(r.far_depth) / r.near_depth)
+                      : 0.0),
+        N(n) {}
 
   /// z already clamped to [near, far], > 0.
   std::uint16_t encode(double z) const {
-    const double span = inv_near - inv_far;
-    if (!(span > 0)) return static_cast<std::uint16_t>(N);  // near == far: one depth
-    const double d = std::clamp((1.0 / z - inv_far) / span, 0.0, 1.0);
+    if (!(log_ratio > 0)) return static_cast<std::uint16_t>(N);  // near == far: one depth
+    const double d = std::clamp((log_far - std::log(z)) / log_ratio, 0.0, 1.0);
     return static_cast<std::uint16_t>(std::floor(d * N + 0.5));
   }
 
   float decode(std::uint16_t code) const {
-    const double u = inv_far + (inv_near - inv_far) * (static_cast<double>(code) / N);
-    return static_cast<float>(std::clamp(1.0 / u, near_depth, far_depth));
+    const double z = std::exp(log_far - log_ratio * (static_cast<double>(code) / N));
+    return static_cast<float>(std::clamp(z, static_cast<double>(near_depth), static_cast<double>(far_depth)));
   }
 };
 

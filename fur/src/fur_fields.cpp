@@ -46,6 +46,8 @@ const gbuffer::FieldTable<FurPassParams>& fur_pass_fields() {
       number_field("length", &P::length, open_closed(0, 1e6), "scene units", "fur length"),
       number_field("texture_scale", &P::texture_scale, open_closed(0, 1e6), "", "shell texture tiles per scene unit, at the object's size (the fur is fixed to the object)"),
       number_field("fin_texture_height", &P::fin_texture_height, closed(2, 4096), "texels", "fin texture rows"),
+      number_field("fin_slab_texels", &P::fin_slab_texels, closed(0, 4096), "texels",
+                   "depth of the tile a fin shows side-on (0 = the strand diameter: a slice)"),
       number_field("shadow_min", &P::shadow_min, closed(0, 1), "", "shell shadow at the skin (1 at the tips)"),
       color_field("fur_color", &P::fur_color, kColorRange, "fur colour, scene-linear RGB"),
       bool_field("skin", &P::skin,

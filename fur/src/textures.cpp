@@ -145,15 +145,19 @@ Status shell_stack(const Strands& s, int shells, float skin_tint, std::vector<Pl
   return {};
 }
 
-Status fin_texture(const Strands& s, int height, PlaneF& out) {
+Status fin_texture(const Strands& s, int height, PlaneF& out, float slab_texels) {
   INKWELL_TRY(detail::validate_strands(s).with_context("fin_texture"));
   if (!(height >= 2 && height <= 4096)) return detail::out_of_range("fin_texture: height", height, "[2, 4096] texels");
+  if (!(slab_texels >= 0 && std::isfinite(slab_texels)))
+    return detail::out_of_range("fin_texture: slab_texels", slab_texels, "[0, inf) texels");
   const int n = s.texture_size;
+  const float slab = slab_texels > 0 ? slab_texels : static_cast<float>(n);
   try {
     PlaneF fin(n, height, 4, 0.0f);
     for (int y = 0; y < height; ++y) {
       const double h = (height - y - 0.5) / height;  // row centre; row height-1 touches the skin
       for (size_t i = 0; i < s.x.size(); ++i) {
+        if (!(s.y[i] < slab)) continue;
         const double r = radius_at(s.thickness_texels, h, s.length[i]);
         if (!(r > 0)) continue;
         const Span sx = ring_span(s.x[i], r + 0.5, n);

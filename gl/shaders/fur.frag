@@ -9,8 +9,8 @@ in vec2 v_uv;
 flat in uvec2 v_ids;
 
 uniform int u_mode;              // 0 skin, 1 shell, 2 fin
-uniform sampler2DArray u_shells; // level 0 = skin, i = shell i; straight RGBA
-uniform sampler2D u_fin_texture; // u along the edge (repeat), v = w (0 skin .. 1 tip, clamp)
+uniform sampler2DArray u_shells; // level 0 = skin, i = shell i; premultiplied RGBA (so mipmaps average right)
+uniform sampler2D u_fin_texture; // u along the edge (repeat), v = w (0 skin .. 1 tip, clamp); premultiplied
 uniform float u_layer;           // shells: the level
 uniform float u_height;          // shells: D = offset of this layer, scene units
 uniform float u_length;          // D_max
@@ -30,12 +30,12 @@ layout(location = 0) out vec4 o_color;    // premultiplied
 #endif
 
 void main() {
-  vec4 tex;
+  vec4 tex;  // premultiplied
   float depth_in_fur;
   if (u_mode == 2) {
     // Fin texture rows: v = 0 at the skin (bottom row of the image) .. 1 at the tip.
     tex = texture(u_fin_texture, vec2(v_uv.x, 1.0 - v_uv.y));
-    tex.w *= fur_fin_alpha(-v_position, v_normal);
+    tex *= fur_fin_alpha(-v_position, v_normal);  // fades colour and coverage alike
     depth_in_fur = v_uv.y * u_length;
   } else {
     tex = texture(u_shells, vec3(v_uv, u_layer));
@@ -54,7 +54,7 @@ void main() {
 #else
   float k = fur_lighting(v_normal, u_light_view, -v_position, u_lighting.x, u_lighting.y, u_lighting.z, u_lighting.w);
   float s = fur_shell_shadow(depth_in_fur, u_length, u_shadow_min);
-  vec3 c = u_fur_color * clamp(vec3(tex.x, tex.y, tex.z), 0.0, 1.0) * (k * s);
-  o_color = vec4(c * a, a);
+  vec3 c = u_fur_color * clamp(tex.xyz, 0.0, a) * (k * s);  // premultiplied already
+  o_color = vec4(c, a);
 #endif
 }

@@ -9,8 +9,8 @@ flat in uvec2 v_ids;
 uniform mat3 u_out_to_view;  // output normal space -> view space (identity for view normals)
 uniform float u_near;        // near clip, scene units: depth buffer = near / z
 uniform int u_packed;        // 0: float32 (normal, z); 1: unorm codes of filters/packed_format.h
-uniform float u_inv_far;     // 1 / far_clip
-uniform float u_inv_span;    // 1 / (1/near - 1/far)
+uniform float u_log_far;     // ln(far_clip)
+uniform float u_inv_log_ratio;  // 1 / ln(far_clip / near_clip)
 
 layout(location = 0) out vec4 o_surface;
 #ifdef INKWELL_IDS
@@ -37,7 +37,7 @@ void main() {
     o_surface = vec4(n, z);
   } else {
     // Unorm conversion rounds to nearest: code = round(value * N), the CPU codec's formula.
-    float d = clamp((1.0 / z - u_inv_far) * u_inv_span, 0.0, 1.0);
+    float d = clamp((u_log_far - log(z)) * u_inv_log_ratio, 0.0, 1.0);
     o_surface = vec4(clamp(n * 0.5 + 0.5, 0.0, 1.0), d);
   }
 #ifdef INKWELL_IDS

@@ -8,7 +8,7 @@
 //               NaN -> 0 and +-Inf -> +-FLT_MAX so that comparisons with finite depths keep
 //               their answer.
 // Packed decode = packed_format.h: code = round(v * N); normal 2c/N - 1 renormalised unless
-// within sqrt(3)/N of zero; 1/z linear in the code over [1/far, 1/near]; background (not valid)
+// within sqrt(3)/N of zero; ln z linear in the code over [ln far, ln near]; background (not valid)
 // decodes to normal 0 and depth 0.
 uniform int u_packed;          // 0 planar, 1 packed
 uniform sampler2D u_depth;     // planar, channel u_depth_channel
@@ -28,7 +28,7 @@ uniform sampler2D u_material;
 uniform int u_has_depth, u_has_normal, u_has_valid, u_has_object, u_has_material;
 uniform float u_cutoff;        // planar, no valid texture: depth >= cutoff is background
 uniform float u_code_max;      // packed: N
-uniform float u_near, u_far, u_inv_near, u_inv_far;
+uniform float u_near, u_far, u_log_far, u_log_ratio;  // u_log_ratio = ln(far / near)
 layout(location = 0) out vec4 o_surface;
 layout(location = 1) out vec4 o_depth;
 
@@ -49,8 +49,7 @@ void main() {
       float len2 = dot(v, v);
       float zero_radius2 = 3.0 / (u_code_max * u_code_max) * (1.0 + 1e-6);
       n = len2 > zero_radius2 ? v * (1.0 / sqrt(len2)) : v;
-      float u = u_inv_far + (u_inv_near - u_inv_far) * (c.a / u_code_max);
-      z = clamp(1.0 / u, u_near, u_far);
+      z = clamp(exp(u_log_far - u_log_ratio * (c.a / u_code_max)), u_near, u_far);
     }
   } else {
     vec4 depth_texel = u_has_depth == 1 ? texelFetch(u_depth, p, 0) : vec4(0.0);

@@ -34,12 +34,20 @@ double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std
 
 constexpr const char* kName = "render_fur";
 
+// Premultiplied RGBA8: the mipmaps then average colour weighted by coverage. Straight texels
+// (rgb 0 where no strand stands) would average the strands' colour with black and darken every
+// minified shell (by a fifth on the sample bunny against the strands it stands for).
 std::vector<std::uint8_t> to_bytes(const std::vector<PlaneF>& levels) {
   std::vector<std::uint8_t> out;
+  auto byte = [](float v) {
+    const float c = std::isfinite(v) ? std::clamp(v, 0.f, 1.f) : 0.f;
+    return static_cast<std::uint8_t>(std::lround(c * 255.f));
+  };
   for (const PlaneF& l : levels) {
-    for (float v : l.data) {
-      const float c = std::isfinite(v) ? std::clamp(v, 0.f, 1.f) : 0.f;
-      out.push_back(static_cast<std::uint8_t>(std::lround(c * 255.f)));
+    for (size_t i = 0; i + 3 < l.data.size(); i += 4) {
+      const float a = std::isfinite(l.data[i + 3]) ? std::clamp(l.data[i + 3], 0.f, 1.f) : 0.f;
+      for (int c = 0; c < 3; ++c) out.push_back(byte(l.data[i + c] * a));
+      out.push_back(byte(a));
     }
   }
   return out;
@@ -51,7 +59,7 @@ struct Textures {
   std::vector<std::string> notes;
 };
 
-Status make_textures(const FurPassParams& p, Textures& t) {
+Status make_textures(const FurPassParams& p, float fin_slab, Textures& t) {
   fur::Strands strands;
   INKWELL_TRY(fur::make_strands(p.strands, strands));
   if (p.shell_images.empty()) {
@@ -61,19 +69,20 @@ Status make_textures(const FurPassParams& p, Textures& t) {
     t.notes.push_back(std::to_string(t.shells.size()) + " shell levels from image files; shells = " +
                       std::to_string(t.shells.size() - 1));
   }
-  if (p.fins) INKWELL_TRY(fur::fin_texture(strands, p.fin_texture_height, t.fin));
+  if (p.fins) INKWELL_TRY(fur::fin_texture(strands, p.fin_texture_height, t.fin, fin_slab));
   return {};
 }
 
 // Everything the textures depend on; shell image files by path, size and modification time (a
 // file rewritten between two calls is read again). Bits, not text, for the floats.
-std::string texture_key(const FurPassParams& p) {
+std::string texture_key(const FurPassParams& p, float fin_slab) {
   std::string key;
   auto add = [&key](const void* v, size_t n) { key.append(static_cast<const char*>(v), n); };
   const fur::StrandParams& s = p.strands;
   add(&s.seed, sizeof s.seed);
   add(&s.texture_size, sizeof s.texture_size);
-  for (float v : {s.density, s.thickness_texels, s.length_variation, s.color_variation, p.skin_tint}) add(&v, sizeof v);
+  for (float v : {s.density, s.thickness_texels, s.length_variation, s.color_variation, p.skin_tint, fin_slab})
+    add(&v, sizeof v);
   for (int v : {p.shells, p.fins ? 1 : 0, p.fin_texture_height}) add(&v, sizeof v);
   for (const std::string& f : p.shell_images) {
     std::error_code ec;
@@ -85,6 +94,18 @@ std::string texture_key(const FurPassParams& p) {
     add(&time, sizeof time);
   }
   return key;
+}
+
+// The slab of the tile a fin shows (FurPassParams::fin_slab_texels), within (0, texture_size].
+// 0: the strand diameter. A fin is a slice of the fur across the surface, as a shell is one
+// along it: a plane cuts the strands whose axis is within one radius of it. Measured against the
+// strands drawn as geometry (gl/fur_reference.h), slabs of 2-3 texels give the least error on a
+// sphere and on the bunny alike (RMSE 0.057-0.067 at 8 and 32 shells; 2.4 is the default
+// strands' diameter), the whole tile 0.09-0.13, worse than no fins from 16 shells up.
+float fin_slab_texels(const FurPassParams& p) {
+  const double size = p.strands.texture_size;
+  const double slab = p.fin_slab_texels > 0 ? p.fin_slab_texels : 2.0 * p.strands.thickness_texels;
+  return static_cast<float>(std::clamp(slab, 0.5, size));
 }
 
 struct Programs {
@@ -252,14 +273,19 @@ Status render_fur(Context& ctx, const scene::Scene& scene, const gbuffer::Camera
   try {
     auto t0 = Clock::now();
     detail::FurPassCache& cache = ctx.cache().fur;
-    const std::string key = texture_key(p);
+    const float fin_slab = fin_slab_texels(p);
+    const std::string key = texture_key(p, fin_slab);
     const bool cached = cache.shells != 0 && cache.texture_key == key;  // on the GPU already
     Textures tex;
     if (cached) {
       tex.notes = cache.texture_notes;
       tex.notes.push_back(std::string(kName) + ": shell and fin textures reused (same strands, shells and fins as the last call)");
     } else {
-      INKWELL_TRY(make_textures(p, tex).with_context(kName));
+      INKWELL_TRY(make_textures(p, fin_slab, tex).with_context(kName));
+      if (p.fins) {
+        tex.notes.push_back(std::string(kName) + ": fins show the strands within a slab of " + std::to_string(fin_slab) +
+                            " texels" + (p.fin_slab_texels > 0 ? "" : " (a slice: the strand diameter)"));
+      }
     }
     const int shells = cached ? cache.texture_levels - 1 : static_cast<int>(tex.shells.size()) - 1;
     const double tex_ms = ms_since(t0);

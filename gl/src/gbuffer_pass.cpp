@@ -51,13 +51,13 @@ void set_uniforms(const GlApi& gl, GLuint program, const gbuffer::Camera& cam, c
   }
   const float near_f = static_cast<float>(cam.near_clip), far_f = static_cast<float>(cam.far_clip);
   // The codec's constants from the same float-rounded range that DepthRange carries.
-  const double inv_near = 1.0 / near_f, inv_far = 1.0 / far_f;
+  const double log_far = std::log(static_cast<double>(far_f)), log_ratio = std::log(static_cast<double>(far_f) / near_f);
   gl.UniformMatrix4fv(gl.GetUniformLocation(program, "u_projection"), 1, GL_TRUE, pm);
   gl.UniformMatrix3fv(gl.GetUniformLocation(program, "u_out_to_view"), 1, GL_TRUE, rot);
   gl.Uniform1f(gl.GetUniformLocation(program, "u_near"), near_f);
   gl.Uniform1i(gl.GetUniformLocation(program, "u_packed"), p.format == GBufferFormat::Float32 ? 0 : 1);
-  gl.Uniform1f(gl.GetUniformLocation(program, "u_inv_far"), static_cast<float>(inv_far));
-  gl.Uniform1f(gl.GetUniformLocation(program, "u_inv_span"), static_cast<float>(1.0 / (inv_near - inv_far)));
+  gl.Uniform1f(gl.GetUniformLocation(program, "u_log_far"), static_cast<float>(log_far));
+  gl.Uniform1f(gl.GetUniformLocation(program, "u_inv_log_ratio"), static_cast<float>(1.0 / log_ratio));
 }
 
 // What the draw knows; read-back adds what the pixels tell (decoded_notes).
@@ -71,7 +71,7 @@ void render_notes(const gbuffer::Camera& cam, const GBufferPassParams& p, const 
   } else {
     const int bits = filters::gbuffer_format_bits(p.format);
     notes.push_back(std::string(kName) + ": format " + filters::to_string(p.format) + " (" + std::to_string(bits) +
-                    "-bit unorm: normal codes round((n+1)/2*N), alpha = 1/z linear over [" + num(cam.near_clip) +
+                    "-bit unorm: normal codes round((n+1)/2*N), alpha = ln z linear over [" + num(cam.near_clip) +
                     ", " + num(cam.far_clip) + "]), decoded by filters::unpack_gbuffer");
   }
   notes.push_back(std::string(kName) + ": normals in " + gbuffer::to_string(p.normals) +

@@ -96,8 +96,8 @@ void prepare_pass(const GlApi& gl, PassCache& cache, GLuint prog, const InkSourc
   const double near_d = src.range.near_depth, far_d = src.range.far_depth;
   u.f("u_near", static_cast<float>(near_d));
   u.f("u_far", static_cast<float>(far_d));
-  u.f("u_inv_near", near_d > 0 ? static_cast<float>(1.0 / near_d) : 0.f);
-  u.f("u_inv_far", far_d > 0 ? static_cast<float>(1.0 / far_d) : 0.f);
+  u.f("u_log_far", far_d > 0 ? static_cast<float>(std::log(far_d)) : 0.f);
+  u.f("u_log_ratio", near_d > 0 && far_d > near_d ? static_cast<float>(std::log(far_d / near_d)) : 0.f);
   draw(gl);
 }
 
@@ -148,7 +148,7 @@ void classify_pass(const GlApi& gl, PassCache& cache, GLuint prog, const InkPass
   u.tex("u_y", 2, c.tex[kY]);
   u.i("u_r", radius);
   u.i("u_span", in.params.crease_span_px);
-  u.f("u_depth_rel", in.params.depth_rel);
+  u.f("u_depth_rel", plan.depth_rel);
   u.i("u_sil_or_border", plan.depth_jumps ? 1 : 0);
   u.i("u_silhouette", plan.run(EdgeType::Silhouette) ? 1 : 0);
   u.i("u_border_ok", plan.run(EdgeType::Border) ? 1 : 0);

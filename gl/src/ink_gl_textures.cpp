@@ -37,7 +37,7 @@ Status check_request(const Context& ctx, const InkTextureInputs& in, const filte
                                  " is not one of rgba8, rgba16");
     }
     if (in.packed_range.near_depth == 0 && in.packed_range.far_depth == 0) {
-      return Status::usage_error("ink (gl): packed_range is missing (near = far = 0): the 1/z code needs its range");
+      return Status::usage_error("ink (gl): packed_range is missing (near = far = 0): the depth code needs its range");
     }
     INKWELL_TRY(filters::validate(in.packed_range).with_context("ink (gl): packed_range"));
   }
@@ -155,6 +155,7 @@ Status detect_ink_textures(Context& ctx, const InkTextureInputs& in, const filte
   present.intrinsics = in.intrinsics.known();
   present.view_normals = in.normal_space == gbuffer::NormalSpace::View;
   present.min_depth = in.min_depth > 0 ? in.min_depth : packed ? in.packed_range.near_depth : 0;
+  if (packed) present.depth_step_rel = static_cast<float>(filters::depth_step_rel(in.packed_format, in.packed_range));
   filters::InkPlan plan = filters::plan_ink(p, present);
 
   InkSources src;

@@ -53,6 +53,7 @@ struct ToonPassCache {
 /// r = silhouettes + borders, g = creases).
 struct SilhouettePassCache {
   GLuint tri_vao = 0, tri_vbo = 0, edge_vao = 0, edge_vbo = 0;
+  GLuint angle_vao = 0, angle_vbo = 0;  // surface_angle: GBufferVertex corners
   MeshTargets targets;
 };
 
@@ -60,6 +61,7 @@ struct SilhouettePassCache {
 /// target (RGBA32F) and the G-buffer targets (normal+depth, 2 ids).
 struct FurPassCache {
   GLuint base_vao = 0, base_vbo = 0, fin_vao = 0, fin_vbo = 0;
+  GLuint strand_vao = 0, strand_vbo = 0;  // fur_reference.cpp
   GLuint shells = 0, fin_texture = 0;
   /// What `shells` and `fin_texture` hold (fur_pass.cpp: texture_key), "" for nothing yet: a
   /// call with the same key (a frame sequence, a sweep of other knobs) reuses them instead of

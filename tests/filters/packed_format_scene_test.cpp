@@ -128,7 +128,7 @@ void check_scene(const std::string& scene) {
 
 TEST(PackedFormatScene, BunnyRoundTripMeetsDerivedBounds) { check_scene("bunny"); }
 
-// 98 % background and a 30:1 depth range: the 1/z encoding's weak case (see packed_format.h).
+// 98 % background and a 30:1 depth range: a 1/z code's weak case, where the log code holds.
 TEST(PackedFormatScene, FarRoundTripMeetsDerivedBounds) { check_scene("far"); }
 
 }  // namespace

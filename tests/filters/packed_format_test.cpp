@@ -1,5 +1,6 @@
 // Packed G-buffer formats (packed_format.h): names, float32 identity, and the
 // normal and depth codecs against the bounds of packed_format_test_util.h.
+#include <inkwell/filters/ink.h>
 #include <inkwell/filters/packed_format.h>
 
 #include <inkwell/test/filters_test_util.h>
@@ -166,7 +167,8 @@ TEST(PackedFormat, RenormalisedUnitNormalsMeetTheDerivedBound) {
 // --- depth -----------------------------------------------------------------
 
 TEST(PackedFormat, DepthCodesMatchHandValues) {
-  // Range [1, 2]: z = 1 -> d = 1, z = 2 -> d = 0, z = 1.6 -> 1/z = 0.625 -> d = 0.25 -> 63.75 -> code 64.
+  // Range [1, 2]: z = 1 -> d = 1, z = 2 -> d = 0, z = 1.6 -> d = ln(2 / 1.6) / ln 2 = 0.3219281
+  // -> 82.0917 -> code 82, decoded 2 * 2^(-82/255) = 1.6003987.
   const PlaneF depth = row_plane({1.0, 2.0, 1.6});
   const gbuffer::GBuffer gb = make_gbuffer(3, 1, depth, {});
   PackedGBuffer p;
@@ -175,13 +177,13 @@ TEST(PackedFormat, DepthCodesMatchHandValues) {
   EXPECT_EQ(p.range.far_depth, 2.f);
   EXPECT_EQ(p.texels[3], 255);
   EXPECT_EQ(p.texels[7], 0);
-  EXPECT_EQ(p.texels[11], 64);
+  EXPECT_EQ(p.texels[11], 82);
   gbuffer::GBuffer back;
   ASSERT_TRUE(filters::unpack_gbuffer(p, back).ok());
   const PlaneF& z = *back.find(gbuffer::kDepth);
   EXPECT_EQ(z.data[0], 1.f);  // the ends of the range are exact
   EXPECT_EQ(z.data[1], 2.f);
-  EXPECT_NEAR(z.data[2], 1.0 / (0.5 + 64.0 / 255.0 * 0.5), 1e-6);  // 1 / 0.6254902 = 1.5987461
+  EXPECT_NEAR(z.data[2], 2.0 * std::pow(2.0, -82.0 / 255.0), 1e-6);  // 1.6003987
 }
 
 struct RangeCase {
@@ -245,6 +247,57 @@ TEST(PackedFormat, GivenRangeClampsAndCounts) {
   EXPECT_EQ(z.data[1], 1.f);
   EXPECT_LE(std::abs(z.data[2] - 3.0) / 3.0, depth_bound(3.0, 1, 10, 65535) + kFloatSlack);
   EXPECT_EQ(z.data[3], 10.f);
+}
+
+// --- what the ink sees -----------------------------------------------------
+
+// A receding ground plane (1/z affine, depth 2 .. 20) with a box in front (1/z 25 % larger, a
+// depth jump of 20 %). Packed into rgba8 its codes climb in stairs of depth_step_rel = ln(10)/255
+// = 0.9 %: its second differences of 1/z reach 2 steps, above the default depth_rel of 1 %; the
+// ink must find the box and nothing on the plane.
+gbuffer::GBuffer ground_with_box() {
+  const int w = 160, h = 120;
+  auto inv = [&](int x, int y) {
+    const double ground = 1.0 / 20 + (1.0 / 2 - 1.0 / 20) * (y + 0.37 * x / w) / (h - 1.0 + 0.37);
+    const bool box = x >= 60 && x < 100 && y >= 40 && y < 70;
+    return box ? ground * 1.25 : ground;
+  };
+  return make_gbuffer(w, h, depth_from_inverse(w, h, inv), constant_normals(w, h, 0, 0.6, 0.8));
+}
+
+// Silhouette pixels farther than 2 px from the box's outline.
+size_t stair_pixels(const PlaneF& lines) {
+  size_t n = 0;
+  for (int y = 0; y < lines.height; ++y)
+    for (int x = 0; x < lines.width; ++x) {
+      const bool near_box = x >= 57 && x < 103 && y >= 37 && y < 73 && !(x >= 63 && x < 97 && y >= 43 && y < 67);
+      n += lines.at(x, y) > 0 && !near_box ? 1 : 0;
+    }
+  return n;
+}
+
+TEST(PackedFormat, InkOnQuantizedDepthFindsTheJumpAndNoStairs) {
+  const gbuffer::GBuffer gb = ground_with_box();
+  const filters::InkParams ip = ink_only({EdgeType::Silhouette});
+  gbuffer::GBuffer q;
+  ASSERT_TRUE(filters::quantize_through(gb, GBufferFormat::Rgba8, q).ok());
+  EXPECT_NEAR(q.depth_step_rel, std::log(10.0) / 255, 1e-6);
+
+  filters::InkMasks m;
+  ASSERT_TRUE(filters::detect_ink(q, m, ip).ok());
+  const PlaneF& sil = lines_of(m, EdgeType::Silhouette);
+  EXPECT_EQ(stair_pixels(sil), 0u);
+  EXPECT_GE(count_ones(sil), 2u * (40 + 30) - 8) << "the box's outline (near side of the jump)";
+  bool noted = false;
+  for (const std::string& n : m.notes) noted = noted || n.rfind("depth_rel: 0.019 used for 0.01", 0) == 0;
+  EXPECT_TRUE(noted) << "the raised threshold is in the notes";
+
+  // Without the step (the threshold left at depth_rel) the same codes draw stairs on the plane.
+  gbuffer::GBuffer unaware = q;
+  unaware.depth_step_rel = 0;
+  filters::InkMasks stairs;
+  ASSERT_TRUE(filters::detect_ink(unaware, stairs, ip).ok());
+  EXPECT_GT(stair_pixels(lines_of(stairs, EdgeType::Silhouette)), 20u);
 }
 
 }  // namespace

@@ -2,8 +2,8 @@
 // precision from the design's formulas (packed_format.h), never from the code:
 //   normal: step 2/N in [-1, 1], round to nearest -> |n' - n| <= h = 1/N;
 //           renormalised unit input -> <= (1 + sqrt 3) h / (1 - sqrt 3 h).
-//   depth:  u = 1/z, code step (1/near - 1/far) / N, half of it h_u ->
-//           |z' - z| / z = |u - u'| / u' <= h_u / max(1/far, u - h_u) <= (far/near - 1) / (2N).
+//   depth:  ln z, code step L / N with L = ln(far / near), half of it L / (2N) ->
+//           |z' - z| / z <= exp(L / (2N)) - 1 at every depth.
 #pragma once
 
 #include <inkwell/filters/packed_format.h>
@@ -39,14 +39,15 @@ inline double renormalised_bound(double h) {
   return (1 + s3) * h / (1 - s3 * h);
 }
 
-/// Relative depth error bound at true depth z for the range [near, far] with N codes.
-inline double depth_bound(double z, double near_d, double far_d, double N) {
-  const double a = 1 / near_d, b = 1 / far_d, hu = (a - b) / (2 * N);
-  return hu / std::max(b, 1 / z - hu);
+/// Relative depth error bound at true depth z for the range [near, far] with N codes: the log
+/// code rounds ln z to within L / (2N) (L = ln(far / near)), so z' / z is within exp(+-L / (2N)).
+/// The same at every depth (z is kept for the call sites' sake).
+inline double depth_bound(double /*z*/, double near_d, double far_d, double N) {
+  return std::expm1(std::log(far_d / near_d) / (2 * N));
 }
 
-/// The worst case of depth_bound over the range (reached at far).
-inline double global_depth_bound(double near_d, double far_d, double N) { return (far_d / near_d - 1) / (2 * N); }
+/// The worst case of depth_bound over the range (every depth's).
+inline double global_depth_bound(double near_d, double far_d, double N) { return depth_bound(far_d, near_d, far_d, N); }
 
 /// A 1-row depth plane holding `depths`.
 inline PlaneF row_plane(const std::vector<double>& depths) {

@@ -261,6 +261,23 @@ TEST(FinTexture, WrapsAlongTheEdgeAndIsReproducible) {
   EXPECT_TRUE(same_bits(a, b));
 }
 
+TEST(FinTexture, ShowsOnlyTheStrandsOfItsSlab) {
+  // Two strands, at y = 1 and y = 9 of a 16-texel tile, at different x: a slab of 4 texels
+  // shows the first alone, 0 (the whole tile) and 16 show both.
+  const Strands s = hand_strands(16, 1.5f, {{3, 1, 1, 1}, {11, 9, 1, 1}});
+  PlaneF slab4, whole, sixteen;
+  ASSERT_TRUE(fin_texture(s, 8, slab4, 4).ok());
+  ASSERT_TRUE(fin_texture(s, 8, whole).ok());
+  ASSERT_TRUE(fin_texture(s, 8, sixteen, 16).ok());
+  EXPECT_EQ(slab4.at(3, 7, 3), 1.f);
+  EXPECT_EQ(slab4.at(11, 7, 3), 0.f);
+  EXPECT_EQ(whole.at(11, 7, 3), 1.f);
+  EXPECT_TRUE(same_bits(whole, sixteen));
+  PlaneF untouched;
+  EXPECT_EQ(fin_texture(s, 8, untouched, -1).kind(), ErrorKind::Usage);
+  EXPECT_TRUE(untouched.data.empty());
+}
+
 TEST(TextureStats, CountsEveryGeneratedLevelAndFin) {
   const Strands s = seeded(11, 16);
   const TextureStats before = texture_stats();

@@ -3,7 +3,7 @@
 # coverage, fins; the render_fur node (only when called for) and the fur sample.
 if(TARGET inkwell_gl)
   inkwell_add_gtest(inkwell_fur_gl_tests LABELS gl fur unit
-    SOURCES fur_formulas_gl_test.cpp fur_pass_test.cpp
+    SOURCES fur_formulas_gl_test.cpp fur_pass_test.cpp fur_reference_test.cpp
     LIBS inkwell::gl inkwell::fur inkwell::scene)
   inkwell_add_gtest(inkwell_fur_node_tests LABELS gl fur compositor
     SOURCES fur_node_test.cpp

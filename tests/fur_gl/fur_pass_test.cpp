@@ -14,6 +14,8 @@
 #include <inkwell/test/gl_test_context.h>
 #include <inkwell/test/render_test_util.h>
 
+#include "fur_test_scene.h"
+
 namespace gl = inkwell::gl;
 namespace gbuffer = inkwell::gbuffer;
 namespace scene = inkwell::scene;
@@ -21,8 +23,8 @@ using namespace inkwell::test;
 
 namespace {
 
-scene::Scene sphere() { return scene_of({uv_sphere({0, 0, -5}, 1.2, 48, 24, true)}); }
-gbuffer::Camera camera() { return simple_camera(160, 120, 110); }
+scene::Scene sphere() { return fur_sphere(); }
+gbuffer::Camera camera() { return fur_camera(); }
 
 gl::FurPassParams params(int shells, bool fins) {
   gl::FurPassParams p;

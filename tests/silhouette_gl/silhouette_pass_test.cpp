@@ -2,6 +2,7 @@
 // axis (outline = circle of radius f R / sqrt(D^2 - R^2) px around the principal point) and a
 // cube seen from a corner (edges projected in double here, independent of the pass).
 #include <inkwell/gl/silhouette_pass.h>
+#include <inkwell/gl/toon_pass.h>
 
 #include <gtest/gtest.h>
 
@@ -211,4 +212,32 @@ TEST(SilhouettePass, BadParamsNameTheField) {
   p.method = M::ImageSpace;
   p.width_px = 0.25f;  // fine for the geometric methods, below the ink's 0.5
   EXPECT_NE(gl::validate(p).message().find("image_space"), std::string::npos) << gl::validate(p).message();
+}
+
+// surface_angle is toon.frag's per-fragment test drawn alone: the same pixels as render_toon
+// with the test on, one black tone and white silhouettes (its normals come in world space and
+// are rotated in the shader, ours in view space from the CPU: float rounding may flip a pixel
+// whose |V.N| is the threshold to 1e-6, none on this sphere and cube).
+TEST(SilhouettePass, SurfaceAngleEqualsTheToonPassTest) {
+  gl::Context* ctx = test_context();
+  if (!ctx) GTEST_SKIP() << "no OpenGL context";
+  scene::Scene s = scene_of({uv_sphere({-0.8, 0, -kD}, kR, 64, 32, true), cube({1.2, 0.3, -kD - 1}, 0.7)});
+  const gbuffer::Camera cam = sphere_camera();
+  gl::SilhouetteParams sp = method(M::SurfaceAngle);
+  const gl::SilhouetteResult r = render(s, cam, sp);
+  gl::ToonPassParams tp;
+  tp.cel.tones = 1;
+  tp.cel.light = {0.f, 0.f, 0.f};
+  tp.silhouette_color = {1.f, 1.f, 1.f};
+  tp.surface_angle = sp.surface_angle;
+  gl::ToonResult toon;
+  ASSERT_TRUE(gl::render_toon(*ctx, s, cam, tp, toon).ok());
+  size_t differ = 0, toon_lines = 0;
+  for (size_t i = 0; i < r.lines.data.size(); ++i) {
+    const bool t = toon.color.data[i * 4] > 0.5f;
+    toon_lines += t;
+    differ += t != (r.lines.data[i] > 0.5f);
+  }
+  EXPECT_GT(toon_lines, 200u) << "the rims are there to compare";
+  EXPECT_EQ(differ, 0u);
 }

@@ -17,7 +17,14 @@ struct InkInputs {
   bool intrinsics = false;    // camera intrinsics known (borders need the view ray)
   bool view_normals = false;  // normals are in view space (borders compare N with the ray)
   float min_depth = 0;        // > 0: the nearest surface depth, scene units (bounds scaled widths); 0 = unknown
+  float depth_step_rel = 0;   // the depth's relative quantization step (GBuffer::depth_step_rel); 0 = float
 };
+
+/// Quantization steps a depth jump must exceed. Each decoded depth is off by at most half a
+/// step s (relative), so the second difference 1, -2, 1 of 1/z is off by at most 4 half steps
+/// (the smoothing across averages, never adds): 2 s, and 5 % more for exp(s / 2) - 1 > s / 2 and
+/// the neighbours' larger 1/z on a steep surface. Below it a smooth surface draws stair lines.
+constexpr float kDepthStepMargin = 2.1f;
 
 /// The decisions of plan_ink.
 struct InkPlan {
@@ -28,6 +35,9 @@ struct InkPlan {
   bool depth_orders = false;       // depth orders the pixels of an id pair and scales widths
   bool scaled_width = false;       // width_ref_depth > 0 and depth present
   int stroke_radius = 1;           // px: no styled pixel lies farther from its line pixel
+  // The depth-jump threshold used: InkParams::depth_rel, raised to kDepthStepMargin quantization
+  // steps of a packed depth (GBuffer::depth_step_rel).
+  float depth_rel = 0.01f;
   std::vector<std::string> notes;  // why an asked-for type does not run, in a fixed order
   bool run(EdgeType t) const { return runs[static_cast<int>(t)]; }
 };

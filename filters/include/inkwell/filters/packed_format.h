@@ -2,9 +2,9 @@
 // ("normal in RGB, the high bits of depth in alpha"), and what the ink filter sees after
 // decoding it. float32 is the identity; rgba16 / rgba8 store each channel as a unorm of
 // N = 65535 / 255 steps: normal code = round((n + 1) / 2 N), decoded 2 code / N - 1 and
-// renormalised unless within sqrt(3)/N of zero; depth as 1/z linear over [near, far]
-// (near -> 1, far -> 0), as a reversed-Z depth buffer holds it, rounded to nearest.
-// The error bounds and why 1/z: docs/gbuffer.md ("Packed formats").
+// renormalised unless within sqrt(3)/N of zero; depth as ln z linear over [near, far]
+// (near -> 1, far -> 0), rounded to nearest: the same relative error at every depth.
+// The error bounds and why logarithmic: docs/gbuffer.md ("Packed formats").
 // Invariants: validity travels in PackedGBuffer::valid, never inferred from texels; background
 // texels are 0 and decode to normal 0 and depth 0; decoded values are finite and depth order is
 // kept; the depth codec computes in double. Packed formats need every valid depth > 0 and
@@ -56,6 +56,10 @@ struct UnpackParams {
   bool renormalize = true;  // scale each decoded normal of length > 0 to unit length (rgba only)
 };
 
+/// Relative step of f's depth code over r: ln(far / near) / N, the ratio of two neighbouring
+/// decoded depths minus one is at most exp(step) - 1. 0 for float32, an empty range or near == far. O(1).
+double depth_step_rel(GBufferFormat f, const DepthRange& r);
+
 /// Validity of a given range: Usage error naming the field ("pack: depth range near=5 far=2 is empty"). O(1).
 Status validate(const DepthRange& r);
 
@@ -64,8 +68,8 @@ Status validate(const DepthRange& r);
 /// Cost: one pass over the pixels (two when the range comes from the data).
 Status pack_gbuffer(const gbuffer::GBuffer& gb, GBufferFormat f, PackedGBuffer& out, DepthRange range = {});
 
-/// Decode p into a fresh GBuffer: width, height, valid, normal_space and the packed planes only
-/// (out untouched on error). Errors: inconsistent sizes, codes above 2^bits - 1, bad range (Input).
+/// Decode p into a fresh GBuffer: width, height, valid, normal_space, depth_step_rel and the
+/// packed planes only (out untouched on error). Errors: inconsistent sizes, codes above 2^bits - 1, bad range (Input).
 /// Cost: one pass over the pixels.
 Status unpack_gbuffer(const PackedGBuffer& p, gbuffer::GBuffer& out, const UnpackParams& u = {});
 

@@ -29,6 +29,10 @@ struct FurPassParams {
   StrandParams strands;                   // the procedural texture (ignored when shell_images is set)
   std::vector<std::string> shell_images;  // optional: one image per level, skin first (shells = count - 1)
   int fin_texture_height = 32;
+  // Depth of the tile one fin shows side-on, texels (the strands standing within it); 0 = the
+  // strand diameter, a slice across the fur as a shell is one along it. The whole tile
+  // (texture_size) piles every strand onto each fin and over-covers the silhouette.
+  float fin_slab_texels = 0;
   FurLighting lighting;
   float shadow_min = 0.35f;
   std::array<float, 3> fur_color{0.62f, 0.46f, 0.30f};

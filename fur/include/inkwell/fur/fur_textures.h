@@ -74,14 +74,17 @@ Status shell_texture(const Strands& s, float h, float skin_tint, PlaneF& out);
 /// as shell_texture (Usage); `out` is then untouched.
 Status shell_stack(const Strands& s, int shells, float skin_tint, std::vector<PlaneF>& out);
 
-/// The fin texture: the same strands seen from the side. texture_size wide (u along the edge,
-/// wrapping) by `height` texels (v from the skin at row height-1 to the tip at row 0: row y is
-/// at its centre's height h = (height - y - 0.5) / height); a strand at x_i covers the texels
-/// whose centre u = x + 0.5 is within its radius at that height, while the height is below its
-/// length, antialiased as the shells: clamp(radius - |u - x_i| + 0.5, 0, 1); y_i is unused.
+/// The fin texture: the strands of a slab of the tile seen from the side. texture_size wide (u
+/// along the edge, wrapping) by `height` texels (v from the skin at row height-1 to the tip at
+/// row 0: row y is at its centre's height h = (height - y - 0.5) / height); a strand at x_i with
+/// y_i < slab_texels covers the texels whose centre u = x + 0.5 is within its radius at that
+/// height, while the height is below its length, antialiased as the shells:
+/// clamp(radius - |u - x_i| + 0.5, 0, 1). slab_texels = the depth of surface a fin stands for
+/// (render_fur: its edges' mean length); 0 or >= texture_size = every strand of the tile.
 /// Straight RGBA as shell_texture (no skin row: alpha 0 and rgb 0 where no strand).
-/// Errors: height outside [2, 4096], bad strands (Usage). O(height * strands * r).
-Status fin_texture(const Strands& s, int height, PlaneF& out);
+/// Errors: height outside [2, 4096], slab_texels negative or not finite, bad strands (Usage).
+/// O(height * strands * r).
+Status fin_texture(const Strands& s, int height, PlaneF& out, float slab_texels = 0);
 
 /// Shell textures from image files instead: one file per level, level 0 first (the skin), 2 to
 /// 513 files (else Usage). Any image OpenImageIO reads (PNG, TIFF, EXR...), by the rules of

@@ -48,6 +48,9 @@ struct GBuffer {
   Mask valid;                            ///< 1 = surface, 0 = background
   NormalSpace normal_space = NormalSpace::Unknown;
   Intrinsics intrinsics;  ///< set with a camera (view-dependent ops need it)
+  /// Relative step of the depth plane's quantization (a packed target decoded: ln(far/near) / N
+  /// of its logarithmic code); 0 = float depth. Depth-jump thresholds stay above it.
+  float depth_step_rel = 0;
   /// Facts a user should see in the trace: assumptions made, NaN/Inf counts.
   std::vector<std::string> notes;
 

@@ -16,7 +16,7 @@
 // at any distance: the `far` scene spans 0.1 .. 1e5).
 // Formats: float32 renders RGBA32F (normal xyz, depth) bit for bit; rgba16 / rgba8 render
 // GL_RGBA16 / GL_RGBA8 with filters/packed_format.h's codec (normal code = round((n+1)/2 N),
-// alpha = 1/z linear over [near_clip, far_clip]) and are decoded by filters::unpack_gbuffer,
+// alpha = ln z linear over [near_clip, far_clip]) and are decoded by filters::unpack_gbuffer,
 // so the planes are what a real-time G-buffer of that format gives the ink filter.
 // Invariants: no NaN/Inf in any plane (non-finite fragments are counted in notes and made
 // background); the size must fit ctx.max_size(). The context keeps the program and the last

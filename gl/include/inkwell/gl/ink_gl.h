@@ -51,7 +51,7 @@ struct InkTextureInputs {
   unsigned normal = 0;  // .rgb = unit normal, any float format (RGB16F, RGBA32F ...)
   gbuffer::NormalSpace normal_space = gbuffer::NormalSpace::World;  // View enables borders (with intrinsics)
   // Packed input instead of depth + normal: RGBA8 or RGBA16 unorm in the packed_format.h
-  // encoding (RGB = normal codes, A = the 1/z code over [near, far]).
+  // encoding (RGB = normal codes, A = the log depth code over [near, far]).
   unsigned packed = 0;
   filters::GBufferFormat packed_format = filters::GBufferFormat::Rgba8;  // rgba8 | rgba16
   filters::DepthRange packed_range;  // what alpha encodes; must be a valid non-empty range

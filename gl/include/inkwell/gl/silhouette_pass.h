@@ -1,7 +1,7 @@
 // Silhouettes of a mesh scene by every method class of the lecture, one call, selected by
 // SilhouetteParams::method, so that they can be compared on one scene (bench/silhouette_bench.cpp):
-//  - SurfaceAngle (class 1): |V.N| < surface_angle per fragment (the toon pass's test,
-//    gl::render_toon); inks whole flat faces seen at a grazing angle (the method's known flaw).
+//  - SurfaceAngle (class 1): |V.N| < surface_angle per fragment (gl::render_toon's test, drawn
+//    alone into one target); inks whole flat faces seen at a grazing angle (the method's known flaw).
 //  - ImageSpace (class 3): the pass's own G-buffer (gl::render_gbuffer, float32, view normals,
 //    ids) through filters::detect_ink: silhouette/border/object edges -> lines, crease edges ->
 //    creases, material edges -> materials.
