@@ -10,7 +10,8 @@
 // texture time of the warm-up is its own column). RMSE_128: against 128 shells with fins (how
 // far the shell count alone is from converged). In the same run: the fill-rate floor
 // (blend_fill_floor: shells full-screen blended layers of a constant colour) and the ratio of the
-// shell loop's draw time to it, and the reference's own time. --csv FILE also writes the rows for
+// shell loop's draw time to it, and the reference's own time; where the ink of the fur's G-buffer
+// goes: the distance of its outline to the strand tips' (and the bare skin's, for scale). --csv FILE also writes the rows for
 // the plot (bench/plot_fur.py); --picture FILE.png the default pass (16 shells + fins) beside the
 // strand reference at 960x540, over white, sRGB. Prints figures only; nothing is asserted (STYLE.md §7).
 #include <inkwell/gl/fur_pass.h>
@@ -23,6 +24,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <utility>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -109,6 +111,38 @@ Errors compare(const inkwell::PlaneF& test, const inkwell::PlaneF& ref) {
   return e;
 }
 
+// Outline pixels of a mask: set, with a 4-neighbour unset or off the image.
+cv::Mat outline(const cv::Mat& mask) {
+  cv::Mat inner;
+  cv::erode(mask, inner, cv::getStructuringElement(cv::MORPH_CROSS, cv::Size(3, 3)), cv::Point(-1, -1), 1,
+            cv::BORDER_CONSTANT, 0);
+  return mask & ~inner;
+}
+
+// Mean and 95th percentile distance (px) from each outline pixel of `mask` to the nearest one of
+// `ref`'s outline.
+std::pair<double, double> outline_distance(const cv::Mat& mask, const cv::Mat& ref) {
+  cv::Mat not_ref = ~outline(ref), dist;
+  cv::distanceTransform(not_ref, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  std::vector<double> d;
+  const cv::Mat o = outline(mask);
+  for (int y = 0; y < o.rows; ++y)
+    for (int x = 0; x < o.cols; ++x)
+      if (o.at<unsigned char>(y, x)) d.push_back(dist.at<float>(y, x));
+  if (d.empty()) return {0, 0};
+  std::sort(d.begin(), d.end());
+  double sum = 0;
+  for (double v : d) sum += v;
+  return {sum / d.size(), d[d.size() * 95 / 100]};
+}
+
+cv::Mat mask_of(const inkwell::Mask& m) {
+  cv::Mat out(m.height, m.width, CV_8U);
+  for (int y = 0; y < m.height; ++y)
+    for (int x = 0; x < m.width; ++x) out.at<unsigned char>(y, x) = m.at(x, y) ? 255 : 0;
+  return out;
+}
+
 // Premultiplied linear RGBA over white as 8-bit sRGB BGR (OpenCV's order).
 cv::Mat srgb_over_white(const inkwell::PlaneF& c) {
   cv::Mat out(c.height, c.width, CV_8UC3);
@@ -174,6 +208,24 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "cannot write %s\n", picture);
         return 1;
       }
+    }
+    {
+      // Where the ink of the fur's G-buffer goes: the outline of its surface against the strand
+      // tips' (reference coverage >= 0.5), and the bare skin's outline (fur length ~0) for scale.
+      gl::FurPassParams g = base;
+      g.gbuffer = true;
+      gl::FurResult fur_gb, skin_gb;
+      if (!gl::render_fur(ctx, s, cam, g, fur_gb).ok()) return 1;
+      g.length = 1e-6f;
+      if (!gl::render_fur(ctx, s, cam, g, skin_gb).ok()) return 1;
+      cv::Mat tips(cam.height, cam.width, CV_8U);
+      for (int y = 0; y < cam.height; ++y)
+        for (int x = 0; x < cam.width; ++x)
+          tips.at<unsigned char>(y, x) = strands.coverage.at(x, y) >= 0.5f ? 255 : 0;
+      const auto fur_d = outline_distance(mask_of(fur_gb.gbuffer.valid), tips);
+      const auto skin_d = outline_distance(mask_of(skin_gb.gbuffer.valid), tips);
+      std::printf("gbuffer_outline %dx%d fur_mean_px=%.2f fur_p95_px=%.2f skin_mean_px=%.2f skin_p95_px=%.2f\n", wh[0],
+                  wh[1], fur_d.first, fur_d.second, skin_d.first, skin_d.second);
     }
     const Errors e128 = compare(ref128.color, strands.color);
     std::printf("%4dx%-5d %6d %4s %8.4f %7.4f %9.4f %9.4f %9s (128 shells + fins against the strands)\n", wh[0], wh[1],

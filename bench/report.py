@@ -288,6 +288,15 @@ class Report:
         self.md.append(md_table(["size", "shells", "fins", "RMSE", "SSIM", "coverage error", "silhouette RMSE",
                                  "RMSE vs 128 shells", "total ms", "first call's textures ms", "floor ms",
                                  "draws / floor"], table))
+        outlines = [dict(t.split("=", 1) for t in l.split()[2:]) | {"size": l.split()[1]}
+                    for l in out.splitlines() if l.startswith("gbuffer_outline ")]
+        if outlines:
+            self.md.append("\nWhere the ink of the fur's G-buffer goes (default pass, `gbuffer_alpha` 0.5): distance "
+                           "from each outline pixel of its surface to the nearest outline pixel of the strand tips "
+                           "(reference coverage >= 0.5), and the same for the bare skin's G-buffer:\n")
+            self.md.append(md_table(["size", "fur G-buffer mean px", "p95 px", "bare skin mean px", "p95 px"],
+                                    [(o["size"], o["fur_mean_px"], o["fur_p95_px"], o["skin_mean_px"],
+                                      o["skin_p95_px"]) for o in outlines]))
         self.md.append("\n![fur error against time](fur_error_time.png)\n")
         self.md.append("\nThe default pass (16 shells + fins, left) beside the strands it stands for (right), "
                        "960×540:\n\n![fur against strands](fur_vs_strands.png)\n")
@@ -391,6 +400,10 @@ class Report:
         _, tv = run(["/usr/bin/time", "-v", self.cli, "composite", exr, "--camera", cam, "-o", ours])
         rss_kb = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", tv).group(1))
         _, tv0 = run(["/usr/bin/time", "-v", self.cli, "nodes"])
+        # Start-up: the cheapest whole process (`inkwell nodes` lists the registry and exits), and
+        # the shared libraries the dynamic loader maps and binds for it.
+        t_start = timed([self.cli, "nodes"], 9)
+        libs = len([l for l in run(["ldd", self.cli])[1].splitlines() if "=>" in l])
         base_kb = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", tv0).group(1))
         peers = []
         blender = shutil.which("blender")
@@ -425,6 +438,10 @@ class Report:
                 base_kb / 1024, (rss_kb - base_kb) * 1024 / read_bytes),
              "%s whole; %s above baseline" % ("no" if rss_kb * 1024 / read_bytes > 3 else "yes",
                                               "no" if (rss_kb - base_kb) * 1024 / read_bytes > 3 else "yes")),
+            ("process start-up (`inkwell nodes`, median of 9)", "stated",
+             "%.0f ms, %d shared libraries (OpenImageIO brings most); %.0f %% of the 1080p composite. One "
+             "process per frame pays it every frame (%.0f s per 1000 frames); `--frames` pays it once per process"
+             % (t_start, libs, 100 * t_start / t_ours, t_start), "stated"),
         ]
         self.section("Targets (1080p scene suzanne_trio_1080p)",
                      "Each ratio from runs made back to back in this report's run. The memory floor streams "

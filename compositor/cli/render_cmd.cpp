@@ -103,7 +103,7 @@ std::function<int()> add_render_command(CLI::App& app, CLI::App*& sub) {
                                         "one gets a default look-at framing it");
   sub->add_option("--size", f->size, "output size WxH, e.g. 1920x1080 (default: the camera's; 960x540 for the "
                                      "default camera)");
-  sub->add_option("--format", f->format, "render target: float32 (exact), rgba16 or rgba8 (normal in RGB, 1/z "
+  sub->add_option("--format", f->format, "render target: float32 (exact), rgba16 or rgba8 (normal in RGB, log "
                                          "depth in alpha, decoded back; default float32)");
   sub->add_option("--graph", f->graph, "a graph with a render_toon node (samples/graphs/toon_scene.json): the scene "
                                        "goes to that node and -o gets the graph's image (.png .tif .exr)");

@@ -1,5 +1,5 @@
 // render_gbuffer: a mesh scene through the G-buffer pass (gl::render_gbuffer) as a graph source,
-// in float32 or the lecture's packed RGBA8 / RGBA16 (normal in RGB, 1/z in alpha). In a GL chain
+// in float32 or the lecture's packed RGBA8 / RGBA16 (normal in RGB, log depth in alpha). In a GL chain
 // (RunInputs::gpu_values) its targets stay on the GPU: ink_lines(backend=gl) reads them as they
 // are; any other consumer gets render_gbuffer's read-back. Needs OpenGL.
 #include "ink_backend.h"
@@ -73,7 +73,7 @@ void add_render_gbuffer_nodes(std::map<std::string, NodeType>& types) {
   NodeType t;
   t.name = "render_gbuffer";
   t.doc = "Rasterises a mesh scene (scene JSON, Blender export or mesh file) into a G-buffer on the GPU: float32, "
-          "or packed rgba8 / rgba16 (normal in RGB, 1/z in alpha); no colour plane (put the ink over render_toon).";
+          "or packed rgba8 / rgba16 (normal in RGB, log depth in alpha); no colour plane (put the ink over render_toon).";
   t.outputs = {{"gbuffer", ValueType::GBuffer, "normal, depth, valid; ids unless ids = false"}};
   t.params = scene_source_params();
   t.scene_source = true;

@@ -9,7 +9,8 @@
 //  3. the fins, after all shells: every mesh edge's two vertices sent twice, with w = 0 and
 //     w = 1; the vertex shader moves a w = 1 vertex out along its normal by `length`; two
 //     triangles per fin with w = (0, 1, 1) and (1, 0, 0). Blending on, z-test on, z-write off;
-//     the fin texture is the strands seen from the side; alpha_fin = max(0, 2|sin(V, N)| - 1)
+//     the fin texture is a slice of the strands seen from the side (those within
+//     fin_slab_texels, by default the strand diameter); alpha_fin = max(0, 2|sin(V, N)| - 1)
 //     fades them in toward the silhouette (fur_shading.glsl, V renormalised per fragment).
 // Normals: the welded, area-weighted mean of the face normals at each position (view_mesh), so
 // shells do not split at creases or UV seams. Texture coordinates: meshes carry no UVs, so a
