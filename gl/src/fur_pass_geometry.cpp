@@ -1,8 +1,8 @@
 // build_fur_geometry (fur_pass_internal.h). Normals are the welded area-weighted means of the
 // view-space face normals (view_mesh.h), for the shells and the fins alike, so a fin leaves
-// the skin exactly where the shells do. Texture coordinates: the object-space position
-// projected along the face's dominant object axis (meshes carry no UVs), so they move with the
-// object.
+// the skin exactly where the shells do. Texture coordinates: the mesh's own (OBJ vt) when it
+// has them, else the object-space position projected along the face's dominant object axis; so
+// they move with the object either way.
 #include "fur_pass_internal.h"
 #include "view_mesh.h"
 
@@ -67,10 +67,32 @@ double size_factor(const scene::Mat4& m) {
   return std::isfinite(s) && s > 0 ? s : 1.0;
 }
 
+// Tiles per UV unit that give the mesh's own texture coordinates the planar mapping's density on
+// average: `scale` tiles per object unit times sqrt(object area / UV area). 0 when the UVs cover
+// no area (then the planar mapping is used).
+double uv_tiles(const scene::TriangleMesh& mesh, double scale) {
+  double area_obj = 0, area_uv = 0;
+  for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+    Vec3 p[3];
+    for (int k = 0; k < 3; ++k) {
+      const float* q = &mesh.positions[mesh.indices[t * 3 + static_cast<size_t>(k)] * 3];
+      p[k] = {q[0], q[1], q[2]};
+    }
+    const Vec3 c = cross(sub(p[1], p[0]), sub(p[2], p[0]));
+    area_obj += 0.5 * std::sqrt(dot(c, c));
+    const float* uv = &mesh.corner_uvs[t * 6];
+    area_uv += 0.5 * std::abs((double(uv[2]) - uv[0]) * (double(uv[5]) - uv[1]) - (double(uv[4]) - uv[0]) * (double(uv[3]) - uv[1]));
+  }
+  const double tiles = area_uv > 0 ? scale * std::sqrt(area_obj / area_uv) : 0;
+  return std::isfinite(tiles) ? tiles : 0;
+}
+
 Status flatten(const scene::MeshInstance& inst, size_t index, const gbuffer::Camera& cam, const FinCull& fins,
                double texture_scale, FurGeometry& out) {
   const double scale = texture_scale * size_factor(inst.model);  // tiles per object unit
   const scene::TriangleMesh& mesh = inst.mesh;
+  const bool own_uvs = mesh.corner_uvs.size() == mesh.triangle_count() * 6 && mesh.triangle_count() > 0;
+  const double tiles_per_uv = own_uvs ? uv_tiles(mesh, scale) : 0;
   ViewMesh vm;
   INKWELL_TRY(make_view_mesh(inst, index, cam, vm));
   std::vector<size_t> slot;
@@ -92,10 +114,20 @@ Status flatten(const scene::MeshInstance& inst, size_t index, const gbuffer::Cam
     int a = 0, b = 1;
     planar_axes(cross(sub(object[1], object[0]), sub(object[2], object[0])), a, b);
     for (int k = 0; k < 3; ++k) {
-      out.base.push_back(vertex(vm.view[tri[k]], normal[slot[tri[k]]], object[k][a] * scale, object[k][b] * scale,
-                                id_of(mesh.object_id, t), id_of(mesh.material_id, t)));
+      const double u = tiles_per_uv > 0 ? mesh.corner_uvs[t * 6 + static_cast<size_t>(k) * 2] * tiles_per_uv
+                                        : object[k][a] * scale;
+      const double v = tiles_per_uv > 0 ? mesh.corner_uvs[t * 6 + static_cast<size_t>(k) * 2 + 1] * tiles_per_uv
+                                        : object[k][b] * scale;
+      out.base.push_back(vertex(vm.view[tri[k]], normal[slot[tri[k]]], u, v, id_of(mesh.object_id, t),
+                                id_of(mesh.material_id, t)));
       out.min_depth = std::min(out.min_depth, -vm.view[tri[k]][2]);
     }
+  }
+  if (own_uvs) {
+    out.notes.push_back(vm.where + (tiles_per_uv > 0
+                                        ? ": texture coordinates from the mesh's own (" + std::to_string(tiles_per_uv) +
+                                              " tiles per UV unit: the planar mapping's density)"
+                                        : ": its texture coordinates cover no area: planar mapping"));
   }
   if (!fins.fins || nt == 0) return {};
   toon::MeshEdges me;

@@ -9,9 +9,10 @@
 //    structure accepts: a face on a non-manifold or inconsistently wound edge is added
 //    with copied vertices and loses its normals; a face with a repeated vertex is dropped.
 // Blender's scene.obj (split normals, o/usemtl per object) must come through exactly, so
-// this reads the v/vn/f/o/usemtl structure itself, in one pass, without halfedges: every
-// face is kept and fan-triangulated from its first corner. Other keywords (vt, s, g,
-// mtllib, l, ...) are ignored: `g` names parts, not the objects Blender passes as `o`.
+// this reads the v/vt/vn/f/o/usemtl structure itself, in one pass, without halfedges: every
+// face is kept and fan-triangulated from its first corner. Texture coordinates (vt) become
+// corner_uvs only when every corner has one (the fur pass maps the whole mesh one way). Other
+// keywords (s, g, mtllib, l, ...) are ignored: `g` names parts, not the objects Blender passes as `o`.
 #include "detail.h"
 
 #include <charconv>
@@ -60,6 +61,7 @@ struct IdTable {
 
 struct Corner {
   std::uint32_t v = 0;
+  long vt = -1;  // -1: this corner has no texture coordinate
   long vn = -1;  // -1: this corner has no normal
 };
 
@@ -77,6 +79,7 @@ class ObjParser {
     p = key_end;
     if (key == "v") return vec3(p, end, m_positions, "vertex");
     if (key == "vn") return vec3(p, end, m_normals, "normal");
+    if (key == "vt") return vec2(p, end, m_uvs);
     if (key == "f") return face(p, end);
     if (key == "o") {
       const std::string name = trimmed(p, end);
@@ -96,6 +99,16 @@ class ObjParser {
     m.material_id = std::move(m_material_id);
     m.object_names = std::move(m_objects.names);
     m.material_names = std::move(m_materials.names);
+    if (m_any_uv && !m_corner_vt.empty()) {
+      if (m_corners_without_vt == 0) {
+        m.corner_uvs.resize(m_corner_vt.size() * 2);
+        for (size_t c = 0; c < m_corner_vt.size(); ++c)
+          for (int k = 0; k < 2; ++k) m.corner_uvs[c * 2 + k] = m_uvs[static_cast<size_t>(m_corner_vt[c]) * 2 + k];
+      } else {
+        m.notes.push_back(std::to_string(m_corners_without_vt) + " of " + std::to_string(m_corner_vt.size()) +
+                          " triangle corners have no vt: texture coordinates not used");
+      }
+    }
     if (m_any_normal) {
       // Corners without a vn get (0,0,0): sanitize_mesh puts the face normal there.
       m.corner_normals.assign(m_corner_vn.size() * 3, 0.f);
@@ -122,12 +135,25 @@ class ObjParser {
     return {};
   }
 
+  // u, v (a third number, w, is ignored): the OBJ vt.
+  Status vec2(const char* p, const char* end, std::vector<float>& out) {
+    float u, v;
+    const char* start = p;
+    if (!parse_number(p, end, u) || !parse_number(p, end, v)) {
+      return error("bad texture coordinate (expected 2 numbers): \"" + trimmed(start, end) + "\"");
+    }
+    out.insert(out.end(), {u, v});
+    return {};
+  }
+
   // OBJ index: 1-based, negative = relative to the end of what is defined so far.
   Status resolve(long raw, size_t count, const char* what, long& out) const {
     const long n = static_cast<long>(count);
     const std::string index = std::string("face ") + what + " index " + std::to_string(raw);
-    const std::string defined =
-        std::to_string(n) + " " + (n == 1 ? what : std::string(what) == "vertex" ? "vertices" : "normals");
+    const std::string plural = std::string(what) == "vertex" ? "vertices"
+                               : std::string(what) == "normal" ? "normals"
+                                                               : "texture coordinates";
+    const std::string defined = std::to_string(n) + " " + (n == 1 ? what : plural);
     if (raw == 0) return error(index + " (OBJ indices start at 1)");
     if (raw > n) return error(index + " > " + defined);
     if (raw < -n) return error(index + ": only " + defined + " before this line");
@@ -137,11 +163,11 @@ class ObjParser {
 
   Status face(const char* p, const char* end) {
     m_corners.clear();
-    const size_t n_vertices = m_positions.size() / 3, n_normals = m_normals.size() / 3;
+    const size_t n_vertices = m_positions.size() / 3, n_normals = m_normals.size() / 3, n_uvs = m_uvs.size() / 2;
     for (p = skip_space(p, end); p < end; p = skip_space(p, end)) {
       const char* tok_end = p;
       while (tok_end < end && !is_space(*tok_end)) ++tok_end;
-      // v, v/vt, v//vn or v/vt/vn; vt is not read.
+      // v, v/vt, v//vn or v/vt/vn.
       long fields[3] = {0, 0, 0};
       bool present[3] = {false, false, false};
       const char* q = p;
@@ -162,6 +188,9 @@ class ObjParser {
       long v = 0;
       INKWELL_TRY(resolve(fields[0], n_vertices, "vertex", v));
       c.v = static_cast<std::uint32_t>(v);
+      // A vt index past the file's vt lines leaves the corner without one (the mesh is drawn
+      // all the same, as when vt was not read): noted, never an error.
+      if (present[1] && !resolve(fields[1], n_uvs, "texture coordinate", c.vt).ok()) c.vt = -1;
       if (present[2]) INKWELL_TRY(resolve(fields[2], n_normals, "normal", c.vn));
       m_corners.push_back(c);
       p = tok_end;
@@ -176,6 +205,9 @@ class ObjParser {
         m_indices.push_back(c.v);
         m_corner_vn.push_back(c.vn);
         m_any_normal = m_any_normal || c.vn >= 0;
+        m_corner_vt.push_back(c.vt);
+        m_any_uv = m_any_uv || c.vt >= 0;
+        m_corners_without_vt += c.vt < 0 ? 1 : 0;
       }
       m_object_id.push_back(m_object);
       m_material_id.push_back(m_material);
@@ -185,9 +217,11 @@ class ObjParser {
 
   std::string m_path, m_stem;
   size_t m_line = 0;
-  std::vector<float> m_positions, m_normals;
+  std::vector<float> m_positions, m_normals, m_uvs;
   std::vector<std::uint32_t> m_indices;
-  std::vector<long> m_corner_vn;
+  std::vector<long> m_corner_vn, m_corner_vt;
+  size_t m_corners_without_vt = 0;
+  bool m_any_uv = false;
   std::vector<std::int32_t> m_object_id, m_material_id;
   std::vector<Corner> m_corners;
   IdTable m_objects, m_materials;

@@ -75,6 +75,10 @@ Status sanitize_mesh(TriangleMesh& m, MeshReport* report) {
     return Status::usage_error("mesh: corner_normals has " + std::to_string(m.corner_normals.size()) +
                                   " floats for " + std::to_string(T) + " triangles (needs 9 each, or none)");
   }
+  if (!m.corner_uvs.empty() && m.corner_uvs.size() != T * 6) {
+    return Status::usage_error("mesh: corner_uvs has " + std::to_string(m.corner_uvs.size()) + " floats for " +
+                                  std::to_string(T) + " triangles (needs 6 each, or none)");
+  }
   INKWELL_TRY(check_ids(m.object_id, T, "object_id"));
   INKWELL_TRY(check_ids(m.material_id, T, "material_id"));
   if (m.object_id.empty()) m.object_id.assign(T, 1);
@@ -91,7 +95,7 @@ Status sanitize_mesh(TriangleMesh& m, MeshReport* report) {
     r.non_finite_vertices += bad[v];
   }
   size_t out_of_range = 0, with_bad_vertex = 0, kept = 0;
-  const bool normals = !m.corner_normals.empty();
+  const bool normals = !m.corner_normals.empty(), uvs = !m.corner_uvs.empty();
   for (size_t t = 0; t < T; ++t) {
     const std::uint32_t* c = &m.indices[t * 3];
     if (c[0] >= V || c[1] >= V || c[2] >= V) {
@@ -105,6 +109,7 @@ Status sanitize_mesh(TriangleMesh& m, MeshReport* report) {
     if (kept != t) {  // compact in place
       std::copy_n(&m.indices[t * 3], 3, &m.indices[kept * 3]);
       if (normals) std::copy_n(&m.corner_normals[t * 9], 9, &m.corner_normals[kept * 9]);
+      if (uvs) std::copy_n(&m.corner_uvs[t * 6], 6, &m.corner_uvs[kept * 6]);
       m.object_id[kept] = m.object_id[t];
       m.material_id[kept] = m.material_id[t];
     }
@@ -113,6 +118,12 @@ Status sanitize_mesh(TriangleMesh& m, MeshReport* report) {
   r.dropped_triangles = out_of_range + with_bad_vertex;
   m.indices.resize(kept * 3);
   if (normals) m.corner_normals.resize(kept * 9);
+  if (uvs) m.corner_uvs.resize(kept * 6);
+  // A texture coordinate that is not finite maps nothing: the whole mesh falls back to the
+  // planar mapping rather than mixing the two.
+  size_t bad_uvs = 0;
+  for (float u : m.corner_uvs) bad_uvs += std::isfinite(u) ? 0 : 1;
+  if (bad_uvs) m.corner_uvs.clear();
   m.object_id.resize(kept);
   m.material_id.resize(kept);
   for (size_t v = 0; v < V; ++v) {
@@ -158,6 +169,7 @@ Status sanitize_mesh(TriangleMesh& m, MeshReport* report) {
   add_note(m, with_bad_vertex, "triangles dropped: a corner is not finite");
   add_note(m, out_of_range, "triangles dropped: a vertex index is past the " + std::to_string(V) + " vertices");
   add_note(m, r.degenerate_triangles, "zero-area triangles kept (they draw nothing)");
+  add_note(m, bad_uvs, "texture coordinates NaN/Inf: the mesh's texture coordinates are not used");
   add_note(m, r.repaired_normals, "corner normals NaN/Inf or zero: replaced by the face normal");
   add_note(m, r.rescaled_normals, "corner normals not unit length: rescaled");
   add_note(m, r.non_manifold_edges, "non-manifold edges (more than two triangles), drawn as they are");

@@ -36,12 +36,16 @@ TriangleMesh subset(const TriangleMesh& src, const std::vector<std::uint32_t>& t
     out.positions.insert(out.positions.end(), src.positions.begin() + long(used[i]) * 3,
                          src.positions.begin() + long(used[i]) * 3 + 3);
   }
-  const bool normals = !src.corner_normals.empty();
+  const bool normals = !src.corner_normals.empty(), uvs = !src.corner_uvs.empty();
   for (std::uint32_t t : triangles) {
     for (int k = 0; k < 3; ++k) out.indices.push_back(scratch[src.indices[t * 3 + k]]);
     if (normals) {
       out.corner_normals.insert(out.corner_normals.end(), src.corner_normals.begin() + long(t) * 9,
                                 src.corner_normals.begin() + long(t) * 9 + 9);
+    }
+    if (uvs) {
+      out.corner_uvs.insert(out.corner_uvs.end(), src.corner_uvs.begin() + long(t) * 6,
+                            src.corner_uvs.begin() + long(t) * 6 + 6);
     }
     out.object_id.push_back(src.object_id[t]);
     out.material_id.push_back(src.material_id[t]);

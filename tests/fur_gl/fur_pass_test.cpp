@@ -294,3 +294,32 @@ TEST(FurPass, MovingObjectCameraAndLightTogetherChangesNoPixel) {
               a.color.pixel_count(), largest);
   EXPECT_LE(differ, a.color.pixel_count() / 1000);
 }
+
+// A mesh's own texture coordinates drive the fur: UVs equal to the planar mapping's coordinates
+// (a quad facing the camera, projected along z: u = x, v = y) give the planar picture bit for
+// bit; the same UVs turned by 90 degrees turn the strands' pattern (the picture changes).
+TEST(FurPass, MeshTextureCoordinatesAreUsed) {
+  gl::Context* ctx = test_context();
+  if (!ctx) GTEST_SKIP() << "no OpenGL context";
+  scene::TriangleMesh planar = quad(-1.5, 1.5, -1.2, 1.2, -5);
+  scene::TriangleMesh same = planar, turned = planar;
+  for (size_t t = 0; t < planar.triangle_count(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const float* p = &planar.positions[planar.indices[t * 3 + k] * 3];
+      same.corner_uvs.insert(same.corner_uvs.end(), {p[0], p[1]});
+      turned.corner_uvs.insert(turned.corner_uvs.end(), {p[1], -p[0]});
+    }
+  gl::FurPassParams p = params(8, false);
+  p.gbuffer = false;
+  const gl::FurResult a = fur(scene_of({planar}), camera(), p);
+  const gl::FurResult b = fur(scene_of({same}), camera(), p);
+  const gl::FurResult c = fur(scene_of({turned}), camera(), p);
+  ASSERT_FALSE(a.color.data.empty());
+  EXPECT_EQ(a.color.data, b.color.data);
+  size_t differ = 0;
+  for (size_t i = 0; i < a.color.data.size(); ++i) differ += std::abs(a.color.data[i] - c.color.data[i]) > 1.f / 255;
+  EXPECT_GT(differ, 1000u) << "turned UVs turn the pattern";
+  bool noted = false;
+  for (const std::string& n : b.notes) noted = noted || n.find("texture coordinates from the mesh's own") != std::string::npos;
+  EXPECT_TRUE(noted);
+}

@@ -255,6 +255,35 @@ TEST(ObjReader, NegativeIndicesAndTextureForms) {
   EXPECT_EQ(m->indices, (std::vector<std::uint32_t>{0, 1, 2, 0, 1, 3}));
 }
 
+TEST(ObjReader, TextureCoordinatesBecomeCornerUvsWhenEveryCornerHasOne) {
+  ScratchDir dir;
+  // The negative-index file above: its corners' vt, in triangle order.
+  const std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nf -3/-3 -2/-2 -1/-1\nv 0 0 1\nf 1/1 2/2 -1/3\n";
+  auto m = load_mesh(dir.write("uv.obj", obj));
+  ASSERT_TRUE(m.ok()) << m.status().message();
+  EXPECT_EQ(m->corner_uvs, (std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1}));
+  // One corner without vt: none are used, and the notes say why.
+  auto some = load_mesh(dir.write("some.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nf 1/1 2/2 3\n"));
+  ASSERT_TRUE(some.ok()) << some.status().message();
+  EXPECT_TRUE(some->corner_uvs.empty());
+  bool noted = false;
+  for (const std::string& n : some->notes) noted = noted || contains(n, "1 of 3 triangle corners have no vt");
+  EXPECT_TRUE(noted);
+  // A vt index past the file's vt lines is no error (vt was never required): that corner has none.
+  auto past = load_mesh(dir.write("past.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/7 3/1\n"));
+  ASSERT_TRUE(past.ok()) << past.status().message();
+  EXPECT_TRUE(past->corner_uvs.empty());
+  // Non-finite coordinates: the mesh falls back to no texture coordinates, noted.
+  auto nan = load_mesh(dir.write("nan.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 nan\nf 1/1 2/1 3/1\n"));
+  ASSERT_TRUE(nan.ok()) << nan.status().message();
+  EXPECT_TRUE(nan->corner_uvs.empty());
+  // A bad vt line is an error naming it.
+  auto bad = load_mesh(dir.write("bad_vt.obj", "v 0 0 0\nvt 0 x\n"));
+  ASSERT_FALSE(bad.ok());
+  EXPECT_TRUE(contains(bad.status().message(), "bad_vt.obj: line 2: bad texture coordinate (expected 2 numbers): \"0 x\""))
+      << bad.status().message();
+}
+
 TEST(ObjReader, ErrorsNameTheFileAndLine) {
   ScratchDir dir;
   struct Case {

@@ -13,7 +13,8 @@
 //     fin_slab_texels, by default the strand diameter); alpha_fin = max(0, 2|sin(V, N)| - 1)
 //     fades them in toward the silhouette (fur_shading.glsl, V renormalised per fragment).
 // Normals: the welded, area-weighted mean of the face normals at each position (view_mesh), so
-// shells do not split at creases or UV seams. Texture coordinates: meshes carry no UVs, so a
+// shells do not split at creases or UV seams. Texture coordinates: the mesh's own (OBJ vt,
+// TriangleMesh::corner_uvs, at the planar mapping's mean density) when it has them; else a
 // face is mapped by the planar projection of its OBJECT-space position along its dominant
 // object axis, times texture_scale (tiles per scene unit at the object's size: the model's scale
 // factor, the cube root of its determinant, is applied): the fur is fixed to the surface and

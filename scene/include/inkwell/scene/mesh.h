@@ -26,6 +26,7 @@ struct TriangleMesh {
   std::vector<float> positions;              ///< xyz per vertex (object space of the file)
   std::vector<std::uint32_t> indices;        ///< 3 per triangle, counter-clockwise from the front
   std::vector<float> corner_normals;         ///< 9 per triangle, or empty (flat shading)
+  std::vector<float> corner_uvs;             ///< 6 per triangle (u, v per corner: OBJ vt), or empty (the fur pass maps by position)
   std::vector<std::int32_t> object_id;       ///< per triangle, >= 1
   std::vector<std::int32_t> material_id;     ///< per triangle, >= 1
   std::vector<std::string> object_names;     ///< object_names[id - 1] ("o" groups; the file stem if none)
