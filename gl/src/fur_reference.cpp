@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstddef>
 #include <new>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -100,6 +101,21 @@ struct Built {
   size_t count = 0;
   double min_depth = 1e300;
 };
+
+// Strands the mapping will place: density x the texture area (texels^2) of every base
+// triangle, in expectation (the draw's own count differs by the scatter).
+constexpr double kMaxStrands = 4e6;  // 96 M cone vertices, 3 GiB: beyond it the reference is not worth drawing
+double expected_strands(const detail::FurGeometry& g, const fur::StrandParams& s) {
+  double area = 0;
+  const double size = s.texture_size;
+  for (size_t t = 0; t + 2 < g.base.size(); t += 3) {
+    const float* a = g.base[t].uv;
+    const float* b = g.base[t + 1].uv;
+    const float* c = g.base[t + 2].uv;
+    area += 0.5 * std::abs((double(b[0]) - a[0]) * (double(c[1]) - a[1]) - (double(c[0]) - a[0]) * (double(b[1]) - a[1]));
+  }
+  return area * size * size * s.density;
+}
 
 // Every strand copy inside each base triangle's texture footprint (fur_reference.h).
 void build_strands(const detail::FurGeometry& g, const fur::Strands& s, const fur::FurPassParams& p, Built& out) {
@@ -197,6 +213,13 @@ Status render_fur_reference(Context& ctx, const scene::Scene& scene, const gbuff
     INKWELL_TRY(fur::make_strands(p.strands, strands).with_context(kName));
     detail::FurGeometry g;
     INKWELL_TRY(detail::build_fur_geometry(scene, big, detail::FinCull{}, p.texture_scale, g).with_context(kName));
+    const double expected = expected_strands(g, p.strands);
+    if (!(expected <= kMaxStrands)) {
+      std::ostringstream m;
+      m << kName << ": the mapping would place about " << expected << " strands (density x the texture area the "
+        << "meshes map), above the " << kMaxStrands << " this draws; lower density, texture_size or texture_scale";
+      return Status::input_error(m.str());
+    }
     Built b;
     build_strands(g, strands, p, b);
     const size_t skin = b.skin.size();

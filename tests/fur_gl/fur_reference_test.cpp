@@ -144,6 +144,12 @@ TEST(FurReference, FiniteDeterministicAndChecked) {
   gl::FurPassParams files = params();
   files.shell_images = {"a.png", "b.png"};
   EXPECT_EQ(gl::render_fur_reference(*ctx, s, fur_camera(), files, {2}, untouched).kind(), inkwell::ErrorKind::Usage);
+  // A mapping that would place hundreds of millions of strands is refused before anything is made.
+  gl::FurPassParams dense = params();
+  dense.texture_scale = 400;
+  const inkwell::Status too_many = gl::render_fur_reference(*ctx, s, fur_camera(), dense, {2}, untouched);
+  EXPECT_EQ(too_many.kind(), inkwell::ErrorKind::Input);
+  EXPECT_NE(too_many.message().find("strands"), std::string::npos) << too_many.message();
   // An empty scene: all background, no strands.
   gl::FurReference empty;
   ASSERT_TRUE(gl::render_fur_reference(*ctx, scene::Scene{}, fur_camera(), params(), {2}, empty).ok());

@@ -59,7 +59,8 @@ struct FurReferenceTimings {
 /// Draw the strands of p over every mesh of `scene` seen by `camera` into `out` (replaced;
 /// untouched on error). p.shells, fins and the texture cache do not matter; p.shell_images is
 /// refused (files have no strands to draw). Errors: bad params or camera (Usage), a
-/// supersampled size above ctx.max_size() (Input), GL failures (Internal).
+/// supersampled size above ctx.max_size() or more than 4 million strands expected (density x
+/// the mapped texture area; Input), GL failures (Internal).
 /// Cost: one draw of (skin + 8 triangles per strand) at s^2 times the pixels.
 Status render_fur_reference(Context& ctx, const scene::Scene& scene, const gbuffer::Camera& camera,
                             const fur::FurPassParams& p, const FurReferenceParams& rp, FurReference& out,
