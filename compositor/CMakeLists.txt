@@ -11,5 +11,6 @@ endif()
 
 file(GLOB INKWELL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(inkwell ${INKWELL_CLI_SOURCES})
-target_link_libraries(inkwell PRIVATE inkwell_compositor CLI11::CLI11 TBB::tbb Threads::Threads)
+target_link_libraries(inkwell PRIVATE inkwell_compositor CLI11::CLI11 TBB::tbb Threads::Threads
+                      nlohmann_json::nlohmann_json)  # frame_runner.cpp: the per-frame JSON-lines log
 inkwell_target_defaults(inkwell)

@@ -2,12 +2,15 @@
 
 #include <inkwell/compositor/frames.h>
 
+#include <nlohmann/json.hpp>
 #include <tbb/parallel_for_each.h>
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <cstdio>
+#include <fstream>
 #include <mutex>
 #include <unistd.h>
 
@@ -56,8 +59,16 @@ std::string as_ranges(const std::vector<int>& frames) {
 
 }  // namespace
 
-Status run_frames(const compositor::CompositeRequest& pattern, const std::vector<int>& frames, bool trace) {
+Status run_frames(const compositor::CompositeRequest& pattern, const std::vector<int>& frames,
+                  const FrameRunOptions& options, FrameRunCounts* counts) {
+  const bool trace = options.trace;
   const bool progress = ::isatty(STDERR_FILENO) != 0;
+  std::ofstream log;
+  if (!options.log_path.empty()) {
+    log.open(options.log_path, std::ios::app);
+    if (!log) return Status::input_error(options.log_path + ": cannot open the frame log for appending");
+  }
+  std::atomic<size_t> written{0}, skipped{0};
   std::mutex io;
   std::atomic<size_t> done{0};
   size_t failed_lines = 0;  // under `io`
@@ -74,9 +85,26 @@ Status run_frames(const compositor::CompositeRequest& pattern, const std::vector
     // A missing frame costs a stat, not a graph build: a list far longer than the sequence
     // (--frames 1-1000000 over 4 files) ends in seconds.
     std::error_code ec;
-    statuses[i] = std::filesystem::exists(r.input, ec) ? compositor::composite_file(r, &t)
-                                                       : Status::input_error(r.input + ": no such file");
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool skip = options.skip_existing && std::filesystem::exists(r.output, ec);
+    if (skip) {
+      ++skipped;
+    } else {
+      statuses[i] = std::filesystem::exists(r.input, ec) ? compositor::composite_file(r, &t)
+                                                         : Status::input_error(r.input + ": no such file");
+      if (statuses[i].ok()) ++written;
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::lock_guard<std::mutex> lock(io);
+    if (log.is_open()) {
+      nlohmann::json line = {{"frame", frames[i]},
+                             {"input", r.input},
+                             {"output", r.output},
+                             {"status", skip ? "skipped" : statuses[i].ok() ? "ok" : "failed"},
+                             {"seconds", seconds}};
+      if (!statuses[i].ok()) line["error"] = statuses[i].message();
+      log << line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n' << std::flush;
+    }
     if (progress) std::fprintf(stderr, "\r\033[K");
     if (!statuses[i].ok()) {
       if (++failed_lines <= kFramesNamed)
@@ -88,6 +116,7 @@ Status run_frames(const compositor::CompositeRequest& pattern, const std::vector
     }
     if (progress) draw_progress(++done, frames.size());
   });
+  if (counts) *counts = {written.load(), skipped.load()};
   if (warned_frames > kFramesNamed) {
     std::fprintf(stderr, "inkwell: %zu frames had warnings; the first %zu are above (--trace lists every frame's)\n",
                  warned_frames, kFramesNamed);

@@ -48,7 +48,8 @@ int fail(const Status& s) {
   return cli::exit_code(s);
 }
 
-int cmd_composite(const compositor::CompositeRequest& req, const std::string& frames, bool trace) {
+int cmd_composite(const compositor::CompositeRequest& req, const std::string& frames, const std::string& shard,
+                  const cli::FrameRunOptions& run, bool trace) {
   if (!frames.empty() || compositor::has_frame_pattern(req.input)) {
     if (frames.empty()) return fail(Status::usage_error(req.input + ": has a frame pattern; give --frames A-B"));
     if (!compositor::has_frame_pattern(req.input) || !compositor::has_frame_pattern(req.output)) {
@@ -57,11 +58,22 @@ int cmd_composite(const compositor::CompositeRequest& req, const std::string& fr
     auto list = compositor::parse_frame_list(frames);
     if (!list) return fail(list.status());
     if (Status paths = compositor::check_frame_paths(req.input, req.output, *list); !paths.ok()) return fail(paths);
-    Status s = cli::run_frames(req, *list, trace);
+    std::vector<int> mine = *list;
+    if (!shard.empty()) {
+      int k = 0, n = 0;
+      if (Status s = compositor::parse_shard(shard, k, n); !s.ok()) return fail(s);
+      mine = compositor::shard_frames(*list, k, n);
+    }
+    cli::FrameRunCounts counts;
+    Status s = cli::run_frames(req, mine, run, &counts);
     if (!s.ok()) return fail(s);
-    std::printf("wrote %zu frames: %s\n", list->size(), req.output.c_str());
+    std::printf("wrote %zu frames%s: %s\n", counts.written,
+                counts.skipped ? (" (" + std::to_string(counts.skipped) + " skipped: already written)").c_str() : "",
+                req.output.c_str());
     return cli::kExitOk;
   }
+  if (!shard.empty() || run.skip_existing || !run.log_path.empty())
+    return fail(Status::usage_error("--shard, --skip-existing and --frame-log need --frames"));
   compositor::Trace t;
   Status s = compositor::composite_file(req, &t);
   if (trace) {
@@ -107,7 +119,8 @@ int real_main(int argc, char** argv) {
   app.require_subcommand(1);
 
   compositor::CompositeRequest req;
-  std::string frames;
+  std::string frames, shard;
+  cli::FrameRunOptions run;
   bool trace = false;
   auto* comp = app.add_subcommand("composite", "G-buffer EXR in, inked image out");
   comp->add_option("input", req.input, "G-buffer EXR (a frame pattern like shot.####.exr with --frames)")->required();
@@ -123,6 +136,11 @@ int real_main(int argc, char** argv) {
   comp->add_option("--camera", req.camera, "camera.json: brings world-space normals into view space");
   comp->add_option("--set", req.sets, "node.param=value (repeatable), e.g. ink.crease_deg=45");
   comp->add_option("--frames", frames, "frame list for a pattern input: 1-100, 1,5,9-12");
+  comp->add_option("--shard", shard, "K/N: only the K-th of N contiguous chunks of --frames (a farm's array task)");
+  comp->add_flag("--skip-existing", run.skip_existing,
+                 "with --frames: skip frames whose output exists (outputs are written whole, then renamed)");
+  comp->add_option("--frame-log", run.log_path,
+                   "with --frames: append one JSON line per frame (frame, input, output, status, seconds, error)");
   comp->add_option("--bits", req.bit_depth, "8 or 16 (PNG/TIFF), 16 or 32 (EXR); default 8 / 16");
   comp->add_option("--png-compression", req.png_compression,
                    "PNG: zlib level 0..9; default 1, the fastest (6, OIIO's default, is ~10 % smaller and slower)");
@@ -177,7 +195,8 @@ int real_main(int argc, char** argv) {
     app.exit(e);
     return cli::kExitUsage;
   }
-  if (comp->parsed()) return cmd_composite(req, frames, trace);
+  run.trace = trace;
+  if (comp->parsed()) return cmd_composite(req, frames, shard, run, trace);
   if (info->parsed()) return cmd_info(info_path, info_preset, info_ch, info_camera, info_layer, decode);
   if (nodes->parsed()) return cmd_nodes();
   if (sweep->parsed()) return run_sweep();

@@ -101,4 +101,23 @@ Expected<std::vector<int>> parse_frame_list(const std::string& text) {
   return frames;
 }
 
+Status parse_shard(const std::string& text, int& k, int& n) {
+  const size_t slash = text.find('/');
+  int a = 0, b = 0;
+  if (slash == std::string::npos || !parse_int(text.substr(0, slash), a) || !parse_int(text.substr(slash + 1), b) ||
+      b < 1 || b > static_cast<int>(kMaxFrames) || a < 1 || a > b) {
+    return Status::usage_error("--shard " + text + ": expected K/N with 1 <= K <= N (e.g. 3/8)");
+  }
+  k = a;
+  n = b;
+  return {};
+}
+
+std::vector<int> shard_frames(const std::vector<int>& frames, int k, int n) {
+  const size_t count = frames.size();
+  const size_t first = count * static_cast<size_t>(k - 1) / static_cast<size_t>(n);
+  const size_t last = count * static_cast<size_t>(k) / static_cast<size_t>(n);
+  return std::vector<int>(frames.begin() + static_cast<long>(first), frames.begin() + static_cast<long>(last));
+}
+
 }  // namespace inkwell::compositor

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -224,6 +226,46 @@ TEST_F(Cli, MissingFramesOfALongSequenceAreSummarised) {
   EXPECT_NE(r.err.find("39 of 40 frames failed: 2 (shot.0002.exr), 3 (shot.0003.exr)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(", 11 (shot.0011.exr) and 29 more: 12-40\n"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::exists(m_dir / "out.0001.png"));
+}
+
+// A farm's array task: --shard K/N takes the K-th contiguous chunk; --skip-existing resumes a
+// re-queued job without redoing finished frames; --frame-log gets one JSON line per frame.
+TEST_F(Cli, ShardsSkipFinishedFramesAndLogEachFrame) {
+  for (const char* f : {"shot.0001.exr", "shot.0002.exr", "shot.0003.exr", "shot.0004.exr", "shot.0005.exr"})
+    fs::copy_file(m_sample, m_dir / f);
+  // 5 frames in 2 chunks: [1, 2] and [3, 4, 5].
+  auto second = run_cli("composite shot.####.exr --frames 1-5 --shard 2/2 -o out.####.png", m_dir);
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  EXPECT_FALSE(fs::exists(m_dir / "out.0002.png"));
+  EXPECT_TRUE(fs::exists(m_dir / "out.0003.png") && fs::exists(m_dir / "out.0005.png"));
+  { std::ofstream(m_dir / "out.0001.png") << "finished before"; }
+  auto resumed = run_cli("composite shot.####.exr --frames 1-5 --skip-existing --frame-log log.jsonl -o out.####.png",
+                         m_dir);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("wrote 1 frames (4 skipped: already written)"), std::string::npos) << resumed.out;
+  EXPECT_EQ(inkwell::test::slurp(m_dir / "out.0001.png"), "finished before");
+  EXPECT_TRUE(fs::exists(m_dir / "out.0002.png"));
+  const std::string log = inkwell::test::slurp(m_dir / "log.jsonl");
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 5) << log;
+  EXPECT_NE(log.find("\"frame\":2,\"input\":\"shot.0002.exr\",\"output\":\"out.0002.png\",\"seconds\":"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("\"status\":\"skipped\""), std::string::npos) << log;
+  // A failed frame is in the log with its error, and in the exit code.
+  fs::remove(m_dir / "out.0004.png");
+  { std::ofstream(m_dir / "shot.0004.exr", std::ios::trunc) << "damaged"; }
+  auto failed = run_cli("composite shot.####.exr --frames 4 --frame-log log.jsonl -o out.####.png", m_dir);
+  EXPECT_EQ(failed.exit_code, 3);
+  const std::string log2 = inkwell::test::slurp(m_dir / "log.jsonl");
+  EXPECT_NE(log2.find("\"error\":\"<default graph>: node \\\"read\\\" (read_exr): shot.0004.exr: not an OpenEXR file"),
+            std::string::npos)
+      << log2;
+  EXPECT_NE(log2.find("\"status\":\"failed\""), std::string::npos) << log2;
+  EXPECT_FALSE(fs::exists(m_dir / "out.0004.png"));
+  // Bad shards and the options without --frames are usage errors.
+  EXPECT_EQ(run_cli("composite shot.####.exr --frames 1-5 --shard 3/2 -o out.####.png", m_dir).exit_code, 2);
+  EXPECT_EQ(run_cli("composite shot.####.exr --frames 1-5 --shard x -o out.####.png", m_dir).exit_code, 2);
+  EXPECT_EQ(run_cli("composite shot.0001.exr --skip-existing -o one.png", m_dir).exit_code, 2);
 }
 
 // Two frames never share a path: checked before the first write, so nothing is written.

@@ -30,4 +30,13 @@ constexpr size_t kMaxFrames = 1000000;
 /// Error names the bad item, e.g. "--frames 5-x: \"5-x\" is not a frame or a range A-B".
 Expected<std::vector<int>> parse_frame_list(const std::string& text);
 
+/// "K/N" (1 <= K <= N <= kMaxFrames) into k and n; Usage error naming the text otherwise.
+Status parse_shard(const std::string& text, int& k, int& n);
+
+/// The K-th of N contiguous chunks of `frames` (in list order; sizes differ by at most one):
+/// chunk K holds frames[(K-1) L / N, K L / N) of L frames. Contiguous,
+/// not interleaved, so that a mode that reads the previous frame needs one frame more per
+/// chunk, not one per frame. k, n as parse_shard checks them. O(frames).
+std::vector<int> shard_frames(const std::vector<int>& frames, int k, int n);
+
 }  // namespace inkwell::compositor
