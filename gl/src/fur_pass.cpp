@@ -101,7 +101,7 @@ std::string texture_key(const FurPassParams& p, float fin_slab) {
 // along it: a plane cuts the strands whose axis is within one radius of it. Measured against the
 // strands drawn as geometry (gl/fur_reference.h), slabs of 2-3 texels give the least error on a
 // sphere and on the bunny alike (RMSE 0.057-0.067 at 8 and 32 shells; 2.4 is the default
-// strands' diameter), the whole tile 0.09-0.13, worse than no fins from 16 shells up.
+// strands' diameter), the whole tile 0.11-0.13, worse than no fins from 16 shells up.
 float fin_slab_texels(const FurPassParams& p) {
   const double size = p.strands.texture_size;
   const double slab = p.fin_slab_texels > 0 ? p.fin_slab_texels : 2.0 * p.strands.thickness_texels;
