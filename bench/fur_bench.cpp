@@ -16,11 +16,11 @@
 // strand reference at 960x540, over white, sRGB. Prints figures only; nothing is asserted (STYLE.md §7).
 #include <inkwell/gl/fur_pass.h>
 #include <inkwell/gl/fur_reference.h>
+#include <inkwell/gbuffer/exr_io.h>
 
 #include "bench_sample.h"
 #include "bench_util.h"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -143,17 +143,17 @@ cv::Mat mask_of(const inkwell::Mask& m) {
   return out;
 }
 
-// Premultiplied linear RGBA over white as 8-bit sRGB BGR (OpenCV's order).
-cv::Mat srgb_over_white(const inkwell::PlaneF& c) {
-  cv::Mat out(c.height, c.width, CV_8UC3);
-  for (int y = 0; y < c.height; ++y)
-    for (int x = 0; x < c.width; ++x) {
-      const float* p = &c.data[(static_cast<size_t>(y) * c.width + x) * 4];
-      for (int k = 0; k < 3; ++k) {
-        const double v = std::clamp(p[k] + (1.0 - p[3]), 0.0, 1.0);
-        const double s = v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055;
-        out.at<cv::Vec3b>(y, x)[2 - k] = static_cast<unsigned char>(std::lround(s * 255));
-      }
+// a and b (premultiplied linear RGBA, same height) over white, side by side, opaque: what
+// gbuffer::write_image then encodes to sRGB.
+inkwell::PlaneF side_by_side_over_white(const inkwell::PlaneF& a, const inkwell::PlaneF& b) {
+  inkwell::PlaneF out(a.width + b.width, a.height, 4);
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < out.width; ++x) {
+      const inkwell::PlaneF& src = x < a.width ? a : b;
+      const float* p = &src.data[(static_cast<size_t>(y) * src.width + (x < a.width ? x : x - a.width)) * 4];
+      float* o = &out.data[(static_cast<size_t>(y) * out.width + x) * 4];
+      for (int k = 0; k < 3; ++k) o[k] = p[k] + (1.f - p[3]);
+      o[3] = 1.f;
     }
   return out;
 }
@@ -202,10 +202,9 @@ int main(int argc, char** argv) {
     if (picture && wh[0] == 960) {
       gl::FurResult defaults;
       if (!gl::render_fur(ctx, s, cam, base, defaults).ok()) return 1;
-      cv::Mat side;
-      cv::hconcat(srgb_over_white(defaults.color), srgb_over_white(strands.color), side);
-      if (!cv::imwrite(picture, side)) {
-        std::fprintf(stderr, "cannot write %s\n", picture);
+      const inkwell::Status w = gbuffer::write_image(picture, side_by_side_over_white(defaults.color, strands.color));
+      if (!w.ok()) {
+        std::fprintf(stderr, "%s\n", w.message().c_str());
         return 1;
       }
     }

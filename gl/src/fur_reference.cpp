@@ -222,11 +222,13 @@ Status render_fur_reference(Context& ctx, const scene::Scene& scene, const gbuff
     }
     Built b;
     build_strands(g, strands, p, b);
+    // One vertex buffer: the skin's corners first (drawn alone when the skin is depth only).
     const size_t skin = b.skin.size();
-    b.skin.insert(b.skin.end(), b.strands.begin(), b.strands.end());
+    std::vector<StrandVertex> vertices = std::move(b.skin);
+    vertices.insert(vertices.end(), b.strands.begin(), b.strands.end());
     b.strands = {};
-    if (b.skin.size() > static_cast<size_t>(INT_MAX))
-      return Status::input_error(std::string(kName) + ": " + std::to_string(b.skin.size() / 3) + " triangles exceed one draw");
+    if (vertices.size() > static_cast<size_t>(INT_MAX))
+      return Status::input_error(std::string(kName) + ": " + std::to_string(vertices.size() / 3) + " triangles exceed one draw");
     std::string light_note;
     const detail::Dir3 lv = detail::world_to_view(camera.view, detail::resolve_light(scene, camera, p.light, light_note));
     GLfloat proj[16];
@@ -244,7 +246,7 @@ Status render_fur_reference(Context& ctx, const scene::Scene& scene, const gbuff
                                {3, GL_FLOAT, offsetof(StrandVertex, axis)},
                                {2, GL_FLOAT, offsetof(StrandVertex, depth_in_fur)}});
     INKWELL_TRY(pass.check("program setup"));
-    INKWELL_TRY(pass.upload({{cache.strand_vbo, b.skin.data(), b.skin.size() * sizeof(StrandVertex)}}));
+    INKWELL_TRY(pass.upload({{cache.strand_vbo, vertices.data(), vertices.size() * sizeof(StrandVertex)}}));
     t.prepare_ms = ms_since(t0);
     t0 = Clock::now();
     detail::MeshTargets targets;
@@ -263,8 +265,8 @@ Status render_fur_reference(Context& ctx, const scene::Scene& scene, const gbuff
     if (!p.skin) gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);  // depth only, as render_fur
     if (skin > 0) gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(skin));
     gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    if (b.skin.size() > skin)
-      gl.DrawArrays(GL_TRIANGLES, static_cast<GLint>(skin), static_cast<GLsizei>(b.skin.size() - skin));
+    if (vertices.size() > skin)
+      gl.DrawArrays(GL_TRIANGLES, static_cast<GLint>(skin), static_cast<GLsizei>(vertices.size() - skin));
     const Status drawn = pass.end_draw();
     std::vector<float> rgba;
     const Status read = drawn.ok() ? pass.read(targets, 0, rgba) : drawn;
@@ -275,7 +277,7 @@ Status render_fur_reference(Context& ctx, const scene::Scene& scene, const gbuff
     FurReference res;
     downsample(rgba, camera.width, camera.height, s, res);
     t.readback_ms = ms_since(t0);
-    t.triangles = b.skin.size() / 3;
+    t.triangles = vertices.size() / 3;
     res.strands = b.count;
     res.notes = std::move(g.notes);
     res.notes.push_back(std::string(kName) + ": " + std::to_string(b.count) + " strands as 8-sided cones over " +
