@@ -16,20 +16,13 @@ inkwell="${INKWELL:-$root/build/release/compositor/inkwell}"
 [[ -x "$inkwell" ]] || { echo "turntable.sh: no inkwell CLI at $inkwell (build it, or set INKWELL)" >&2; exit 2; }
 [[ "$frames" =~ ^[1-9][0-9]*$ ]] || { echo "turntable.sh: FRAMES must be a positive integer, got '$frames'" >&2; exit 2; }
 [[ "$size" =~ ^[1-9][0-9]*x[1-9][0-9]*$ ]] || { echo "turntable.sh: SIZE must be WxH, got '$size'" >&2; exit 2; }
-w="${size%x*}"
-h="${size#*x}"
 mkdir -p "$out"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 for ((f = 1; f <= frames; ++f)); do
-  # The sample scene with the bunny turned (its own -20 degrees plus the frame's share of a turn)
-  # and the camera's size; the mesh path made absolute, since the scene is written elsewhere.
+  # The sample scene with the bunny turned (its own -20 degrees plus the frame's share of a turn).
   angle=$(awk -v f="$f" -v n="$frames" 'BEGIN { printf "%.6f", -20 + 360 * (f - 1) / n }')
-  sed -e "s|\"rotate_deg\": \[0, -20, 0\]|\"rotate_deg\": [0, $angle, 0]|" \
-      -e "s|\"\.\./meshes/bunny\.ply\"|\"$root/samples/meshes/bunny.ply\"|" \
-      -e "s|\"size\": \[960, 540\]|\"size\": [$w, $h]|" "$root/samples/scenes/bunny.json" > "$work/bunny.json"
-  grep -q "\"rotate_deg\": \[0, $angle, 0\]" "$work/bunny.json" ||
-    { echo "turntable.sh: samples/scenes/bunny.json no longer has the rotate_deg this script turns" >&2; exit 3; }
+  bash "$root/samples/scenes/turned_bunny.sh" "$angle" "$work/bunny.json" "$size"
   sed -e "s|samples/scenes/bunny\.json|$work/bunny.json|g" "$root/samples/fur_bunny.json" > "$work/graph.json"
   name=$(printf "fur.%04d.png" "$f")
   (cd "$root" && "$inkwell" render "$work/graph.json" -o "$out/$name")
