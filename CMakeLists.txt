@@ -46,6 +46,25 @@ if(INKWELL_WITH_GL)
 endif()
 add_subdirectory(compositor)
 
+# The Python module (python/): pybind11 and Debian's Python 3 headers; skipped with a message
+# when either is missing or in the sanitizer build (python/CMakeLists.txt says why).
+option(INKWELL_WITH_PYTHON "Build the Python module inkwell (pybind11)" ON)
+if(INKWELL_WITH_PYTHON AND NOT INKWELL_SANITIZE)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)  # Debian's, whose numpy and pytest the tests use
+  endif()
+  find_package(Python 3 COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG)
+  if(Python_FOUND AND pybind11_FOUND)
+    message(STATUS "inkwell: Python module on (${Python_EXECUTABLE}, pybind11 ${pybind11_VERSION})")
+    add_subdirectory(python)
+  else()
+    message(WARNING "inkwell: the Python module needs pybind11 and Python's headers (Debian: pybind11-dev "
+                    "python3-dev; scripts/setup.sh installs them): skipped")
+  endif()
+endif()
+
 if(INKWELL_BUILD_SAMPLES)
   add_subdirectory(samples)
 endif()

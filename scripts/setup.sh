@@ -12,6 +12,7 @@ PACKAGES=(
   libcli11-dev nlohmann-json3-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-opencv python3-numpy python3-openimageio  # tests: golden scoring, hostile_cli.py
+  pybind11-dev python3-dev python3-pytest  # python/: the module inkwell and its pytest suite
   slurmctld slurmd slurm-client munge  # tests/farm: a one-node Slurm cluster (samples/farm)
   clang libclang-rt-14-dev  # the asan preset: ASan + UBSan + libFuzzer (scripts/asan.sh, scripts/fuzz.sh)
 )
