@@ -354,6 +354,40 @@ class Report:
         self.md.append(md_table(["scene", "total F1", "silhouette", "border", "crease", "material", "label accuracy",
                                  "label changes / 100 px (ours / Freestyle)", "speckle (ours / Freestyle)", "s"], rows))
 
+    # --- line flicker along the test sequences (tests/sequences) -----------------------------------
+    def flicker(self):
+        seq_root = os.path.join(ROOT, "tests", "sequences")
+        published = os.path.join(self.a.out, "flicker.json")
+        env = dict(os.environ, PYTHONPATH=os.path.join(self.a.build, "python"))
+        res, rows = {}, []
+        for name in sorted(d for d in os.listdir(seq_root) if os.path.isdir(os.path.join(seq_root, d, "0001"))):
+            out = os.path.join(self.tmp, name + ".flicker.json")
+            seconds, _ = run(["/usr/bin/python3", os.path.join(seq_root, "flicker.py"), os.path.join(seq_root, name),
+                              "--json", out, "--check-convention"], env=env)
+            with open(out) as f:
+                r = json.load(f)
+            res[name] = r
+            fs, ours = r["freestyle"], r["inkwell"]
+            rows.append((name, "%d x %dx%d" % (r["frames"], r["size"][0], r["size"][1]), "%.2f" % fs["flicker_per_100px"],
+                         "%.2f" % ours["flicker_per_100px"], "%.2f" % (ours["flicker_per_100px"] / fs["flicker_per_100px"]),
+                         "%.2f %%" % ours["type_flicker_pct"], "%.3f / %.3f" % (ours["f1_mean"], ours["f1_min"]),
+                         "%.2f" % (seconds / r["frames"])))
+        with open(published, "w") as f:
+            json.dump(res, f, indent=2)
+        self.section("Line flicker along a sequence",
+                     "Each sequence of tests/sequences (Blender, Cycles, with the Vector pass and Freestyle's lines "
+                     "per frame: tests/sequences/make_sequence.py) inked frame by frame with the default graph at "
+                     "1 px lines, and Freestyle's own lines, measured by tests/sequences/flicker.py: skeleton "
+                     "pixels of frame t moved by the motion pass to t+1; ink that appears or vanishes beyond 2 px, "
+                     "per 100 px of line. Type flicker: tracked line pixels whose type differs in the next frame. "
+                     "Targets (issue 24): flicker at most half of Freestyle's, type flicker at most 0.3 %, per-frame "
+                     "F1 kept within 0.005. `golden.flicker` fails when inkwell's figures get worse than "
+                     "report/flicker.json. Time: the whole measure per frame (inking through the Python module, "
+                     "scoring).")
+        self.md.append(md_table(["sequence", "frames", "Freestyle flicker / 100 px", "inkwell flicker / 100 px",
+                                 "ratio (target <= 0.5)", "inkwell type flicker (target <= 0.3 %)",
+                                 "inkwell F1 mean / min", "s per frame"], rows))
+
     # --- floors and peers, on the 1080p scene ----------------------------------------------------
     def floors(self):
         d = os.path.join(self.a.data, "scenes", "suzanne_trio_1080p")
@@ -588,6 +622,7 @@ def main():
         ("fur", r.fur),
         ("gpu chain", r.gpu_chain),
         ("ink types", r.ink_types),
+        ("flicker", r.flicker),
         ("floors", r.floors),
         ("scaling", r.scaling),
     ]
