@@ -32,22 +32,10 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
-def _find_render_lib():
-    if "render_lib" in sys.modules:  # run by export_scene_obj.py / freestyle_types.py
-        return
-    cands = []
-    if os.environ.get("INKWELL_SHARED_DATA"):
-        cands.append(os.path.join(os.environ["INKWELL_SHARED_DATA"], "tools"))
-    cands.append(os.path.normpath(os.path.join(HERE, "..", "..", "..", "shared", "data", "tools")))
-    for c in cands:
-        if os.path.exists(os.path.join(c, "render_lib.py")):
-            sys.path.insert(0, c)
-            return
-    raise SystemExit("make_corpus.py: render_lib.py not found in %s (set INKWELL_SHARED_DATA)"
-                     % ", ".join(cands))
+sys.path.insert(0, HERE)
+import render_lib_path  # noqa: E402
 
-
-_find_render_lib()
+render_lib_path.add("make_corpus.py")
 import bmesh  # noqa: E402
 import bpy  # noqa: E402
 import mathutils  # noqa: E402
