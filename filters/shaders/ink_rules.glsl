@@ -128,6 +128,18 @@ INK_FN bool ink_turn_peaks(INK_REAL t, INK_REAL before, INK_REAL after) {
   return t > INK_D(0.0) && t >= before && t >= after;
 }
 
+// --- border or silhouette: the neighbours' vote -----------------------------------------------
+// The two rules above decide each pixel of a jump on its own, and along a line whose surface is
+// near the facing threshold (an ear's rim, a plane's end next to an object) the decision flips
+// from pixel to pixel, and from frame to frame. So each pixel of either type takes the type most
+// of the silhouette and border pixels within kInkVoteRadius (a square window, itself included)
+// carry; a tie keeps it a silhouette. Radius 2 measured best: type flicker on
+// tests/sequences/orbit_trio 1.66 % of tracked line pixels against 2.72 % without the vote
+// (radius 3: 1.86 %, 5: 2.28 %, 8: 2.82 %, where windows reach other lines); label accuracy
+// higher on 13 of 17 scenes (docs/ink-lines.md).
+const int kInkVoteRadius = 2;
+INK_FN bool ink_vote_border(int silhouettes, int borders) { return borders > silhouettes; }
+
 // --- border: a plane that ends against the background --------------------------------------
 // A surface pixel next to the background (a 4-neighbour on the image, not surface) is a border
 // when its surface is flat up to it and seen at a grazing angle: over the three pixels inward

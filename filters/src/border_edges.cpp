@@ -8,6 +8,8 @@
 #include "ink_internal.h"
 #include "ink_rules.h"
 
+#include <algorithm>
+
 namespace inkwell::filters::detail {
 
 Mask split_borders(Mask& silhouette, const PlaneF& normal, const PlaneF& object_id, const PlaneF& depth,
@@ -59,6 +61,32 @@ Mask split_borders(Mask& silhouette, const PlaneF& normal, const PlaneF& object_
     });
   });
   return border;
+}
+
+void vote_borders(Mask& silhouette, Mask& border) {
+  if (silhouette.empty() || border.empty()) return;
+  const int w = silhouette.width, h = silhouette.height, r = rules::kInkVoteRadius;
+  const Mask sil0 = silhouette, bor0 = border;  // the votes, as cast before any pixel changed
+  for_each_row(h, [&](int y) {
+    const std::uint8_t* s_row = sil0.row(y);
+    const std::uint8_t* b_row = bor0.row(y);
+    for (int x = 0; x < w; ++x) {
+      if (!s_row[x] && !b_row[x]) continue;
+      int ns = 0, nb = 0;
+      for (int qy = std::max(0, y - r); qy <= std::min(h - 1, y + r); ++qy) {
+        const std::uint8_t* sq = sil0.row(qy);
+        const std::uint8_t* bq = bor0.row(qy);
+        for (int qx = std::max(0, x - r); qx <= std::min(w - 1, x + r); ++qx) {
+          ns += sq[qx];
+          nb += bq[qx];
+        }
+      }
+      const bool is_border = rules::ink_vote_border(ns, nb);
+      const size_t i = static_cast<size_t>(y) * w + x;
+      border.data[i] = is_border ? 1 : 0;
+      silhouette.data[i] = is_border ? 0 : 1;
+    }
+  });
 }
 
 }  // namespace inkwell::filters::detail

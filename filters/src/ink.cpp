@@ -163,9 +163,13 @@ Status find_centre_lines_of(const gbuffer::GBuffer& gb, const InkParams& p, Cent
     sil = detail::background_boundary(valid, box1);
     INKWELL_TRY(detail::depth_jumps(*depth, valid, footprint_of(k.radius()), k, plan.depth_rel, sil).with_context("ink"));
     if (plan.run(EdgeType::Crease)) jumps = sil;
-    if (plan.run(EdgeType::Border))
+    if (plan.run(EdgeType::Border)) {
       lines[idx(EdgeType::Border)] = detail::split_borders(sil, *normal, *object, *depth, valid, gb.intrinsics,
                                                               p.border_facing);
+      // Both drawn: the neighbours vote (ink_rules.glsl). Not with silhouettes off, as the GLSL
+      // classify pass then never sees them.
+      if (plan.run(EdgeType::Silhouette)) detail::vote_borders(sil, lines[idx(EdgeType::Border)]);
+    }
     if (!plan.run(EdgeType::Silhouette)) sil = Mask();
   }
   if (plan.run(EdgeType::Crease)) {

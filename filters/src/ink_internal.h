@@ -63,6 +63,11 @@ Mask id_changes(const PlaneF& ids, const PlaneF* depth, const Mask& valid);
 Mask split_borders(Mask& silhouette, const PlaneF& normal, const PlaneF& object_id, const PlaneF& depth,
                    const Mask& valid, const gbuffer::Intrinsics& k, float facing);
 
+/// Each pixel of `silhouette` or `border` (disjoint) takes the type most of the silhouette and
+/// border pixels within rules::kInkVoteRadius carry (rules::ink_vote_border); both masks are
+/// read as they were before any pixel changed. O(pixels) to copy, O(line pixels x window).
+void vote_borders(Mask& silhouette, Mask& border);
+
 /// Coverage of a stroke of width w (px) centred on the line pixels: clamp(w/2 + 1/2 - d, 0, 1)
 /// with d the Euclidean distance to the nearest line pixel centre. `width_at` gives w per
 /// line pixel (constant or depth-scaled). O(pixels).

@@ -226,7 +226,7 @@ Status read_back(const GlApi& gl, const detail::InkPassCache& c, const filters::
     return Status::input_error("ink: out of memory for the masks of a " + std::to_string(w) + "x" +
                                std::to_string(h) + " G-buffer");
   }
-  read(gl, c.fbo[kFboClassify], 0, GL_RED, w, h, cls.data());
+  read(gl, c.fbo[kFboVote], 0, GL_RED, w, h, cls.data());  // the voted types (pass 4b)
   const GLenum channel[3] = {GL_RED, GL_GREEN, GL_BLUE};
   for (int type = 0; type < filters::kEdgeTypeCount; ++type) {
     if (plan.runs[type])

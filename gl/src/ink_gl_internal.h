@@ -26,10 +26,12 @@ enum InkTex {
   kInDepth, kInNormal, kInValid, kInObject, kInMaterial,  // gl::detect_ink's uploads (R32F / RGBA32F)
   kSurface, kDepthTex,                                    // pass 1: (normal, valid), (1/z, z, ids)
   kX0, kX1, kX2, kX3,                                     // pass 2
-  kY,                                                     // pass 3: (dxx, dyy, bits)
+  kY,                                                     // pass 3: (dxx, dyy, bits); pass 4b: voted types
   kClass,                                                 // pass 4: type + 8 x overflow bits
 };
-enum InkFbo { kFboPrepare, kFboFilterX, kFboFilterY, kFboClassify, kFboStrokeV, kFboStrokeH, kFboOut };
+/// kFboVote draws pass 4b's voted types into kY, which pass 4 was the last to read: the stroke
+/// passes and the read-back take the types from there.
+enum InkFbo { kFboPrepare, kFboFilterX, kFboFilterY, kFboClassify, kFboVote, kFboStrokeV, kFboStrokeH, kFboOut };
 /// Texture units the passes bind (0 .. kInkUnits - 1); the state guard saves them.
 constexpr int kInkUnits = 6;
 /// Capabilities the state guard disables and restores (ink_gl_passes.cpp: kEnables).

@@ -27,6 +27,7 @@ const PassSpec kPasses[] = {
     {"filter_x", kFboFilterX, {kX0, kX1, kX2, kX3}},
     {"filter_y", kFboFilterY, {kY}},
     {"classify", kFboClassify, {kClass}},
+    {"vote", kFboVote, {kY}},
     {"stroke_v", kFboStrokeV, {kX0, kX1}},
     {"stroke_h", kFboStrokeH, {kX2, kX3}},
     {"compose", kFboOut, {}},
@@ -164,11 +165,20 @@ void classify_pass(const GlApi& gl, PassCache& cache, GLuint prog, const InkPass
   draw(gl);
 }
 
+// Pass 4b: silhouette or border by the neighbours' vote, into kY.
+void vote_pass(const GlApi& gl, PassCache& cache, GLuint prog, const InkPassInputs& in) {
+  using filters::EdgeType;
+  Uniforms u = begin(gl, cache, kFboVote, prog);
+  u.tex("u_class", 0, cache.ink.tex[kClass]);
+  u.i("u_vote", in.plan.run(EdgeType::Silhouette) && in.plan.run(EdgeType::Border) ? 1 : 0);
+  draw(gl);
+}
+
 // Passes 5 and 6: the styled masks, vertical then horizontal.
 void stroke_passes(const GlApi& gl, PassCache& cache, GLuint prog_v, GLuint prog_h, const InkPassInputs& in) {
   const InkPassCache& c = cache.ink;
   Uniforms u = begin(gl, cache, kFboStrokeV, prog_v);
-  u.tex("u_class", 0, c.tex[kClass]);
+  u.tex("u_class", 0, c.tex[kY]);  // pass 4b's voted types
   u.i("u_radius", in.plan.stroke_radius);
   draw(gl);
   u = begin(gl, cache, kFboStrokeH, prog_h);
@@ -226,8 +236,8 @@ Status ensure_ink_targets(const GlApi& gl, PassCache& cache, int w, int h) {
 
 Status run_ink_passes(const GlApi& gl, PassCache& cache, const InkPassInputs& in) {
   const InkPassCache& c = cache.ink;
-  GLuint prog[6];
-  for (int i = 0; i < 6; ++i) INKWELL_TRY(program(gl, cache, kPasses[i].name, prog[i]));
+  GLuint prog[7];  // kPasses before compose
+  for (int i = 0; i < 7; ++i) INKWELL_TRY(program(gl, cache, kPasses[i].name, prog[i]));
   if (in.sources.integer_ids) INKWELL_TRY(program(gl, cache, kPasses[0].name, prog[0], "INK_UINT_IDS"));
   gl.BindVertexArray(c.vao);
   gl.Viewport(0, 0, in.width, in.height);
@@ -236,7 +246,8 @@ Status run_ink_passes(const GlApi& gl, PassCache& cache, const InkPassInputs& in
   prepare_pass(gl, cache, prog[0], in.sources);
   filter_passes(gl, cache, prog[1], prog[2], in, kern);
   classify_pass(gl, cache, prog[3], in, kern.radius());
-  stroke_passes(gl, cache, prog[4], prog[5], in);
+  vote_pass(gl, cache, prog[4], in);
+  stroke_passes(gl, cache, prog[5], prog[6], in);
   if (const std::string e = ink_gl_error(gl, "the ink passes"); !e.empty()) return Status::internal_error(e);
   return {};
 }

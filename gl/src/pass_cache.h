@@ -33,7 +33,7 @@ struct GBufferPassCache {
 /// ink_gl_passes.cpp: the ink passes' textures (InkTex slots there), one framebuffer per pass,
 /// the NEAREST sampler bound over host textures, and a VAO; kept for calls of the same size.
 struct InkPassCache {
-  static constexpr int kTextures = 13, kFramebuffers = 7;
+  static constexpr int kTextures = 13, kFramebuffers = 8;  // InkTex, InkFbo (ink_gl_internal.h)
   GLuint tex[kTextures] = {};
   GLuint fbo[kFramebuffers] = {};
   GLuint sampler = 0, vao = 0;

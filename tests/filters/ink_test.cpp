@@ -568,6 +568,32 @@ TEST(InkBorder, SurfaceTurningAwayStaysSilhouette) {
   expect_outline_is(m, EdgeType::Silhouette);
 }
 
+// The neighbours' vote (ink_vote_border, ink_rules.glsl): along the lip, one row in five has the
+// other normal (turning away: alone a silhouette, as above; or facing: alone a border). Each
+// pixel's own rule gives a dashed type (borders alone, where no vote runs); with silhouettes and
+// borders both drawn the whole outline takes the type of most of its 5x5 window: 4 against 1.
+TEST(InkBorder, NeighboursVoteTheOutlineToOneType) {
+  for (const bool mostly_facing : {true, false}) {
+    GBuffer gb = tube_lip(5, 5);
+    PlaneF& normal = gb.planes[inkwell::gbuffer::kNormal];
+    int facing_rows = 0;
+    for (int y = 0; y < kH; ++y) {
+      const bool facing = (y % 5 == 2) != mostly_facing;
+      facing_rows += facing ? 1 : 0;
+      normal.at(7, y, 0) = facing ? 0.0f : 1.0f;
+      normal.at(7, y, 2) = facing ? 1.0f : 0.1f;
+    }
+    const InkMasks alone = run(gb, ink_only({EdgeType::Border}));
+    size_t raw_border = 0;
+    for (int y = 0; y < kH; ++y) raw_border += lines_of(alone, EdgeType::Border).at(7, y) > 0.5f ? 1 : 0;
+    EXPECT_EQ(raw_border, static_cast<size_t>(facing_rows)) << "each pixel's own rule, mostly_facing " << mostly_facing;
+    ASSERT_GT(raw_border, 0u);
+    ASSERT_LT(raw_border, static_cast<size_t>(kH));
+    const InkMasks voted = run(gb, InkParams{});
+    expect_outline_is(voted, mostly_facing ? EdgeType::Border : EdgeType::Silhouette);
+  }
+}
+
 TEST(InkBorder, WithoutCameraOrViewNormalsBorderIsOffWithANote) {
   const std::string note = "border: off (needs view-space normals, camera intrinsics and object ids: pass a camera)";
   for (int variant = 0; variant < 3; ++variant) {

@@ -159,8 +159,10 @@ TEST(GlInkTextures, PlanarBottomUpRowsUseTheFlippedViewRay) {
   in.normal_space = inkwell::gbuffer::NormalSpace::View;
   in.intrinsics = f.gb.intrinsics;
   in.top_row_first = false;
-  filters::InkParams p = inkwell::test::ink_only({filters::EdgeType::Silhouette, filters::EdgeType::Border,
-                                                   filters::EdgeType::Crease});
+  // Silhouettes off: with them the neighbours' vote turns the bunny's few border pixels (which
+  // Freestyle does not draw) into silhouette, and this test needs the border rule, whose view
+  // ray the flip changes, to draw something.
+  filters::InkParams p = inkwell::test::ink_only({filters::EdgeType::Border, filters::EdgeType::Crease});
   filters::InkMasks cpu;
   ASSERT_TRUE(filters::detect_ink(f.gb, cpu, p).ok());
   ASSERT_GT(inkwell::test::count_ones(cpu.lines[static_cast<int>(filters::EdgeType::Border)]), 0u);
