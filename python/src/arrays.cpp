@@ -66,6 +66,9 @@ PlaneF to_plane(const py::handle& value, const std::string& key, int channels, i
     check(Status::usage_error(where + ": \"" + key + "\" is " + std::to_string(w) + "x" + std::to_string(h) +
                               ", the other planes " + std::to_string(width) + "x" + std::to_string(height)));
   }
+  // The copy without the GIL (`a` holds the array; another thread writing into it meanwhile
+  // is the caller's race, as with any NumPy extension that releases the GIL).
+  py::gil_scoped_release unlocked;
   PlaneF plane(w, h, channels);
   if (!plane.data.empty()) std::memcpy(plane.data.data(), a.data(), plane.bytes());
   return plane;
