@@ -381,7 +381,7 @@ class Report:
                      "pixels of frame t moved by the motion pass to t+1; ink that appears or vanishes beyond 2 px, "
                      "per 100 px of line. Type flicker: tracked line pixels whose type differs in the next frame. "
                      "Targets (issue 24): flicker at most half of Freestyle's, type flicker at most 0.3 %, per-frame "
-                     "F1 kept within 0.005. `golden.flicker` fails when inkwell's figures get worse than "
+                     "F1 kept within 0.005. `golden.flicker.<sequence>` fails when inkwell's figures get worse than "
                      "report/flicker.json. Time: the whole measure per frame (inking through the Python module, "
                      "scoring).")
         self.md.append(md_table(["sequence", "frames", "Freestyle flicker / 100 px", "inkwell flicker / 100 px",

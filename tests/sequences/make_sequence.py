@@ -8,9 +8,11 @@
 # SEQUENCE: see SEQUENCES at the bottom (default: all). --out: parent folder (default: the folder
 # of this script). Writes DIR/<name>/NNNN/{gbuffer.exr, camera.json, freestyle.png} for
 # frames 1..N, then keeps in gbuffer.exr only what the ink and the measure read: Depth, IndexMA,
-# IndexOB (float32), Normal and Vector (half: 3e-4 of a unit normal, 1/100 px of motion at the
-# 20 px this sequence moves; half-float normals are one of the hard cases the reader handles),
-# ZIP. Combined and beauty.png are dropped to keep the folder small (the ink does not read them).
+# IndexOB (float32), Normal and Vector Z, W (half: 3e-4 of a unit normal, 1/100 px of motion at
+# the 20 px these sequences move; half-float normals are one of the hard cases the reader
+# handles), ZIP. Vector X, Y (the motion to the previous frame) are dropped: the measure, and a
+# mode that looks back, carry frame t-1 forward with its own Z, W. (orbit_trio, rendered first,
+# still has them.) Combined and beauty.png are dropped to keep the folder small (the ink does not read them).
 #
 # Blender's Vector pass (motion blur off), in pixels, +Y up the image: X, Y relate the pixel to
 # the previous frame, Z, W to the next (their signs: flicker.py frame_motion, checked on the
@@ -34,8 +36,7 @@ import render_lib as R  # noqa: E402
 W, H = 480, 270  # 1 px lines: render_lib draws 2 px per 540 rows
 KEEP = {"ViewLayer.Depth.Z": "float", "ViewLayer.IndexMA.X": "float", "ViewLayer.IndexOB.X": "float",
         "ViewLayer.Normal.X": "half", "ViewLayer.Normal.Y": "half", "ViewLayer.Normal.Z": "half",
-        "ViewLayer.Vector.X": "half", "ViewLayer.Vector.Y": "half", "ViewLayer.Vector.Z": "half",
-        "ViewLayer.Vector.W": "half"}
+        "ViewLayer.Vector.Z": "half", "ViewLayer.Vector.W": "half"}
 
 
 def grey(v, a=1.0):
@@ -81,6 +82,27 @@ def sequence_orbit_trio(frames):
             "axis while Suzanne turns 120 degrees about hers (both at constant speed)" % frames)
 
 
+def sequence_dolly_bunny(frames):
+    """The public bunny's kind of scene: the bunny on a ground plane; the camera moves in from
+    its distance to 0.85 of it while the bunny turns 45 degrees (its ears' outlines sweep across
+    pixels)."""
+    R.world((0.05, 0.055, 0.06), 1.0)
+    ground_m = R.material("ground", grey(0.55), 1, roughness=0.8)
+    bun_m = R.material("bunny", (0.80, 0.72, 0.60, 1), 2, roughness=0.5)
+    R.ground_plane(100.0, ground_m, 1)
+    bunny = R.import_obj("bunny.obj", "bunny", 2, [bun_m], location=(0, 0, 0), rotation_deg=(0, 0, 0), scale=0.1)
+    R.set_smooth(bunny, True)
+    R.sun((45, 0, -40), 3.0)
+    target = (0.0, 0.0, 0.5)
+    start = (1.65, -2.55, 1.2)
+    end = tuple(t + (a - t) * 0.85 for a, t in zip(start, target))  # the same line of sight, 0.85 as far
+    cam = R.camera(start, target, lens_mm=50.0, clip_start=0.05, clip_end=200.0)
+    linear(cam, "location", [(1, start), (frames, end)])
+    linear(bunny, "rotation_euler", [(1, (0, 0, 0)), (frames, (0, 0, math.radians(45)))])
+    return ("the public bunny's kind of scene, %d frames: the camera moves in along its line of sight to 0.85 of "
+            "the distance while the bunny turns 45 degrees (both at constant speed)" % frames)
+
+
 def strip(out_dir):
     exr = os.path.join(out_dir, "gbuffer.exr")
     tmp = os.path.join(out_dir, "gbuffer.tmp-strip.exr")
@@ -92,7 +114,7 @@ def strip(out_dir):
     os.remove(os.path.join(out_dir, "beauty.png"))
 
 
-SEQUENCES = {"orbit_trio": sequence_orbit_trio}
+SEQUENCES = {"orbit_trio": sequence_orbit_trio, "dolly_bunny": sequence_dolly_bunny}
 
 
 def main():
