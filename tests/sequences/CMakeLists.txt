@@ -12,6 +12,6 @@ if(TARGET inkwell_python)
              COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/flicker.py ${sequence}
                      --baseline ${PROJECT_SOURCE_DIR}/report/flicker.json)
     set_tests_properties(golden.flicker.${name} PROPERTIES LABELS "golden;sequences;python" TIMEOUT 300
-                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
+                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;${INKWELL_TEST_ENV}")
   endforeach()
 endif()

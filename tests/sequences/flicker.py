@@ -143,8 +143,8 @@ def freestyle_lines(frame_dir):
     return img[:, :, 3].astype(np.float32) / 255 > 0.5
 
 
-def our_lines(frame_dir, sets, f1_scorer=None):
-    """(ink mask, type label per pixel (-1 none), F1 against freestyle.png) of one frame."""
+def our_lines(frame_dir, sets):
+    """(ink mask, type label per pixel (-1 none)) of one frame."""
     import inkwell
     outputs = ["ink"] + ["ink." + t for t in TYPES]
     settings = {"read.camera": os.path.join(frame_dir, "camera.json"), "ink.width_px": 1}
@@ -161,13 +161,18 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 DEFAULT_GRAPH = os.path.join(ROOT, "samples", "graphs", "default.json")
 
 
-def f1(ours, ref):
-    so, sr = skeleton(ours), skeleton(ref)
-    d_ref = cv2.distanceTransform((~sr).astype(np.uint8), cv2.DIST_L2, 5)
-    d_ours = cv2.distanceTransform((~so).astype(np.uint8), cv2.DIST_L2, 5)
-    p = float((d_ref[so] <= TOL).mean()) if so.any() else 0.0
-    r = float((d_ours[sr] <= TOL).mean()) if sr.any() else 0.0
-    return 2 * p * r / (p + r) if p + r else 0.0
+def reference_scorer():
+    """../shared/tools/ink_score.py (the reference F1, used as is), or None in a clone without
+    ../shared (INKWELL_SHARED_DATA names its data folder)."""
+    data = os.environ.get("INKWELL_SHARED_DATA", os.path.join(ROOT, "..", "shared", "data"))
+    path = os.path.join(data, "..", "tools", "ink_score.py")
+    if not os.path.isfile(path):
+        return None
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("ink_score", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 def measure_sequence(seq_dir, sets, check_convention=False):
@@ -189,9 +194,11 @@ def measure_sequence(seq_dir, sets, check_convention=False):
     result["freestyle"] = summarise([pair(ref_skel[t], ref_skel[t + 1], *motion[t]) for t in range(len(dirs) - 1)])
     result["inkwell"] = summarise([pair(our_skel[t], our_skel[t + 1], *motion[t], ours[t][1], ours[t + 1][1])
                                    for t in range(len(dirs) - 1)])
-    f1s = [f1(o[0], r) for o, r in zip(ours, ref)]
-    result["inkwell"]["f1_mean"] = float(np.mean(f1s))
-    result["inkwell"]["f1_min"] = float(np.min(f1s))
+    scorer = reference_scorer()
+    if scorer is not None:  # per-frame F1 against freestyle.png, as the golden scores are taken
+        f1s = [scorer.score(o[0], r, TOL)["f1"] for o, r in zip(ours, ref)]
+        result["inkwell"]["f1_mean"] = float(np.mean(f1s))
+        result["inkwell"]["f1_min"] = float(np.min(f1s))
     result["settings"] = dict(sets, **{"ink.width_px": sets.get("ink.width_px", 1)})
     return result
 
@@ -214,8 +221,11 @@ def main():
     name = os.path.basename(os.path.normpath(a.sequence))
     for who in ("freestyle", "inkwell"):
         row = r[who]
-        extra = (f", type flicker {row['type_flicker_pct']:.2f} % of {row['tracked']} tracked, "
-                 f"F1 mean {row['f1_mean']:.3f} min {row['f1_min']:.3f}") if who == "inkwell" else ""
+        extra = ""
+        if who == "inkwell":
+            extra = f", type flicker {row['type_flicker_pct']:.2f} % of {row['tracked']} tracked, " + (
+                f"F1 mean {row['f1_mean']:.3f} min {row['f1_min']:.3f}" if "f1_mean" in row
+                else "F1 not scored (no ../shared/tools/ink_score.py)")
         print(f"{name} {who}: flicker {row['flicker_per_100px']:.2f} per 100 px of line "
               f"(appeared {row['appeared']}, vanished {row['vanished']}, mean line {row['mean_line_px']:.0f} px){extra}")
     if "convention" in r:
@@ -241,7 +251,12 @@ def check_baseline(r, name, path):
     for key, slack in (("flicker_per_100px", 0.3), ("type_flicker_pct", 0.3)):
         if ours[key] > base["inkwell"][key] + slack:
             failures.append(f"inkwell {key} {ours[key]:.3f} > baseline {base['inkwell'][key]:.3f} + {slack}")
-    if ours["f1_mean"] < base["inkwell"]["f1_mean"] - 0.005:
+    if "f1_mean" not in ours:
+        if os.environ.get("CI") == "true":
+            failures.append("CI=true but ../shared/tools/ink_score.py is missing: the F1 was not scored")
+        else:
+            print("SKIP (F1 only): no ../shared/tools/ink_score.py in this clone; flicker checked")
+    elif ours["f1_mean"] < base["inkwell"]["f1_mean"] - 0.005:
         failures.append(f"inkwell f1_mean {ours['f1_mean']:.4f} < baseline {base['inkwell']['f1_mean']:.4f} - 0.005")
     for f in failures:
         print("FAIL: " + f)
