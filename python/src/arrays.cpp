@@ -28,7 +28,7 @@ py::array view(const T* data, int width, int height, int channels, std::shared_p
     strides.push_back(sizeof(T));
   }
   py::array a(py::dtype::of<T>(), shape, strides, data, base);
-  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  a.attr("setflags")(py::arg("write") = false);  // NumPy's own call: shared results stay unwritten
   return a;
 }
 
